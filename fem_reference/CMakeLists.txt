@@ -1,0 +1,1 @@
+# deal.II FEM reference: filled in by the FEM-reference work.

@@ -1,0 +1,139 @@
+// slope-sph scene description, shared by the SPH solver and the FEM reference.
+//
+// This module owns the in-memory form of a scene file (TOML): geometry (domain polygon and
+// pre-cracks), material, loading, walls, the feature point, the strength-reduction plan and the
+// per-solver numerical settings. It knows nothing of either solver's data structures.
+// Every key, its unit and default are documented in docs/scenes.md.
+#pragma once
+
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace slope {
+
+using Vec2 = std::array<double, 2>;
+
+// A bad scene: `file` and `key` say where, `what()` says "FILE: KEY: message".
+class SceneError : public std::runtime_error {
+public:
+  SceneError(const std::string& file, const std::string& key, const std::string& message);
+  const std::string& file() const { return file_; }
+  const std::string& key() const { return key_; }
+
+private:
+  std::string file_, key_;
+};
+
+enum class PlaneMode { strain, stress };
+enum class MaterialModel { elastic, drucker_prager };
+// Mohr-Coulomb to Drucker-Prager fit: the paper's eq. (14), or the plane-strain fit for psi = 0
+// (alpha_phi = sin(phi)/3, k_c = c cos(phi)).
+enum class MohrCoulombFit { eq14, plane_strain_psi0 };
+enum class WallType { fixed, free_slip };
+enum class KernelType { cubic_spline, wendland_c2 };
+enum class BoundaryTreatment { treated, untreated };
+enum class SrfPlan { bisect, paper };
+enum class VerificationCase { none, gravity_column };
+
+// A pre-crack: an open, traction-free slot of given width around the segment a-b.
+struct Crack {
+  Vec2 a{}, b{};
+  double width = 0.0;  // m
+  std::string name;
+};
+
+// A wall on a straight segment of the domain boundary. Material lies on the left of a -> b
+// when the polygon is counter-clockwise, so the outward normal is (b - a) rotated clockwise.
+struct Wall {
+  std::string name;
+  WallType type = WallType::fixed;
+  Vec2 a{}, b{};
+};
+
+struct Material {
+  MaterialModel model = MaterialModel::elastic;
+  double density = 0.0;          // kg/m^3
+  double youngs_modulus = 0.0;   // Pa
+  double poisson_ratio = 0.0;    // -
+  double cohesion = 0.0;         // Pa
+  double friction_angle = 0.0;   // degrees
+  double dilatancy_angle = 0.0;  // degrees
+  MohrCoulombFit fit = MohrCoulombFit::eq14;
+};
+
+struct SphSettings {
+  double dx = 0.0;                 // m, initial particle spacing
+  double h_over_dx = 1.2;          // smoothing length h = h_over_dx * dx
+  KernelType kernel = KernelType::cubic_spline;
+  double cfl = 0.3;                // dt = cfl * h / (c_p + max |v|)
+  double viscosity_alpha = 0.1;    // Monaghan artificial viscosity, linear term
+  double viscosity_beta = 0.0;     // quadratic term
+  double artificial_stress = 0.0;  // Monaghan/Gray epsilon; 0 switches it off
+  bool plastic_factor = true;      // eqs. (16)-(17)
+  BoundaryTreatment boundary = BoundaryTreatment::treated;
+  double ghost_range = 2.0;        // ghosts mirror particles within ghost_range * h of a wall
+  double end_time = 1.0;           // s, simulated time of the run (after the geostatic stage)
+  double geostatic_time = 0.0;     // s, damped gravity loading before the run
+  double damping = -1.0;           // 1/s, mass-proportional damping in the geostatic stage; <0: auto
+  double output_interval = 0.0;    // s between field snapshots; 0: first and last only
+  int progress_every = 0;          // steps between progress lines; 0: about every 2 s of wall time
+};
+
+struct FemSettings {
+  double element_size = 0.0;  // m, 0: taken from sph.dx
+  int degree = 2;
+  int max_iterations = 1000;
+  double tolerance = 1e-6;    // relative residual of the Newton iterations
+  int load_steps = 5;
+};
+
+struct StrengthReduction {
+  double srf = 1.0;           // factor applied by `run`
+  SrfPlan plan = SrfPlan::bisect;
+  double min = 0.5;           // bracket search range
+  double max = 3.0;
+  double step = 0.1;          // SRF step of the paper's plan / initial bracketing step
+  double tolerance = 0.02;    // bisection stops when the bracket is narrower
+};
+
+struct Scene {
+  std::string file;           // the path it was read from
+  std::string name;
+  std::string description;
+  VerificationCase verification = VerificationCase::none;
+
+  std::vector<Vec2> polygon;  // counter-clockwise domain boundary, m
+  std::vector<Crack> cracks;
+  std::vector<Wall> walls;
+  Vec2 gravity{0.0, -9.81};   // m/s^2
+  PlaneMode plane = PlaneMode::strain;
+  Material material;
+  Vec2 feature_point{};
+  bool has_feature_point = false;
+  SphSettings sph;
+  FemSettings fem;
+  StrengthReduction strength_reduction;
+
+  // Height of the domain (max y - min y of the polygon), m.
+  double height() const;
+};
+
+// Reads and validates a scene file. `overrides` are TOML assignments ("sph.dx = 0.08") applied
+// on top of the file before validation. Throws SceneError naming the file and key.
+Scene read_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Geometry queries shared by both solvers.
+bool point_in_polygon(const std::vector<Vec2>& polygon, const Vec2& p);
+bool point_in_crack(const Crack& crack, const Vec2& p);
+// Inside the polygon and outside every crack.
+bool point_in_material(const Scene& scene, const Vec2& p);
+
+const char* to_string(PlaneMode m);
+const char* to_string(MaterialModel m);
+const char* to_string(KernelType k);
+const char* to_string(BoundaryTreatment b);
+const char* to_string(MohrCoulombFit f);
+
+}  // namespace slope

@@ -1,0 +1,498 @@
+// Parses and validates scene files (TOML) into slope::Scene.
+//
+// Strict by design: an unknown key, a value of the wrong type or an impossible value is a
+// SceneError naming the file and the dotted key. Overrides ("sph.dx = 0.08") are merged into
+// the parsed table before validation, so they obey the same rules.
+#include "scene.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace slope {
+
+SceneError::SceneError(const std::string& file, const std::string& key, const std::string& message)
+    : std::runtime_error(file + ": " + key + ": " + message), file_(file), key_(key) {}
+
+namespace {
+
+std::string format_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// A view of one TOML table that records which keys were read, so that unknown keys are caught.
+class TableReader {
+public:
+  TableReader(const std::string& file, const std::string& prefix, const toml::table* table)
+      : file_(file), prefix_(prefix), table_(table) {}
+
+  std::string key(const std::string& k) const { return prefix_.empty() ? k : prefix_ + "." + k; }
+  [[noreturn]] void fail(const std::string& k, const std::string& msg) const {
+    throw SceneError(file_, key(k), msg);
+  }
+  bool has(const std::string& k) {
+    used_.insert(k);
+    return table_ && table_->contains(k);
+  }
+  const toml::node* node(const std::string& k) {
+    used_.insert(k);
+    return table_ ? table_->get(k) : nullptr;
+  }
+
+  double number(const std::string& k, double fallback, bool required = false) {
+    const toml::node* n = node(k);
+    if (!n) {
+      if (required) fail(k, "missing (required)");
+      return fallback;
+    }
+    if (auto v = n->value_exact<double>()) return *v;
+    if (auto v = n->value_exact<int64_t>()) return static_cast<double>(*v);
+    fail(k, "expected a number");
+  }
+  int integer(const std::string& k, int fallback) {
+    const toml::node* n = node(k);
+    if (!n) return fallback;
+    if (auto v = n->value_exact<int64_t>()) return static_cast<int>(*v);
+    fail(k, "expected an integer");
+  }
+  bool boolean(const std::string& k, bool fallback) {
+    const toml::node* n = node(k);
+    if (!n) return fallback;
+    if (auto v = n->value_exact<bool>()) return *v;
+    fail(k, "expected true or false");
+  }
+  std::string string(const std::string& k, const std::string& fallback, bool required = false) {
+    const toml::node* n = node(k);
+    if (!n) {
+      if (required) fail(k, "missing (required)");
+      return fallback;
+    }
+    if (auto v = n->value_exact<std::string>()) return *v;
+    fail(k, "expected a string");
+  }
+  template <typename Enum>
+  Enum choice(const std::string& k, Enum fallback,
+              const std::vector<std::pair<std::string, Enum>>& options) {
+    const toml::node* n = node(k);
+    if (!n) return fallback;
+    auto v = n->value_exact<std::string>();
+    std::string allowed;
+    for (const auto& [name, value] : options) {
+      if (v && *v == name) return value;
+      allowed += (allowed.empty() ? "" : ", ") + name;
+    }
+    fail(k, (v ? "unknown value '" + *v + "'" : std::string("expected a string")) +
+                " (allowed: " + allowed + ")");
+  }
+  Vec2 point(const std::string& k, const Vec2& fallback, bool required = false) {
+    const toml::node* n = node(k);
+    if (!n) {
+      if (required) fail(k, "missing (required)");
+      return fallback;
+    }
+    return to_point(n, k);
+  }
+  Vec2 to_point(const toml::node* n, const std::string& k) const {
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != 2) fail(k, "expected a point [x, y]");
+    Vec2 p{};
+    for (int d = 0; d < 2; ++d) {
+      const toml::node& e = *a->get(d);
+      if (auto v = e.value_exact<double>()) p[d] = *v;
+      else if (auto w = e.value_exact<int64_t>()) p[d] = static_cast<double>(*w);
+      else fail(k, "expected a point [x, y] of numbers");
+    }
+    return p;
+  }
+  std::vector<Vec2> points(const std::string& k, bool required) {
+    const toml::node* n = node(k);
+    if (!n) {
+      if (required) fail(k, "missing (required)");
+      return {};
+    }
+    const toml::array* a = n->as_array();
+    if (!a) fail(k, "expected an array of points [[x, y], ...]");
+    std::vector<Vec2> pts;
+    for (const toml::node& e : *a) pts.push_back(to_point(&e, k));
+    return pts;
+  }
+
+  // Every key of the table must have been read.
+  void finish() const {
+    if (!table_) return;
+    for (const auto& [k, v] : *table_) {
+      std::string name(k.str());
+      if (!used_.count(name)) fail(name, "unknown key");
+    }
+  }
+
+private:
+  std::string file_, prefix_;
+  const toml::table* table_;
+  std::set<std::string> used_;
+};
+
+// Merges `src` into `dst`: tables merge recursively, other values replace.
+void merge_tables(toml::table& dst, const toml::table& src) {
+  for (const auto& [k, v] : src) {
+    toml::node* existing = dst.get(k);
+    if (existing && existing->is_table() && v.is_table()) {
+      merge_tables(*existing->as_table(), *v.as_table());
+    } else {
+      dst.insert_or_assign(k, v);
+    }
+  }
+}
+
+double signed_area(const std::vector<Vec2>& poly) {
+  double a = 0.0;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Vec2& p = poly[i];
+    const Vec2& q = poly[(i + 1) % poly.size()];
+    a += p[0] * q[1] - q[0] * p[1];
+  }
+  return 0.5 * a;
+}
+
+// Distance from p to segment a-b, and the segment parameter of the foot point.
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b, double* t_out = nullptr) {
+  const double ex = b[0] - a[0], ey = b[1] - a[1];
+  const double len2 = ex * ex + ey * ey;
+  double t = len2 > 0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  if (t_out) *t_out = t;
+  const double dx = a[0] + t * ex - p[0], dy = a[1] + t * ey - p[1];
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+double distance_to_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
+  double d = INFINITY;
+  for (size_t i = 0; i < poly.size(); ++i)
+    d = std::min(d, distance_to_segment(p, poly[i], poly[(i + 1) % poly.size()]));
+  return d;
+}
+
+void read_geometry(TableReader& r, Scene& s) {
+  s.polygon = r.points("polygon", true);
+  if (s.polygon.size() < 3) r.fail("polygon", "needs at least 3 vertices");
+  const double area = signed_area(s.polygon);
+  if (std::abs(area) < 1e-12) r.fail("polygon", "has zero area");
+  if (area < 0) std::reverse(s.polygon.begin(), s.polygon.end());  // keep it counter-clockwise
+  if (r.has("feature_point")) {
+    s.feature_point = r.point("feature_point", {});
+    s.has_feature_point = true;
+  }
+  r.finish();
+}
+
+void read_material(TableReader& r, Material& m) {
+  m.model = r.choice<MaterialModel>("model", MaterialModel::elastic,
+                                    {{"elastic", MaterialModel::elastic},
+                                     {"drucker_prager", MaterialModel::drucker_prager}});
+  m.density = r.number("density", 0.0, true);
+  m.youngs_modulus = r.number("youngs_modulus", 0.0, true);
+  m.poisson_ratio = r.number("poisson_ratio", 0.0, true);
+  const bool plastic = m.model == MaterialModel::drucker_prager;
+  m.cohesion = r.number("cohesion", 0.0, plastic);
+  m.friction_angle = r.number("friction_angle", 0.0, plastic);
+  m.dilatancy_angle = r.number("dilatancy_angle", 0.0);
+  m.fit = r.choice<MohrCoulombFit>("mc_fit", MohrCoulombFit::eq14,
+                                   {{"eq14", MohrCoulombFit::eq14},
+                                    {"plane_strain_psi0", MohrCoulombFit::plane_strain_psi0}});
+  if (!(m.density > 0)) r.fail("density", "must be > 0 (got " + format_number(m.density) + ")");
+  if (!(m.youngs_modulus > 0))
+    r.fail("youngs_modulus", "must be > 0 (got " + format_number(m.youngs_modulus) + ")");
+  if (!(m.poisson_ratio >= 0 && m.poisson_ratio < 0.5))
+    r.fail("poisson_ratio", "must be in [0, 0.5) (got " + format_number(m.poisson_ratio) + ")");
+  if (!(m.cohesion >= 0)) r.fail("cohesion", "must be >= 0 (got " + format_number(m.cohesion) + ")");
+  if (!(m.friction_angle >= 0 && m.friction_angle < 90))
+    r.fail("friction_angle", "must be in [0, 90) degrees (got " + format_number(m.friction_angle) + ")");
+  if (!(m.dilatancy_angle >= 0 && m.dilatancy_angle <= m.friction_angle))
+    r.fail("dilatancy_angle",
+           "must be in [0, friction_angle] degrees (got " + format_number(m.dilatancy_angle) + ")");
+  if (m.fit == MohrCoulombFit::plane_strain_psi0 && m.dilatancy_angle != 0.0)
+    r.fail("mc_fit", "plane_strain_psi0 requires dilatancy_angle = 0");
+  r.finish();
+}
+
+void read_sph(TableReader& r, SphSettings& s) {
+  s.dx = r.number("dx", 0.0, true);
+  s.h_over_dx = r.number("h_over_dx", s.h_over_dx);
+  s.kernel = r.choice<KernelType>("kernel", s.kernel,
+                                  {{"cubic_spline", KernelType::cubic_spline},
+                                   {"wendland_c2", KernelType::wendland_c2}});
+  s.cfl = r.number("cfl", s.cfl);
+  s.viscosity_alpha = r.number("viscosity_alpha", s.viscosity_alpha);
+  s.viscosity_beta = r.number("viscosity_beta", s.viscosity_beta);
+  s.artificial_stress = r.number("artificial_stress", s.artificial_stress);
+  s.plastic_factor = r.boolean("plastic_factor", s.plastic_factor);
+  s.boundary = r.choice<BoundaryTreatment>("boundary_treatment", s.boundary,
+                                           {{"treated", BoundaryTreatment::treated},
+                                            {"untreated", BoundaryTreatment::untreated}});
+  s.ghost_range = r.number("ghost_range", s.ghost_range);
+  s.end_time = r.number("end_time", s.end_time);
+  s.geostatic_time = r.number("geostatic_time", s.geostatic_time);
+  s.damping = r.number("damping", s.damping);
+  s.output_interval = r.number("output_interval", s.output_interval);
+  s.progress_every = r.integer("progress_every", s.progress_every);
+  if (!(s.dx > 0)) r.fail("dx", "must be > 0 (got " + format_number(s.dx) + ")");
+  if (!(s.h_over_dx >= 1.0 && s.h_over_dx <= 3.0))
+    r.fail("h_over_dx", "must be in [1, 3] (got " + format_number(s.h_over_dx) + ")");
+  if (!(s.cfl > 0 && s.cfl <= 1.0)) r.fail("cfl", "must be in (0, 1] (got " + format_number(s.cfl) + ")");
+  if (!(s.viscosity_alpha >= 0)) r.fail("viscosity_alpha", "must be >= 0");
+  if (!(s.viscosity_beta >= 0)) r.fail("viscosity_beta", "must be >= 0");
+  if (!(s.artificial_stress >= 0 && s.artificial_stress < 1)) r.fail("artificial_stress", "must be in [0, 1)");
+  if (!(s.ghost_range >= 1.0 && s.ghost_range <= 3.0)) r.fail("ghost_range", "must be in [1, 3] (in h)");
+  if (!(s.end_time >= 0)) r.fail("end_time", "must be >= 0");
+  if (!(s.geostatic_time >= 0)) r.fail("geostatic_time", "must be >= 0");
+  if (!(s.end_time + s.geostatic_time > 0)) r.fail("end_time", "the run has zero duration");
+  if (!(s.output_interval >= 0)) r.fail("output_interval", "must be >= 0");
+  if (s.progress_every < 0) r.fail("progress_every", "must be >= 0");
+  r.finish();
+}
+
+void read_fem(TableReader& r, FemSettings& f) {
+  f.element_size = r.number("element_size", f.element_size);
+  f.degree = r.integer("degree", f.degree);
+  f.max_iterations = r.integer("max_iterations", f.max_iterations);
+  f.tolerance = r.number("tolerance", f.tolerance);
+  f.load_steps = r.integer("load_steps", f.load_steps);
+  if (!(f.element_size >= 0)) r.fail("element_size", "must be >= 0");
+  if (f.degree < 1 || f.degree > 2) r.fail("degree", "must be 1 or 2");
+  if (f.max_iterations < 1) r.fail("max_iterations", "must be >= 1");
+  if (!(f.tolerance > 0 && f.tolerance < 1)) r.fail("tolerance", "must be in (0, 1)");
+  if (f.load_steps < 1) r.fail("load_steps", "must be >= 1");
+  r.finish();
+}
+
+void read_strength_reduction(TableReader& r, StrengthReduction& s) {
+  s.srf = r.number("srf", s.srf);
+  s.plan = r.choice<SrfPlan>("plan", s.plan, {{"bisect", SrfPlan::bisect}, {"paper", SrfPlan::paper}});
+  s.min = r.number("min", s.min);
+  s.max = r.number("max", s.max);
+  s.step = r.number("step", s.step);
+  s.tolerance = r.number("tolerance", s.tolerance);
+  if (!(s.srf > 0)) r.fail("srf", "must be > 0 (got " + format_number(s.srf) + ")");
+  if (!(s.min > 0)) r.fail("min", "must be > 0");
+  if (!(s.max > s.min)) r.fail("max", "must be > min (cannot bracket an empty range)");
+  if (!(s.step > 0 && s.step <= s.max - s.min)) r.fail("step", "must be in (0, max - min]");
+  if (!(s.tolerance > 0 && s.tolerance < s.max - s.min)) r.fail("tolerance", "must be in (0, max - min)");
+  r.finish();
+}
+
+void validate_geometry(const std::string& file, Scene& s) {
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (const Vec2& p : s.polygon) {
+    xmin = std::min(xmin, p[0]);
+    xmax = std::max(xmax, p[0]);
+    ymin = std::min(ymin, p[1]);
+    ymax = std::max(ymax, p[1]);
+  }
+  const double tol = 1e-9 * std::max(xmax - xmin, ymax - ymin);
+  if (s.sph.dx * 2 > std::min(xmax - xmin, ymax - ymin))
+    throw SceneError(file, "sph.dx", "larger than half the domain (" + format_number(s.sph.dx) + " m)");
+
+  for (size_t i = 0; i < s.cracks.size(); ++i) {
+    const Crack& c = s.cracks[i];
+    const std::string key = "crack[" + std::to_string(i) + "]";
+    for (const Vec2& p : {c.a, c.b})
+      if (!point_in_polygon(s.polygon, p) && distance_to_polygon(s.polygon, p) > tol)
+        throw SceneError(file, key, "end point (" + format_number(p[0]) + ", " + format_number(p[1]) +
+                                        ") lies outside the domain");
+  }
+  for (size_t i = 0; i < s.walls.size(); ++i) {
+    Wall& w = s.walls[i];
+    const std::string key = "wall[" + std::to_string(i) + "]";
+    // The wall must lie on one polygon edge; orient it along that edge (counter-clockwise).
+    bool found = false;
+    for (size_t e = 0; e < s.polygon.size() && !found; ++e) {
+      const Vec2& a = s.polygon[e];
+      const Vec2& b = s.polygon[(e + 1) % s.polygon.size()];
+      double ta, tb;
+      if (distance_to_segment(w.a, a, b, &ta) <= tol && distance_to_segment(w.b, a, b, &tb) <= tol &&
+          std::abs(ta - tb) > 1e-12) {
+        if (ta > tb) std::swap(w.a, w.b);
+        found = true;
+      }
+    }
+    if (!found) throw SceneError(file, key, "does not lie on an edge of geometry.polygon");
+  }
+  if (s.has_feature_point && !point_in_polygon(s.polygon, s.feature_point) &&
+      distance_to_polygon(s.polygon, s.feature_point) > s.sph.dx)
+    throw SceneError(file, "geometry.feature_point", "lies outside the domain");
+}
+
+}  // namespace
+
+double Scene::height() const {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const Vec2& p : polygon) {
+    lo = std::min(lo, p[1]);
+    hi = std::max(hi, p[1]);
+  }
+  return hi - lo;
+}
+
+Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << e.description() << " (line " << e.source().begin.line << ")";
+    throw SceneError(path, "<syntax>", msg.str());
+  }
+  for (const std::string& o : overrides) {
+    try {
+      merge_tables(root, toml::parse(o));
+    } catch (const toml::parse_error& e) {
+      throw SceneError(path, "--set '" + o + "'", std::string(e.description()));
+    }
+  }
+
+  Scene s;
+  s.file = path;
+  TableReader top(path, "", &root);
+  auto section = [&](const std::string& name) -> const toml::table* {
+    const toml::node* n = top.node(name);
+    if (n && !n->is_table()) top.fail(name, "expected a table [" + name + "]");
+    return n ? n->as_table() : nullptr;
+  };
+
+  {
+    TableReader r(path, "scene", section("scene"));
+    s.name = r.string("name", "", true);
+    s.description = r.string("description", "");
+    s.verification = r.choice<VerificationCase>(
+        "verification", VerificationCase::none,
+        {{"none", VerificationCase::none}, {"gravity_column", VerificationCase::gravity_column}});
+    r.finish();
+  }
+  {
+    const toml::table* t = section("geometry");
+    if (!t) top.fail("geometry", "missing (required)");
+    TableReader r(path, "geometry", t);
+    read_geometry(r, s);
+  }
+  {
+    TableReader r(path, "loading", section("loading"));
+    s.gravity = r.point("gravity", s.gravity);
+    s.plane = r.choice<PlaneMode>("plane", s.plane,
+                                  {{"strain", PlaneMode::strain}, {"stress", PlaneMode::stress}});
+    r.finish();
+  }
+  {
+    const toml::table* t = section("material");
+    if (!t) top.fail("material", "missing (required)");
+    TableReader r(path, "material", t);
+    read_material(r, s.material);
+  }
+  {
+    const toml::table* t = section("sph");
+    if (!t) top.fail("sph", "missing (required)");
+    TableReader r(path, "sph", t);
+    read_sph(r, s.sph);
+  }
+  {
+    TableReader r(path, "fem", section("fem"));
+    read_fem(r, s.fem);
+  }
+  {
+    TableReader r(path, "strength_reduction", section("strength_reduction"));
+    read_strength_reduction(r, s.strength_reduction);
+  }
+  auto array_of_tables = [&](const std::string& name) {
+    std::vector<const toml::table*> out;
+    const toml::node* n = top.node(name);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) top.fail(name, "expected an array of tables [[" + name + "]]");
+    for (const toml::node& e : *a) {
+      if (!e.is_table()) top.fail(name, "expected an array of tables [[" + name + "]]");
+      out.push_back(e.as_table());
+    }
+    return out;
+  };
+  {
+    auto cracks = array_of_tables("crack");
+    for (size_t i = 0; i < cracks.size(); ++i) {
+      TableReader r(path, "crack[" + std::to_string(i) + "]", cracks[i]);
+      Crack c;
+      c.name = r.string("name", "crack " + std::to_string(i + 1));
+      c.a = r.point("from", {}, true);
+      c.b = r.point("to", {}, true);
+      c.width = r.number("width", 0.0, true);
+      if (!(c.width > 0)) r.fail("width", "must be > 0");
+      if (std::hypot(c.b[0] - c.a[0], c.b[1] - c.a[1]) <= 0) r.fail("to", "crack has zero length");
+      r.finish();
+      s.cracks.push_back(c);
+    }
+  }
+  {
+    auto walls = array_of_tables("wall");
+    for (size_t i = 0; i < walls.size(); ++i) {
+      TableReader r(path, "wall[" + std::to_string(i) + "]", walls[i]);
+      Wall w;
+      w.name = r.string("name", "wall " + std::to_string(i + 1));
+      w.type = r.choice<WallType>("type", WallType::fixed,
+                                  {{"fixed", WallType::fixed}, {"free_slip", WallType::free_slip}});
+      w.a = r.point("from", {}, true);
+      w.b = r.point("to", {}, true);
+      r.finish();
+      s.walls.push_back(w);
+    }
+  }
+  top.finish();
+  validate_geometry(path, s);
+  return s;
+}
+
+bool point_in_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
+  bool inside = false;
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Vec2& a = poly[i];
+    const Vec2& b = poly[j];
+    if ((a[1] > p[1]) != (b[1] > p[1])) {
+      const double x = a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1]);
+      if (p[0] < x) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+bool point_in_crack(const Crack& c, const Vec2& p) {
+  const double ex = c.b[0] - c.a[0], ey = c.b[1] - c.a[1];
+  const double len2 = ex * ex + ey * ey;
+  const double t = ((p[0] - c.a[0]) * ex + (p[1] - c.a[1]) * ey) / len2;
+  if (t < 0.0 || t > 1.0) return false;
+  const double dx = c.a[0] + t * ex - p[0], dy = c.a[1] + t * ey - p[1];
+  return dx * dx + dy * dy < 0.25 * c.width * c.width;
+}
+
+bool point_in_material(const Scene& s, const Vec2& p) {
+  if (!point_in_polygon(s.polygon, p)) return false;
+  for (const Crack& c : s.cracks)
+    if (point_in_crack(c, p)) return false;
+  return true;
+}
+
+const char* to_string(PlaneMode m) { return m == PlaneMode::strain ? "strain" : "stress"; }
+const char* to_string(MaterialModel m) {
+  return m == MaterialModel::elastic ? "elastic" : "drucker_prager";
+}
+const char* to_string(KernelType k) {
+  return k == KernelType::cubic_spline ? "cubic_spline" : "wendland_c2";
+}
+const char* to_string(BoundaryTreatment b) {
+  return b == BoundaryTreatment::treated ? "treated" : "untreated";
+}
+const char* to_string(MohrCoulombFit f) {
+  return f == MohrCoulombFit::eq14 ? "eq14" : "plane_strain_psi0";
+}
+
+}  // namespace slope
