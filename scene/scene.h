@@ -50,6 +50,9 @@ struct Wall {
   std::string name;
   WallType type = WallType::fixed;
   Vec2 a{}, b{};
+  // Lengths by which the wall runs on beyond a and beyond b (m): a run-out floor that catches
+  // the debris of a collapse outside the initial domain.
+  double extend_a = 0.0, extend_b = 0.0;
 };
 
 struct Material {
@@ -87,6 +90,7 @@ struct FemSettings {
   int max_iterations = 1000;
   double tolerance = 1e-6;    // relative residual of the Newton iterations
   int load_steps = 5;
+  double jump_factor = 3.0;   // SRM second failure signal: |u_feature| > jump_factor |u_feature(SRF_0)|
 };
 
 struct StrengthReduction {

@@ -262,11 +262,13 @@ void read_fem(TableReader& r, FemSettings& f) {
   f.max_iterations = r.integer("max_iterations", f.max_iterations);
   f.tolerance = r.number("tolerance", f.tolerance);
   f.load_steps = r.integer("load_steps", f.load_steps);
+  f.jump_factor = r.number("jump_factor", f.jump_factor);
   if (!(f.element_size >= 0)) r.fail("element_size", "must be >= 0");
   if (f.degree < 1 || f.degree > 2) r.fail("degree", "must be 1 or 2");
   if (f.max_iterations < 1) r.fail("max_iterations", "must be >= 1");
   if (!(f.tolerance > 0 && f.tolerance < 1)) r.fail("tolerance", "must be in (0, 1)");
   if (f.load_steps < 1) r.fail("load_steps", "must be >= 1");
+  if (!(f.jump_factor > 1)) r.fail("jump_factor", "must be > 1 (got " + format_number(f.jump_factor) + ")");
   r.finish();
 }
 
@@ -316,7 +318,10 @@ void validate_geometry(const std::string& file, Scene& s) {
       double ta, tb;
       if (distance_to_segment(w.a, a, b, &ta) <= tol && distance_to_segment(w.b, a, b, &tb) <= tol &&
           std::abs(ta - tb) > 1e-12) {
-        if (ta > tb) std::swap(w.a, w.b);
+        if (ta > tb) {
+          std::swap(w.a, w.b);
+          std::swap(w.extend_a, w.extend_b);
+        }
         found = true;
       }
     }
@@ -443,6 +448,10 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
                                   {{"fixed", WallType::fixed}, {"free_slip", WallType::free_slip}});
       w.a = r.point("from", {}, true);
       w.b = r.point("to", {}, true);
+      const Vec2 ext = r.point("extend", {0.0, 0.0});
+      w.extend_a = ext[0];
+      w.extend_b = ext[1];
+      if (!(w.extend_a >= 0 && w.extend_b >= 0)) r.fail("extend", "lengths must be >= 0");
       r.finish();
       s.walls.push_back(w);
     }

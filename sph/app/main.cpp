@@ -1,0 +1,65 @@
+// slope-sph: command-line front end of the SPH solver.
+//   slope-sph run SCENE --out DIR [--set key=value ...] [--threads N] [--quiet]
+// Exit codes: 0 done, 2 bad input (one line naming file and key), 4 the run diverged.
+#include "scene.h"
+#include "scene_run.h"
+
+#include <CLI/CLI.hpp>
+#include <omp.h>
+
+#include <cstdio>
+#include <filesystem>
+
+int main(int argc, char** argv) {
+  CLI::App app{"slope-sph: SPH simulation of rock-slope collapse (Drucker-Prager, plastic factor)"};
+  app.require_subcommand(1);
+
+  std::string scene_path, out_dir;
+  std::vector<std::string> overrides;
+  int threads = 0;
+  bool quiet = false, no_fields = false;
+
+  CLI::App* run = app.add_subcommand("run", "run a scene and write its fields and summary");
+  run->add_option("scene", scene_path, "scene file (TOML)")->required();
+  run->add_option("--out", out_dir, "output directory (created)")->required();
+  run->add_option("--set", overrides, "override a scene key, e.g. --set sph.dx=0.08");
+  run->add_option("--threads", threads, "OpenMP threads (default: all cores)");
+  run->add_flag("--quiet", quiet, "no progress lines");
+  run->add_flag("--no-fields", no_fields, "do not write fields.h5");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (threads > 0) omp_set_num_threads(threads);
+
+  slope::Scene scene;
+  try {
+    scene = slope::read_scene(scene_path, overrides);
+  } catch (const slope::SceneError& e) {
+    std::fprintf(stderr, "slope-sph: %s\n", e.what());
+    return 2;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "slope-sph: %s: cannot create output directory: %s\n", out_dir.c_str(),
+                 ec.message().c_str());
+    return 2;
+  }
+  sph::RunOptions opt;
+  opt.out_dir = out_dir;
+  opt.write_fields = !no_fields;
+  opt.quiet = quiet;
+  const nlohmann::json summary = sph::run_scene(scene, opt);
+  std::printf("slope-sph: %s %s in %.1f s (%ld steps, %zu real particles); results in %s/\n",
+              scene.name.c_str(), summary["status"].get<std::string>().c_str(),
+              summary["wall_time_s"].get<double>(), summary["steps"].get<long>(),
+              summary["particles"]["real"].get<size_t>(), out_dir.c_str());
+  if (summary.contains("verification")) {
+    for (const auto& [k, v] : summary["verification"].items())
+      if (v.is_number()) std::printf("  %-26s %.6g\n", k.c_str(), v.get<double>());
+  }
+  return summary["status"] == "completed" ? 0 : 4;
+}

@@ -1,0 +1,83 @@
+#include "boundary.h"
+
+#include <cmath>
+
+namespace sph {
+
+DummyWallBoundary::DummyWallBoundary(slope::BoundaryTreatment treatment, const slope::Vec2& g,
+                                     double dx, double height)
+    : treatment_(treatment), gx_(g[0]), gy_(g[1]), r0_(dx),
+      repulsion_D_(std::hypot(g[0], g[1]) * height) {}
+
+FreeSlipGhosts::FreeSlipGhosts(const slope::Scene& scene, double range, double margin)
+    : range_(range), margin_(margin) {
+  for (size_t w = 0; w < scene.walls.size(); ++w) {
+    const slope::Wall& wall = scene.walls[w];
+    if (wall.type != slope::WallType::free_slip) continue;
+    MirrorLine m;
+    m.ax = wall.a[0];
+    m.ay = wall.a[1];
+    const double ex = wall.b[0] - wall.a[0], ey = wall.b[1] - wall.a[1];
+    m.length = std::hypot(ex, ey);
+    m.tx = ex / m.length;
+    m.ty = ey / m.length;
+    m.nx = -m.ty;  // inward: material lies on the left of a -> b
+    m.ny = m.tx;
+    lines_.push_back(m);
+    wall_index_.push_back(static_cast<int16_t>(w));
+  }
+}
+
+void FreeSlipGhosts::generate(Particles& p) const {
+  p.remove_ghosts();
+  if (lines_.empty()) return;
+  const size_t n = p.size();
+  for (size_t l = 0; l < lines_.size(); ++l) {
+    const MirrorLine& m = lines_[l];
+    for (size_t i = 0; i < n; ++i) {
+      const double rx = p.x[i] - m.ax, ry = p.y[i] - m.ay;
+      const double d = rx * m.nx + ry * m.ny;  // distance into the material
+      if (d < 0.0 || d >= range_) continue;
+      const double s = rx * m.tx + ry * m.ty;
+      if (s < -margin_ || s > m.length + margin_) continue;
+      const size_t g = p.add(Kind::ghost, p.x[i] - 2.0 * d * m.nx, p.y[i] - 2.0 * d * m.ny,
+                             p.mass[i], p.rho[i]);
+      p.source[g] = static_cast<int32_t>(i);
+      p.wall[g] = static_cast<int16_t>(l);
+      p.id[g] = p.id[i];
+      p.x0[g] = p.x0[i];
+      p.y0[g] = p.y0[i];
+    }
+  }
+  refresh(p);
+}
+
+void FreeSlipGhosts::refresh(Particles& p) const {
+  const size_t n = p.size();
+#pragma omp parallel for schedule(static)
+  for (size_t g = 0; g < n; ++g) {
+    if (p.kind[g] != Kind::ghost) continue;
+    const size_t i = static_cast<size_t>(p.source[g]);
+    const MirrorLine& m = lines_[static_cast<size_t>(p.wall[g])];
+    // Reflection M = I - 2 n n.
+    const double mxx = 1.0 - 2.0 * m.nx * m.nx, myy = 1.0 - 2.0 * m.ny * m.ny;
+    const double mxy = -2.0 * m.nx * m.ny;
+    const double vx = p.vx[i], vy = p.vy[i];
+    p.vx[g] = mxx * vx + mxy * vy;
+    p.vy[g] = mxy * vx + myy * vy;
+    // sigma' = M sigma M (M symmetric).
+    const double sxx = p.sxx[i], syy = p.syy[i], sxy = p.sxy[i];
+    const double axx = mxx * sxx + mxy * sxy, axy = mxx * sxy + mxy * syy;
+    const double ayx = mxy * sxx + myy * sxy, ayy = mxy * sxy + myy * syy;
+    p.sxx[g] = axx * mxx + axy * mxy;
+    p.sxy[g] = axx * mxy + axy * myy;
+    p.syy[g] = ayx * mxy + ayy * myy;
+    p.szz[g] = p.szz[i];
+    p.rho[g] = p.rho[i];
+    p.mass[g] = p.mass[i];
+    p.state[g] = p.state[i];
+    p.eps_p[g] = p.eps_p[i];
+  }
+}
+
+}  // namespace sph

@@ -1,0 +1,115 @@
+// Wall boundary conditions of section 3.1.
+//
+// DummyWallBoundary owns the state of the fixed-wall dummy particles. Their velocity is zero.
+// Their stress is either
+//  - treated (the paper's kernel interpolation, with the weight correction of Adami et al. 2012):
+//      sigma_d = sum_f W_df [sigma_f + rho_f (g . (x_f - x_d)) n n] / sum_f W_df
+//    over the real particles f near dummy d, n the wall's outward normal; the correction adds
+//    the weight of the material between f and d to the normal stress on the wall;
+//  - untreated: zero, the wall acting only through a Lennard-Jones repulsion (Monaghan 1994)
+//      a_i += D [(r0/r)^12 - (r0/r)^4] (x_i - x_d) / r^2,  r < r0 = dx,  D = |g| H,
+//    which gives the layered stress oscillation of the paper's Fig. 4B.
+//
+// FreeSlipGhosts owns the ghost particles of free-slip (roller) walls: each real or dummy
+// particle within k h of such a wall is mirrored across it. The ghost keeps the tangential
+// velocity and reverses the normal one (eq. 18a, corrected), and carries the mirrored stress
+// M sigma M, M = I - 2 n n: normal stresses kept, shear stress flipped (eq. 18b).
+#pragma once
+
+#include "cell_list.h"
+#include "particles.h"
+#include "scene.h"
+
+#include <cmath>
+#include <vector>
+
+namespace sph {
+
+class DummyWallBoundary {
+public:
+  DummyWallBoundary(slope::BoundaryTreatment treatment, const slope::Vec2& gravity, double dx,
+                    double height);
+
+  bool treated() const { return treatment_ == slope::BoundaryTreatment::treated; }
+  // Repulsion of the untreated wall: strength D (m^2/s^2) and range r0 (m).
+  double repulsion_strength() const { return repulsion_D_; }
+  double repulsion_range() const { return r0_; }
+
+  // Sets the stress of every dummy particle (velocity stays zero).
+  template <typename Kernel>
+  void update_stress(Particles& p, const CellList& cells, const Kernel& kernel) const;
+
+private:
+  slope::BoundaryTreatment treatment_;
+  double gx_, gy_, r0_, repulsion_D_;
+};
+
+struct MirrorLine {
+  double ax, ay;  // a point on the wall
+  double nx, ny;  // unit normal pointing into the material
+  double tx, ty;  // unit tangent
+  double length;
+};
+
+class FreeSlipGhosts {
+public:
+  // `range`: mirror particles within this distance of a wall (k h); `margin`: how far beyond
+  // a wall's ends (along it) particles are still mirrored, to cover corners.
+  FreeSlipGhosts(const slope::Scene& scene, double range, double margin);
+
+  bool empty() const { return lines_.empty(); }
+  // Removes the previous ghosts and appends a mirror of every real or dummy particle within
+  // range of a free-slip wall.
+  void generate(Particles& p) const;
+  // Copies the mirrored state (velocity, stress, density, plastic state) from the sources.
+  void refresh(Particles& p) const;
+
+private:
+  std::vector<MirrorLine> lines_;
+  std::vector<int16_t> wall_index_;
+  double range_, margin_;
+};
+
+// ---- implementation of the template ----
+
+template <typename Kernel>
+void DummyWallBoundary::update_stress(Particles& p, const CellList& cells,
+                                      const Kernel& kernel) const {
+  const size_t n = p.size();
+  const double support2 = kernel.support() * kernel.support();
+#pragma omp parallel for schedule(static)
+  for (size_t d = 0; d < n; ++d) {
+    if (p.kind[d] != Kind::dummy) continue;
+    double sxx = 0, syy = 0, sxy = 0, szz = 0, wsum = 0;
+    if (treated()) {
+      const double xd = p.x[d], yd = p.y[d], nnx = p.nx[d], nny = p.ny[d];
+      cells.for_each_candidate(xd, yd, [&](uint32_t f) {
+        const bool fluid_like = p.kind[f] == Kind::real ||
+                                (p.kind[f] == Kind::ghost && p.kind[p.source[f]] == Kind::real);
+        if (!fluid_like) return;
+        const double rx = p.x[f] - xd, ry = p.y[f] - yd;
+        const double r2 = rx * rx + ry * ry;
+        if (r2 >= support2) return;
+        const double w = kernel.W(std::sqrt(r2));
+        const double weight = p.rho[f] * (gx_ * rx + gy_ * ry);  // rho_f g . (x_f - x_d)
+        sxx += w * (p.sxx[f] + weight * nnx * nnx);
+        syy += w * (p.syy[f] + weight * nny * nny);
+        sxy += w * (p.sxy[f] + weight * nnx * nny);
+        szz += w * p.szz[f];
+        wsum += w;
+      });
+    }
+    if (wsum > 0) {
+      const double inv = 1.0 / wsum;
+      p.sxx[d] = sxx * inv;
+      p.syy[d] = syy * inv;
+      p.sxy[d] = sxy * inv;
+      p.szz[d] = szz * inv;
+    } else {
+      p.sxx[d] = p.syy[d] = p.sxy[d] = p.szz[d] = 0.0;
+    }
+    p.vx[d] = p.vy[d] = 0.0;
+  }
+}
+
+}  // namespace sph

@@ -1,0 +1,66 @@
+// Cell-linked-list neighbour search, with particles sorted by cell (DualSPHysics style).
+//
+// Owns the background grid (cell size = kernel support) and the cell ranges. `sort()` computes
+// each particle's cell, counting-sorts them and reorders every particle field, so that the
+// particles of a cell, and of a row of three neighbouring cells, are contiguous in memory.
+// A brute-force search is kept for tests.
+#pragma once
+
+#include "particles.h"
+
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+namespace sph {
+
+// Raised when a particle leaves the grid: the run has diverged.
+struct ParticleEscaped : std::runtime_error {
+  size_t index;
+  explicit ParticleEscaped(size_t i, const std::string& what) : std::runtime_error(what), index(i) {}
+};
+
+class CellList {
+public:
+  // Grid covering [xmin, xmax] x [ymin, ymax] with square cells of side `cell` (>= support).
+  CellList(double xmin, double xmax, double ymin, double ymax, double cell);
+
+  // Sorts the particles by cell (reordering all their fields) and builds the cell ranges.
+  // Throws ParticleEscaped if a particle lies outside the grid or is not finite.
+  void sort(Particles& p);
+  // Builds the cell ranges for particles already sorted (no reordering).
+  void build_ranges(const Particles& p);
+
+  int cell_x(double x) const { return static_cast<int>((x - xmin_) * inv_cell_); }
+  int cell_y(double y) const { return static_cast<int>((y - ymin_) * inv_cell_); }
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  double cell_size() const { return cell_; }
+
+  // Calls f(j) for every particle j in the 3x3 cells around (px, py); j may be i itself.
+  template <typename F>
+  void for_each_candidate(double px, double py, F&& f) const {
+    const int cx = cell_x(px), cy = cell_y(py);
+    const int x_lo = cx > 0 ? cx - 1 : 0, x_hi = cx + 1 < nx_ ? cx + 1 : nx_ - 1;
+    const int y_lo = cy > 0 ? cy - 1 : 0, y_hi = cy + 1 < ny_ ? cy + 1 : ny_ - 1;
+    for (int yy = y_lo; yy <= y_hi; ++yy) {
+      const uint32_t begin = start_[yy * nx_ + x_lo], end = start_[yy * nx_ + x_hi + 1];
+      for (uint32_t j = begin; j < end; ++j) f(j);
+    }
+  }
+
+  // Number of particles per cell range start (size nx*ny + 1).
+  const std::vector<uint32_t>& starts() const { return start_; }
+
+private:
+  double xmin_, ymin_, cell_, inv_cell_;
+  int nx_, ny_;
+  std::vector<uint32_t> start_;
+  std::vector<uint32_t> cell_of_, order_, count_;
+  void compute_cells(const Particles& p);
+};
+
+// All j != i with |x_i - x_j| < radius, by testing every pair: the reference for tests.
+std::vector<std::vector<uint32_t>> brute_force_neighbours(const Particles& p, double radius);
+
+}  // namespace sph

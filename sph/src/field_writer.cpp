@@ -1,0 +1,155 @@
+#include "field_writer.h"
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace sph {
+
+namespace {
+
+std::string snapshot_name(size_t k) {
+  std::ostringstream s;
+  s << "snapshot_" << std::setw(4) << std::setfill('0') << k;
+  return s.str();
+}
+
+void write_dataset(hid_t group, const std::string& name, const std::vector<double>& v) {
+  const hsize_t n = v.size();
+  hid_t space = H5Screate_simple(1, &n, nullptr);
+  hid_t set = H5Dcreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT,
+                         H5P_DEFAULT);
+  if (set < 0) throw std::runtime_error("HDF5: cannot create dataset " + name);
+  if (n > 0) H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Dclose(set);
+  H5Sclose(space);
+}
+
+// The fields written for each particle group, by name.
+template <typename F>
+void for_each_output_field(const Particles& p, Kind kind, F&& f) {
+  std::vector<size_t> idx;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == kind) idx.push_back(i);
+  auto gather = [&](const std::vector<double>& src) {
+    std::vector<double> out(idx.size());
+    for (size_t k = 0; k < idx.size(); ++k) out[k] = src[idx[k]];
+    return out;
+  };
+  std::vector<double> ux(idx.size()), uy(idx.size()), speed(idx.size()), state(idx.size()),
+      id(idx.size());
+  for (size_t k = 0; k < idx.size(); ++k) {
+    const size_t i = idx[k];
+    ux[k] = p.x[i] - p.x0[i];
+    uy[k] = p.y[i] - p.y0[i];
+    speed[k] = std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+    state[k] = p.state[i];
+    id[k] = p.id[i];
+  }
+  f("x", gather(p.x));
+  f("y", gather(p.y));
+  f("x0", gather(p.x0));
+  f("y0", gather(p.y0));
+  f("ux", ux);
+  f("uy", uy);
+  f("vx", gather(p.vx));
+  f("vy", gather(p.vy));
+  f("speed", speed);
+  f("rho", gather(p.rho));
+  f("sigma_xx", gather(p.sxx));
+  f("sigma_yy", gather(p.syy));
+  f("sigma_xy", gather(p.sxy));
+  f("sigma_zz", gather(p.szz));
+  f("eps_p", gather(p.eps_p));
+  f("state", state);
+  f("id", id);
+}
+
+}  // namespace
+
+FieldWriter::FieldWriter(const std::string& directory, bool with_dummies)
+    : dir_(directory), with_dummies_(with_dummies) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const std::string path = dir_ + "/fields.h5";
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("cannot create " + path);
+}
+
+FieldWriter::~FieldWriter() {
+  if (file_ >= 0) H5Fclose(static_cast<hid_t>(file_));
+}
+
+void FieldWriter::write(const Particles& p, double time) {
+  const std::string name = snapshot_name(times_.size());
+  hid_t group = H5Gcreate2(static_cast<hid_t>(file_), name.c_str(), H5P_DEFAULT, H5P_DEFAULT,
+                           H5P_DEFAULT);
+  {
+    hid_t space = H5Screate(H5S_SCALAR);
+    hid_t attr = H5Acreate2(group, "time", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(attr, H5T_NATIVE_DOUBLE, &time);
+    H5Aclose(attr);
+    H5Sclose(space);
+  }
+  size_t count = 0;
+  std::vector<std::string> names;
+  for_each_output_field(p, Kind::real, [&](const char* field, const std::vector<double>& v) {
+    write_dataset(group, field, v);
+    count = v.size();
+    names.emplace_back(field);
+  });
+  size_t dcount = 0;
+  if (with_dummies_) {
+    hid_t dg = H5Gcreate2(group, "dummy", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    for_each_output_field(p, Kind::dummy, [&](const char* field, const std::vector<double>& v) {
+      write_dataset(dg, field, v);
+      dcount = v.size();
+    });
+    H5Gclose(dg);
+  }
+  H5Gclose(group);
+  H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL);
+  field_names_ = names;
+  times_.push_back(time);
+  counts_.push_back(count);
+  dummy_counts_.push_back(dcount);
+  write_xdmf();
+}
+
+void FieldWriter::write_xdmf() const {
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (size_t k = 0; k < times_.size(); ++k) {
+    const std::string g = snapshot_name(k);
+    const size_t n = counts_[k];
+    x << "   <Grid Name=\"" << g << "\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << std::setprecision(10) << times_[k] << "\"/>\n"
+      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
+      << "    <Geometry GeometryType=\"X_Y\">\n";
+    for (const char* c : {"x", "y"})
+      x << "     <DataItem Dimensions=\"" << n << "\" NumberType=\"Float\" Precision=\"8\" "
+        << "Format=\"HDF\">fields.h5:/" << g << "/" << c << "</DataItem>\n";
+    x << "    </Geometry>\n";
+    for (const std::string& f : field_names_) {
+      if (f == "x" || f == "y") continue;
+      x << "    <Attribute Name=\"" << f << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+        << "     <DataItem Dimensions=\"" << n << "\" NumberType=\"Float\" Precision=\"8\" "
+        << "Format=\"HDF\">fields.h5:/" << g << "/" << f << "</DataItem>\n    </Attribute>\n";
+    }
+    x << "   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  const std::string path = dir_ + "/fields.xdmf", tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << x.str();
+  }
+  std::rename(tmp.c_str(), path.c_str());
+}
+
+}  // namespace sph

@@ -1,0 +1,146 @@
+// The SPH pair sums of one time step, for the real particles.
+//
+// Owns the two neighbour passes; both are gathers (particle i sums over its neighbours j and
+// writes only its own rates), so they run in parallel with results independent of the number
+// of threads, bit for bit.
+//
+// Pass 1, kinematics (eqs. 9 and 17):
+//   L_i = sum_j (m_j / rho_j) (v_j - v_i) (x) grad_i W_ij        (velocity gradient)
+//   d rho_i / dt = sum_j f_ij m_j (v_i - v_j) . grad_i W_ij       (continuity)
+// Pass 2, momentum (eqs. 8 and 16, tension positive, so the stress sum enters with +):
+//   d v_i / dt = sum_j m_j [ f_ij (sigma_i / rho_i^2 + sigma_j / rho_j^2)
+//                            + (R_i + R_j) phi_ij^n - Pi_ij I ] . grad_i W_ij
+//                + g - zeta v_i + (wall repulsion of untreated dummies)
+// with grad_i W_ij = F(r_ij) (x_i - x_j), the plastic factor f_ij = 0 when both particles are
+// plastic and the scene switches the factor on (1 otherwise), Monaghan's artificial viscosity
+//   Pi_ij = (-alpha c mu_ij + beta mu_ij^2) / rho_ij,  mu_ij = h v_ij . x_ij / (r_ij^2 + 0.01 h^2)
+// for approaching pairs (v_ij . x_ij < 0), and the Monaghan/Gray artificial stress R (only
+// where a scene asks for it), phi_ij = W(r_ij) / W(dx).
+#pragma once
+
+#include "cell_list.h"
+#include "particles.h"
+
+#include <cmath>
+#include <vector>
+
+namespace sph {
+
+struct InteractionParams {
+  double h = 0.0;
+  double dx = 0.0;
+  double sound_speed = 0.0;
+  double alpha = 0.0, beta = 0.0;   // artificial viscosity
+  double art_stress_eps = 0.0;      // 0: off
+  double art_stress_n = 2.55;
+  bool plastic_factor = false;
+  double gx = 0.0, gy = 0.0;
+  double damping = 0.0;             // zeta, 1/s
+  bool wall_repulsion = false;      // untreated dummies
+  double repulsion_D = 0.0, repulsion_r0 = 0.0;
+};
+
+inline bool is_plastic(uint8_t state) { return state != 0; }
+
+template <typename Kernel>
+void compute_kinematics(Particles& p, const CellList& cells, const Kernel& kernel,
+                        const InteractionParams& prm) {
+  const size_t n = p.size();
+  const double support2 = kernel.support() * kernel.support();
+  const bool pf = prm.plastic_factor;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) {
+    if (p.kind[i] != Kind::real) continue;
+    const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i];
+    const bool plastic_i = pf && is_plastic(p.state[i]);
+    double lxx = 0, lxy = 0, lyx = 0, lyy = 0, drho = 0;
+    cells.for_each_candidate(xi, yi, [&](uint32_t j) {
+      const double rx = xi - p.x[j], ry = yi - p.y[j];
+      const double r2 = rx * rx + ry * ry;
+      if (r2 >= support2 || j == i) return;
+      const double F = kernel.F(std::sqrt(r2));
+      const double gxw = F * rx, gyw = F * ry;
+      const double dvx = p.vx[j] - vxi, dvy = p.vy[j] - vyi;
+      const double vol = p.mass[j] / p.rho[j];
+      lxx += vol * dvx * gxw;
+      lxy += vol * dvx * gyw;
+      lyx += vol * dvy * gxw;
+      lyy += vol * dvy * gyw;
+      if (!(plastic_i && is_plastic(p.state[j]))) drho -= p.mass[j] * (dvx * gxw + dvy * gyw);
+    });
+    p.lxx[i] = lxx;
+    p.lxy[i] = lxy;
+    p.lyx[i] = lyx;
+    p.lyy[i] = lyy;
+    p.drho[i] = drho;
+  }
+}
+
+// Scratch arrays of pass 2: sigma / rho^2 and the artificial stress of every particle.
+struct StressOverRho2 {
+  std::vector<double> xx, yy, xy;
+  std::vector<double> rxx, ryy, rxy;  // artificial stress R (empty when off)
+  void compute(const Particles& p, double art_stress_eps);
+};
+
+template <typename Kernel>
+void compute_acceleration(Particles& p, const CellList& cells, const Kernel& kernel,
+                          const InteractionParams& prm, const StressOverRho2& A) {
+  const size_t n = p.size();
+  const double support2 = kernel.support() * kernel.support();
+  const bool pf = prm.plastic_factor;
+  const bool art = !A.rxx.empty();
+  const double inv_w_dx = 1.0 / kernel.W(prm.dx);
+  const double h = prm.h, eta2 = 0.01 * h * h;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) {
+    if (p.kind[i] != Kind::real) continue;
+    const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i], rhoi = p.rho[i];
+    const double axx = A.xx[i], ayy = A.yy[i], axy = A.xy[i];
+    const bool plastic_i = pf && is_plastic(p.state[i]);
+    double ax = 0, ay = 0;
+    cells.for_each_candidate(xi, yi, [&](uint32_t j) {
+      const double rx = xi - p.x[j], ry = yi - p.y[j];
+      const double r2 = rx * rx + ry * ry;
+      if (r2 >= support2 || j == i) return;
+      const double r = std::sqrt(r2);
+      const double F = kernel.F(r);
+      const double gxw = F * rx, gyw = F * ry;
+      double txx = 0, tyy = 0, txy = 0;
+      if (!(plastic_i && is_plastic(p.state[j]))) {
+        txx = axx + A.xx[j];
+        tyy = ayy + A.yy[j];
+        txy = axy + A.xy[j];
+      }
+      if (art) {
+        const double phi = kernel.W(r) * inv_w_dx;
+        const double fn = std::pow(phi, prm.art_stress_n);
+        txx += fn * (A.rxx[i] + A.rxx[j]);
+        tyy += fn * (A.ryy[i] + A.ryy[j]);
+        txy += fn * (A.rxy[i] + A.rxy[j]);
+      }
+      const double vr = (vxi - p.vx[j]) * rx + (vyi - p.vy[j]) * ry;
+      if (vr < 0.0) {
+        const double mu = h * vr / (r2 + eta2);
+        const double pi = (-prm.alpha * prm.sound_speed * mu + prm.beta * mu * mu) /
+                          (0.5 * (rhoi + p.rho[j]));
+        txx -= pi;
+        tyy -= pi;
+      }
+      const double mj = p.mass[j];
+      ax += mj * (txx * gxw + txy * gyw);
+      ay += mj * (txy * gxw + tyy * gyw);
+      if (prm.wall_repulsion && p.kind[j] == Kind::dummy && r < prm.repulsion_r0) {
+        // Lennard-Jones repulsion (Monaghan 1994): D [(r0/r)^12 - (r0/r)^4] x_ij / r^2.
+        const double q = prm.repulsion_r0 / r, q2 = q * q, q4 = q2 * q2;
+        const double f = prm.repulsion_D * (q4 * q4 * q4 - q4) / r2;
+        ax += f * rx;
+        ay += f * ry;
+      }
+    });
+    p.ax[i] = ax + prm.gx - prm.damping * vxi;
+    p.ay[i] = ay + prm.gy - prm.damping * vyi;
+  }
+}
+
+}  // namespace sph

@@ -1,0 +1,73 @@
+#include "particle_generator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+size_t generate_real_particles(const slope::Scene& scene, double dx, Particles& p) {
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (const auto& v : scene.polygon) {
+    xmin = std::min(xmin, v[0]);
+    xmax = std::max(xmax, v[0]);
+    ymin = std::min(ymin, v[1]);
+    ymax = std::max(ymax, v[1]);
+  }
+  const double rho0 = scene.material.density, m = rho0 * dx * dx;
+  const int ni = static_cast<int>(std::round((xmax - xmin) / dx));
+  const int nj = static_cast<int>(std::round((ymax - ymin) / dx));
+  size_t n = 0;
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < ni; ++i) {
+      const slope::Vec2 q{xmin + (i + 0.5) * dx, ymin + (j + 0.5) * dx};
+      if (!slope::point_in_material(scene, q)) continue;
+      p.add(Kind::real, q[0], q[1], m, rho0);
+      ++n;
+    }
+  return n;
+}
+
+size_t generate_dummy_particles(const slope::Scene& scene, double dx, Particles& p) {
+  const double rho0 = scene.material.density, m = rho0 * dx * dx;
+  std::vector<std::array<double, 2>> placed;
+  size_t n = 0;
+  for (size_t w = 0; w < scene.walls.size(); ++w) {
+    const slope::Wall& wall = scene.walls[w];
+    if (wall.type != slope::WallType::fixed) continue;
+    const double ex = wall.b[0] - wall.a[0], ey = wall.b[1] - wall.a[1];
+    const double len = std::hypot(ex, ey);
+    const double tx = ex / len, ty = ey / len;
+    const double nx = ty, ny = -tx;  // outward normal (material on the left of a -> b)
+    // Other fixed walls meeting this one at an end: extend by the layer depth to fill corners.
+    auto corner = [&](const slope::Vec2& end) {
+      for (size_t o = 0; o < scene.walls.size(); ++o) {
+        if (o == w || scene.walls[o].type != slope::WallType::fixed) continue;
+        for (const auto& q : {scene.walls[o].a, scene.walls[o].b})
+          if (std::hypot(q[0] - end[0], q[1] - end[1]) < 1e-9 * len) return kDummyLayers * dx;
+      }
+      return 0.0;
+    };
+    const double s0 = -(wall.extend_a + corner(wall.a));
+    const double s1 = len + wall.extend_b + corner(wall.b);
+    const int k0 = static_cast<int>(std::floor(s0 / dx + 1e-9));
+    const int k1 = static_cast<int>(std::ceil(s1 / dx - 1e-9));
+    for (int k = k0; k < k1; ++k)
+      for (int l = 0; l < kDummyLayers; ++l) {
+        const double s = (k + 0.5) * dx, d = (l + 0.5) * dx;
+        const double px = wall.a[0] + s * tx + d * nx, py = wall.a[1] + s * ty + d * ny;
+        bool duplicate = false;
+        for (const auto& q : placed)
+          if (std::abs(q[0] - px) < 0.1 * dx && std::abs(q[1] - py) < 0.1 * dx) duplicate = true;
+        if (duplicate) continue;
+        placed.push_back({px, py});
+        const size_t i = p.add(Kind::dummy, px, py, m, rho0);
+        p.nx[i] = nx;
+        p.ny[i] = ny;
+        p.wall[i] = static_cast<int16_t>(w);
+        ++n;
+      }
+  }
+  return n;
+}
+
+}  // namespace sph

@@ -1,0 +1,211 @@
+#include "sph_solver.h"
+
+#include "drucker_prager.h"
+#include "kernel.h"
+#include "particle_generator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace sph {
+
+SphSolver::SphSolver(const slope::Scene& scene)
+    : scene_(scene),
+      dx_(scene.sph.dx),
+      h_(scene.sph.h_over_dx * scene.sph.dx),
+      moduli_(ElasticModuli::from(scene.material.youngs_modulus, scene.material.poisson_ratio,
+                                  scene.plane)) {
+  sound_speed_ = std::sqrt(moduli_.p_wave_modulus() / scene.material.density);
+  set_strength_reduction(scene.strength_reduction.srf);
+  params_.h = h_;
+  params_.dx = dx_;
+  params_.sound_speed = sound_speed_;
+  params_.alpha = scene.sph.viscosity_alpha;
+  params_.beta = scene.sph.viscosity_beta;
+  params_.art_stress_eps = scene.sph.artificial_stress;
+  params_.plastic_factor = scene.sph.plastic_factor && plastic();
+  params_.gx = scene.gravity[0];
+  params_.gy = scene.gravity[1];
+}
+
+SphSolver::~SphSolver() = default;
+
+void SphSolver::set_strength_reduction(double srf) {
+  srf_ = srf;
+  if (scene_.material.model == slope::MaterialModel::drucker_prager)
+    dp_ = std::make_unique<DruckerPrager>(slope::drucker_prager_constants(scene_.material, srf),
+                                          moduli_);
+  else
+    dp_.reset();
+}
+
+double SphSolver::critical_damping() const {
+  return 2.0 * M_PI * sound_speed_ / (2.0 * scene_.height());
+}
+
+void SphSolver::setup() {
+  p_ = Particles{};
+  n_real_ = generate_real_particles(scene_, dx_, p_);
+  n_dummy_ = generate_dummy_particles(scene_, dx_, p_);
+  if (n_real_ == 0) throw Diverged("the scene's material holds no particle at dx = " +
+                                   std::to_string(dx_));
+
+  // The grid covers the polygon, the walls with their run-outs, and a margin of kernel
+  // supports and dummy layers; a particle leaving it has left the domain.
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (size_t i = 0; i < p_.size(); ++i) {
+    xmin = std::min(xmin, p_.x[i]);
+    xmax = std::max(xmax, p_.x[i]);
+    ymin = std::min(ymin, p_.y[i]);
+    ymax = std::max(ymax, p_.y[i]);
+  }
+  const double support = 2.0 * h_;
+  const double margin = scene_.sph.ghost_range * h_ + kDummyLayers * dx_ + 2.0 * support;
+  cells_.emplace(xmin - margin, xmax + margin, ymin - margin,
+                 ymax + margin + 0.5 * scene_.height(), support);
+  dummies_.emplace(scene_.sph.boundary, scene_.gravity, dx_, scene_.height());
+  params_.wall_repulsion = !dummies_->treated();
+  params_.repulsion_D = dummies_->repulsion_strength();
+  params_.repulsion_r0 = dummies_->repulsion_range();
+  ghosts_.emplace(scene_, scene_.sph.ghost_range * h_, kDummyLayers * dx_ + support);
+
+  // The feature particle: the real particle nearest the scene's feature point.
+  double best = INFINITY;
+  for (size_t i = 0; i < p_.size(); ++i) {
+    if (p_.kind[i] != Kind::real) continue;
+    const double d = std::hypot(p_.x[i] - scene_.feature_point[0], p_.y[i] - scene_.feature_point[1]);
+    if (d < best) {
+      best = d;
+      feature_id_ = p_.id[i];
+    }
+  }
+  time_ = 0.0;
+  steps_ = 0;
+  last_ = {};
+  update_neighbours();
+  dt_initial_ = next_time_step();
+}
+
+void SphSolver::restore_state(const State& s) {
+  p_ = s.particles;
+  time_ = s.time;
+  steps_ = s.steps;
+  last_ = s.last;
+  cells_->build_ranges(p_);
+}
+
+size_t SphSolver::feature_index() const {
+  for (size_t i = 0; i < p_.size(); ++i)
+    if (p_.kind[i] == Kind::real && p_.id[i] == feature_id_) return i;
+  return 0;
+}
+
+double SphSolver::kinetic_energy() const {
+  double e = 0.0;
+  for (size_t i = 0; i < p_.size(); ++i)
+    if (p_.kind[i] == Kind::real) e += 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i]);
+  return e;
+}
+
+void SphSolver::update_neighbours() {
+  if (!ghosts_->empty()) ghosts_->generate(p_);
+  try {
+    cells_->sort(p_);
+  } catch (const ParticleEscaped& e) {
+    std::ostringstream msg;
+    msg << "diverged at t = " << time_ << " s (step " << steps_ << "): " << e.what();
+    throw Diverged(msg.str());
+  }
+}
+
+double SphSolver::next_time_step() const {
+  // CFL on the elastic wave speed plus the particle speed, and the force criterion.
+  const double cfl = scene_.sph.cfl;
+  double dt = cfl * h_ / (sound_speed_ + last_.vmax);
+  if (last_.amax > 0) dt = std::min(dt, cfl * std::sqrt(h_ / last_.amax));
+  return dt;
+}
+
+void SphSolver::update_stress(double dt) {
+  const size_t n = p_.size();
+  const DruckerPrager* dp = dp_.get();
+  const ElasticModuli m = moduli_;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) {
+    if (p_.kind[i] != Kind::real) continue;
+    const Stress s{p_.sxx[i], p_.syy[i], p_.sxy[i], p_.szz[i]};
+    const VelocityGradient L{p_.lxx[i], p_.lxy[i], p_.lyx[i], p_.lyy[i]};
+    Stress out = jaumann_elastic_update(s, L, dt, m);
+    if (dp) {
+      const DruckerPragerResult r = dp->update(out);
+      out = r.stress;
+      p_.eps_p[i] += r.d_eq_plastic_strain;
+      p_.state[i] = static_cast<uint8_t>(r.state);
+    }
+    p_.sxx[i] = out.xx;
+    p_.syy[i] = out.yy;
+    p_.sxy[i] = out.xy;
+    p_.szz[i] = out.zz;
+    p_.rho[i] += dt * p_.drho[i];
+  }
+}
+
+template <typename Kernel>
+StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
+  const double dt = next_time_step();
+  if (!(dt > 1e-6 * dt_initial_)) {
+    std::ostringstream msg;
+    msg << "diverged at t = " << time_ << " s (step " << steps_ << "): time step collapsed to "
+        << dt << " s (CFL condition cannot be met: max velocity " << last_.vmax
+        << " m/s, max acceleration " << last_.amax << " m/s^2)";
+    throw Diverged(msg.str());
+  }
+  // 1. neighbours
+  update_neighbours();
+  // 2. kinematics
+  compute_kinematics(p_, *cells_, kernel, params_);
+  // 3. stress
+  update_stress(dt);
+  // 4. boundaries
+  dummies_->update_stress(p_, *cells_, kernel);
+  if (!ghosts_->empty()) ghosts_->refresh(p_);
+  // 5. momentum
+  stress_over_rho2_.compute(p_, params_.art_stress_eps);
+  compute_acceleration(p_, *cells_, kernel, params_, stress_over_rho2_);
+  // 6. integrate (symplectic Euler: kick with the new stress, then drift)
+  const size_t n = p_.size();
+  double vmax2 = 0.0, amax2 = 0.0;
+  long bad = -1;
+#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2, bad)
+  for (size_t i = 0; i < n; ++i) {
+    if (p_.kind[i] != Kind::real) continue;
+    p_.vx[i] += dt * p_.ax[i];
+    p_.vy[i] += dt * p_.ay[i];
+    p_.x[i] += dt * p_.vx[i];
+    p_.y[i] += dt * p_.vy[i];
+    const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
+    const double a2 = p_.ax[i] * p_.ax[i] + p_.ay[i] * p_.ay[i];
+    if (!std::isfinite(v2) || !std::isfinite(p_.sxx[i] + p_.syy[i] + p_.sxy[i])) bad = static_cast<long>(i);
+    vmax2 = std::max(vmax2, v2);
+    amax2 = std::max(amax2, a2);
+  }
+  if (bad >= 0) {
+    const size_t i = static_cast<size_t>(bad);
+    std::ostringstream msg;
+    msg << "diverged at t = " << time_ << " s (step " << steps_ << "): particle " << p_.id[i]
+        << " at (" << p_.x[i] << ", " << p_.y[i] << ") has a non-finite velocity or stress";
+    throw Diverged(msg.str());
+  }
+  time_ += dt;
+  ++steps_;
+  last_ = {dt, std::sqrt(vmax2), std::sqrt(amax2)};
+  return last_;
+}
+
+StepDiagnostics SphSolver::step() {
+  if (scene_.sph.kernel == slope::KernelType::cubic_spline) return step_with(CubicSpline(h_));
+  return step_with(WendlandC2(h_));
+}
+
+}  // namespace sph

@@ -1,0 +1,111 @@
+// The SPH solver of one scene: particles, walls, neighbour search and the time step.
+//
+// One time step, in the order of the paper's algorithm (symplectic, stress before force):
+//   1. update_neighbours      mirror ghosts across free-slip walls, sort particles by cell
+//   2. compute_kinematics     velocity gradient L and density rate (eqs. 9, 17)
+//   3. update_stress          Jaumann elastic trial + Drucker-Prager return (eqs. 10-15)
+//   4. update_boundaries      dummy stress by kernel interpolation, ghost state mirrored
+//   5. compute_acceleration   momentum with plastic factor, viscosity, gravity (eq. 16)
+//   6. integrate              v += dt a, x += dt v, rho += dt drho
+// The time step follows the CFL condition on the elastic wave speed.
+#pragma once
+
+#include "boundary.h"
+#include "cell_list.h"
+#include "elasticity.h"
+#include "interactions.h"
+#include "particles.h"
+#include "scene.h"
+#include "strength.h"
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace sph {
+
+class DruckerPrager;
+
+// A run that can no longer be trusted: NaN, an escaped particle, a collapsed time step.
+struct Diverged : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct StepDiagnostics {
+  double dt = 0.0;
+  double vmax = 0.0;  // m/s, over real particles
+  double amax = 0.0;  // m/s^2
+};
+
+class SphSolver {
+public:
+  explicit SphSolver(const slope::Scene& scene);
+  ~SphSolver();
+
+  // Builds the real and dummy particles, the grid, the ghosts and the first neighbour list.
+  void setup();
+  // Advances by one time step.
+  StepDiagnostics step();
+
+  // Mass-proportional damping zeta (1/s) of the quasi-static geostatic stage; 0 switches it off.
+  void set_damping(double zeta) { params_.damping = zeta; }
+  // Critical damping of the fundamental vertical mode, 2 omega_1, omega_1 = pi c_p / (2 H).
+  double critical_damping() const;
+  // Strength reduction: c / srf, tan(phi) / srf (no effect on an elastic scene).
+  void set_strength_reduction(double srf);
+  double strength_reduction() const { return srf_; }
+
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  double sound_speed() const { return sound_speed_; }
+  double smoothing_length() const { return h_; }
+  const slope::Scene& scene() const { return scene_; }
+  const Particles& particles() const { return p_; }
+  Particles& particles() { return p_; }
+  size_t real_count() const { return n_real_; }
+  size_t dummy_count() const { return n_dummy_; }
+  size_t ghost_count() const { return p_.size() - n_real_ - n_dummy_; }
+  bool plastic() const { return dp_ != nullptr; }
+  // Current index of the real particle nearest the scene's feature point at the start.
+  size_t feature_index() const;
+  // Kinetic energy of the real particles, J per m of thickness.
+  double kinetic_energy() const;
+
+  // The state needed to restart (strength-reduction runs from one geostatic state).
+  struct State {
+    Particles particles;
+    double time = 0.0;
+    long steps = 0;
+    StepDiagnostics last;
+  };
+  State save_state() const { return {p_, time_, steps_, last_}; }
+  void restore_state(const State& s);
+
+private:
+  template <typename Kernel>
+  StepDiagnostics step_with(const Kernel& kernel);
+  void update_neighbours();
+  void update_stress(double dt);
+  double next_time_step() const;
+
+  slope::Scene scene_;
+  double dx_, h_, sound_speed_;
+  ElasticModuli moduli_;
+  double srf_ = 1.0;
+  std::unique_ptr<DruckerPrager> dp_;
+  Particles p_;
+  std::optional<CellList> cells_;
+  std::optional<DummyWallBoundary> dummies_;
+  std::optional<FreeSlipGhosts> ghosts_;
+  InteractionParams params_;
+  StressOverRho2 stress_over_rho2_;
+  size_t n_real_ = 0, n_dummy_ = 0;
+  uint32_t feature_id_ = 0;
+  double time_ = 0.0;
+  long steps_ = 0;
+  double dt_initial_ = 0.0;
+  StepDiagnostics last_;
+};
+
+}  // namespace sph
