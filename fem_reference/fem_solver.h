@@ -1,0 +1,53 @@
+// Plain interface of the deal.II elastoplastic solver of the FEM reference.
+//
+// This header owns what the command line and the strength-reduction driver need to know about
+// one FEM solve of a scene at a given strength reduction factor (SRF): its inputs and results.
+// The deal.II program itself (class StrengthReductionSolver) lives in
+// strength_reduction_solver.cc, so that nothing outside that file includes deal.II.
+#pragma once
+
+#include "scene.h"
+
+#include <string>
+#include <vector>
+
+namespace slope::fem {
+
+struct SolveOptions {
+  std::string vtu_path;      // where to write the solution; empty: no output
+  bool failure_surface = false;  // extract the plastic-strain band centreline
+  bool verbose = true;           // progress per load step
+};
+
+// Relative L2 errors of the gravity-column stresses at the Gauss points.
+struct ColumnErrors {
+  bool evaluated = false;
+  double sigma_yy_rel_l2 = 0.0;
+  double sigma_xx_rel_l2 = 0.0;
+  double k0 = 0.0;
+};
+
+struct SolveResult {
+  double srf = 1.0;
+  bool converged = false;
+  int iterations = 0;            // Newton iterations over all load steps
+  int load_steps_done = 0;       // converged load steps
+  double final_residual = 0.0;   // relative residual of the last iteration
+  std::array<double, 2> feature_displacement{0.0, 0.0};
+  double feature_displacement_norm = 0.0;
+  double max_plastic_strain = 0.0;
+  int plastic_points = 0;        // Gauss points with accumulated plastic strain > 0
+  double wall_time = 0.0;        // s
+  std::vector<Vec2> failure_surface;  // plastic band centreline (if asked for)
+  ColumnErrors column;
+  // Mesh figures.
+  unsigned int n_cells = 0;
+  unsigned int n_dofs = 0;
+  double element_size = 0.0;
+};
+
+// Solves the scene under its own weight with strength c/srf, tan(phi)/srf, applying gravity in
+// scene.fem.load_steps increments with Newton's method from the unstressed state.
+SolveResult solve_at_srf(const Scene& scene, double srf, const SolveOptions& options);
+
+}  // namespace slope::fem
