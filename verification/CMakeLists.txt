@@ -1,0 +1,42 @@
+# Verification suite: unit tests (GoogleTest) and verification cases, run by ctest.
+# Labels: quick (CI), full (paper resolution and resolution studies), bench, perf.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(SLOPE_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
+set(SLOPE_RECORDS ${CMAKE_BINARY_DIR}/records)
+
+# Unit tests: every verification/unit/test_*.cpp goes into one binary.
+file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+add_executable(unit_tests ${UNIT_SOURCES})
+target_link_libraries(unit_tests PRIVATE slope_sph GTest::gtest GTest::gtest_main)
+target_compile_definitions(unit_tests PRIVATE SLOPE_SCENES="${SLOPE_SCENES}")
+target_compile_options(unit_tests PRIVATE ${SLOPE_WARNINGS})
+gtest_discover_tests(unit_tests PROPERTIES LABELS "quick;unit" DISCOVERY_TIMEOUT 60)
+
+# Verification cases: each binary prints the figures it measured and writes JSON records.
+function(slope_case name)
+  add_executable(${name} cases/${name}.cpp cases/record.cpp)
+  target_link_libraries(${name} PRIVATE slope_sph GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+  target_compile_definitions(${name} PRIVATE SLOPE_SCENES="${SLOPE_SCENES}"
+                             SLOPE_RECORDS="${SLOPE_RECORDS}")
+  target_compile_options(${name} PRIVATE ${SLOPE_WARNINGS})
+endfunction()
+
+slope_case(case_gravity_column)
+add_test(NAME gravity_column COMMAND case_gravity_column --gtest_filter=-*Full*)
+set_tests_properties(gravity_column PROPERTIES LABELS "quick;verification" TIMEOUT 900)
+add_test(NAME gravity_column_full COMMAND case_gravity_column --gtest_filter=*Full*)
+set_tests_properties(gravity_column_full PROPERTIES LABELS "full;verification" TIMEOUT 3600)
+
+# Command-line behaviour: bad input exits 2 with a one-line message and writes nothing.
+add_test(NAME cli_bad_input
+         COMMAND ${CMAKE_COMMAND} -DSLOPE_SPH=$<TARGET_FILE:slope-sph> -DSCENES=${SLOPE_SCENES}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/cli_bad_input.cmake)
+set_tests_properties(cli_bad_input PROPERTIES LABELS "quick;cli")
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lem/CMakeLists.txt)
+  add_subdirectory(lem)
+endif()

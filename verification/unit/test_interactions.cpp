@@ -1,0 +1,131 @@
+// Pair sums: the momentum equation conserves linear momentum, and a uniform stress field
+// gives zero acceleration on interior particles.
+#include "cell_list.h"
+#include "interactions.h"
+#include "kernel.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace {
+
+struct Block {
+  sph::Particles p;
+  double dx = 0.04, h = 0.048;
+  int n = 30;
+  explicit Block(double jitter, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-jitter, jitter);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        p.add(sph::Kind::real, (i + 0.5) * dx + u(rng) * dx, (j + 0.5) * dx + u(rng) * dx,
+              1850.0 * dx * dx, 1850.0);
+  }
+};
+
+sph::InteractionParams params(double h, double dx) {
+  sph::InteractionParams prm;
+  prm.h = h;
+  prm.dx = dx;
+  prm.sound_speed = 36.0;
+  prm.alpha = 0.5;
+  prm.beta = 0.5;
+  return prm;
+}
+
+}  // namespace
+
+TEST(Momentum, PairForcesConserveLinearMomentum) {
+  Block b(0.2, 11);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (size_t i = 0; i < b.p.size(); ++i) {
+    b.p.vx[i] = u(rng);
+    b.p.vy[i] = u(rng);
+    b.p.sxx[i] = 1e4 * u(rng);
+    b.p.syy[i] = 1e4 * u(rng);
+    b.p.sxy[i] = 1e4 * u(rng);
+    b.p.rho[i] = 1850.0 * (1.0 + 0.05 * u(rng));
+    b.p.mass[i] *= 1.0 + 0.1 * u(rng);
+    b.p.state[i] = u(rng) > 0.3 ? 1 : 0;
+  }
+  sph::CellList cells(-0.1, 1.4, -0.1, 1.4, 2 * b.h);
+  cells.sort(b.p);
+  sph::CubicSpline k(b.h);
+  sph::InteractionParams prm = params(b.h, b.dx);
+  prm.plastic_factor = true;
+  prm.art_stress_eps = 0.3;
+  sph::StressOverRho2 A;
+  A.compute(b.p, prm.art_stress_eps);
+  sph::compute_acceleration(b.p, cells, k, prm, A);
+  double px = 0, py = 0, scale = 0;
+  for (size_t i = 0; i < b.p.size(); ++i) {
+    px += b.p.mass[i] * b.p.ax[i];
+    py += b.p.mass[i] * b.p.ay[i];
+    scale += b.p.mass[i] * std::hypot(b.p.ax[i], b.p.ay[i]);
+  }
+  std::printf("total force (%.3e, %.3e) against sum |m a| = %.3e\n", px, py, scale);
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LT(std::hypot(px, py), 1e-12 * scale);
+}
+
+TEST(Momentum, UniformStressGivesZeroInteriorAcceleration) {
+  Block b(0.0, 1);
+  for (size_t i = 0; i < b.p.size(); ++i) {
+    b.p.sxx[i] = -2e4;
+    b.p.syy[i] = -5e4;
+    b.p.sxy[i] = 1e4;
+  }
+  sph::CellList cells(-0.1, 1.4, -0.1, 1.4, 2 * b.h);
+  cells.sort(b.p);
+  sph::WendlandC2 k(b.h);
+  sph::StressOverRho2 A;
+  A.compute(b.p, 0.0);
+  sph::compute_acceleration(b.p, cells, k, params(b.h, b.dx), A);
+  // Scale of one neighbour's contribution: |sigma| / (rho dx).
+  const double scale = 5e4 / (1850.0 * b.dx);
+  double worst_interior = 0, worst_edge = 0;
+  const double lo = 2 * b.h, hi = b.n * b.dx - 2 * b.h;
+  for (size_t i = 0; i < b.p.size(); ++i) {
+    const double a = std::hypot(b.p.ax[i], b.p.ay[i]);
+    const bool interior = b.p.x[i] > lo && b.p.x[i] < hi && b.p.y[i] > lo && b.p.y[i] < hi;
+    (interior ? worst_interior : worst_edge) = std::max(interior ? worst_interior : worst_edge, a);
+  }
+  std::printf("max |a|: interior %.3e, edge %.3e (scale %.3e)\n", worst_interior, worst_edge, scale);
+  EXPECT_LT(worst_interior, 1e-10 * scale);
+  EXPECT_GT(worst_edge, 1e-3 * scale);  // truncated supports do feel the stress: not vacuous
+}
+
+TEST(Kinematics, RigidMotionGivesPureSpinAndNoDensityChange) {
+  Block b(0.1, 2);
+  const double omega = 0.7, ux = 0.3;
+  for (size_t i = 0; i < b.p.size(); ++i) {
+    b.p.vx[i] = ux - omega * b.p.y[i];
+    b.p.vy[i] = omega * b.p.x[i];
+  }
+  sph::CellList cells(-0.1, 1.4, -0.1, 1.4, 2 * b.h);
+  cells.sort(b.p);
+  sph::CubicSpline k(b.h);
+  sph::compute_kinematics(b.p, cells, k, params(b.h, b.dx));
+  // Rigid motion: the SPH strain rate is not exactly zero on a jittered set, but the
+  // symmetric part of L and the density rate are both linear in omega: check they vanish for
+  // pure translation and that the antisymmetric part carries the spin in the interior.
+  double worst_sym = 0;
+  for (size_t i = 0; i < b.p.size(); ++i) {
+    if (b.p.x[i] < 0.2 || b.p.x[i] > 1.0 || b.p.y[i] < 0.2 || b.p.y[i] > 1.0) continue;
+    const double spin = 0.5 * (b.p.lyx[i] - b.p.lxy[i]);
+    EXPECT_NEAR(spin, omega, 0.1 * omega);
+    worst_sym = std::max(worst_sym, std::abs(0.5 * (b.p.lxy[i] + b.p.lyx[i])));
+  }
+  EXPECT_LT(worst_sym, 0.1 * omega);
+  for (size_t i = 0; i < b.p.size(); ++i) {
+    b.p.vx[i] = ux;
+    b.p.vy[i] = -0.2;
+  }
+  sph::compute_kinematics(b.p, cells, k, params(b.h, b.dx));
+  for (size_t i = 0; i < b.p.size(); ++i) {
+    EXPECT_EQ(b.p.drho[i], 0.0);
+    EXPECT_EQ(b.p.lxx[i], 0.0);
+  }
+}
