@@ -76,8 +76,11 @@ json scene_info(const Scene& s, const fem::SolveResult& r) {
           {"mc_fit", to_string(s.material.fit)},
           {"drucker_prager_srf1", {{"alpha_phi", dp.alpha_phi}, {"k_c", dp.k_c}, {"alpha_psi", dp.alpha_psi}}},
           {"mesh",
-           {{"element", s.fem.degree == 2 ? "8-node serendipity quadrilateral (FE_Q(2), centre node constrained), 2x2 Gauss"
-                                          : "4-node bilinear quadrilateral, 2x2 Gauss"},
+           {{"element", s.fem.degree == 2 ? "8-node serendipity quadrilateral (FE_Q(2), centre node constrained)"
+                                          : "4-node bilinear quadrilateral"},
+            {"integration", s.fem.integration == FemIntegration::full
+                                ? (s.fem.degree == 2 ? "full, 3x3 Gauss" : "full, 2x2 Gauss")
+                                : "reduced, 2x2 Gauss"},
             {"element_size", r.element_size},
             {"cells", r.n_cells},
             {"dofs", r.n_dofs}}},
@@ -182,7 +185,7 @@ int command_run(const Scene& s, const fs::path& dir) {
                          {"sigma_yy_rel_l2", r.column.sigma_yy_rel_l2},
                          {"sigma_xx_rel_l2", r.column.sigma_xx_rel_l2},
                          {"k0", r.column.k0},
-                         {"evaluated_at", "Gauss points (2x2 per cell), weighted by JxW"}};
+                         {"evaluated_at", "Gauss points, weighted by JxW"}};
   write_json(dir / "summary.json", j);
   std::cout << "SRF " << srf_tag(srf) << ": " << (r.converged ? "converged" : "NOT converged") << " in "
             << r.iterations << " Newton iterations, |u_feature| = " << r.feature_displacement_norm << " m\n";

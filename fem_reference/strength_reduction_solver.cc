@@ -15,8 +15,13 @@
 //
 // Elements: FE_Q(2) with its centre node constrained to the serendipity interpolation of the
 // eight others, u_c = -1/4 sum(corners) + 1/2 sum(mid-sides), which is exactly the 8-node
-// serendipity quadrilateral that Griffiths & Lane (1999) used; 2x2 Gauss points (reduced
-// integration). Degree 1 gives bilinear Q4 with 2x2 Gauss points.
+// serendipity quadrilateral that Griffiths & Lane (1999) used. Gauss points per direction:
+// degree + 1 (fem.integration = "full", the default: 3x3 for Q8) or degree ("reduced": 2x2 for
+// Q8, as Griffiths & Lane). Degree 1 gives bilinear Q4 with 2x2 Gauss points.
+// Why full is the default: with 2x2 points the plastic zone's tangent lets spurious modes of
+// the Q8 element through, Newton's method stalls well below collapse and the FOS falls with
+// the number of load steps (1.363, 1.340, 1.316 for 2, 10, 20 steps on Example 1); with 3x3
+// points it is 1.387 for 4 and for 20 steps (docs/fem_reference.md).
 #include "constitutive.h"
 #include "fem_solver.h"
 #include "mesh.h"
@@ -42,6 +47,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -71,7 +77,7 @@ private:
   void make_grid();
   void setup_system();
   // Assembles -R (into system_rhs) and, if asked, K; returns |R| and updates trial_state.
-  double assemble_system(bool with_matrix, double load_factor);
+  double assemble_system(bool with_matrix, double load_factor, bool use_elastic = false);
   bool solve_newton(double load_factor, int step, int n_steps);
   void output_results() const;
   void evaluate_column_errors();
@@ -95,7 +101,9 @@ private:
   SparseMatrix<double> system_matrix;
   Vector<double> solution, converged_solution, newton_update, system_rhs;
   std::vector<PointState> converged_state, trial_state;
-  double external_force_norm = 0.0;  // |F_ext| at full gravity (after condensation)
+  double external_force_norm = 0.0;
+  int n_apex = 0, n_plastic = 0;     // return types in the last assembly
+  int initial_stiffness_steps = 0;   // fall-back iterations taken  // |F_ext| at full gravity (after condensation)
   SolveResult result;
 };
 
@@ -110,7 +118,7 @@ StrengthReductionSolver::StrengthReductionSolver(const Scene& scene_, double srf
       plastic(scene_.material.model == MaterialModel::drucker_prager),
       fe(FE_Q<2>(scene_.fem.degree), 2),
       dof_handler(triangulation),
-      quadrature(2) {
+      quadrature(scene_.fem.integration == FemIntegration::full ? scene_.fem.degree + 1 : scene_.fem.degree) {
   const DruckerPragerConstants k = drucker_prager_constants(scene.material, srf);
   dp = {k.alpha_phi, k.k_c, k.alpha_psi};
   for (int d = 0; d < 2; ++d) body_force[d] = scene.material.density * scene.gravity[d];
@@ -208,7 +216,7 @@ void StrengthReductionSolver::setup_system() {
 }
 
 // -R(u) = lambda F_ext - F_int(u) and, if asked, K = dF_int/du, both condensed.
-double StrengthReductionSolver::assemble_system(bool with_matrix, double load_factor) {
+double StrengthReductionSolver::assemble_system(bool with_matrix, double load_factor, bool use_elastic) {
   FEValues<2> fe_values(fe, quadrature,
                         update_values | update_gradients | update_quadrature_points | update_JxW_values);
   const unsigned int dpc = fe.n_dofs_per_cell(), nq = quadrature.size();
@@ -218,9 +226,11 @@ double StrengthReductionSolver::assemble_system(bool with_matrix, double load_fa
   std::vector<SymmetricTensor<2, 2>> eps_now(nq), eps_old(nq);
   std::vector<Mandel> B(dpc), CB(dpc);
   const FEValuesExtractors::Vector displacement(0);
+  const MandelMatrix D = slope::fem::elastic_tangent(elasticity);
 
   if (with_matrix) system_matrix = 0;
   system_rhs = 0;
+  n_apex = n_plastic = 0;
   for (const auto& cell : dof_handler.active_cell_iterators()) {
     fe_values.reinit(cell);
     cell->get_dof_indices(dofs);
@@ -234,6 +244,8 @@ double StrengthReductionSolver::assemble_system(bool with_matrix, double load_fa
           update_stress(elasticity, dp, plastic, converged_state[idx].stress,
                         to_mandel(eps_now[q] - eps_old[q]));
       trial_state[idx] = {r.stress, converged_state[idx].eps_p + r.delta_eps_p};
+      n_apex += r.type == ReturnType::apex;
+      n_plastic += r.type == ReturnType::smooth_cone;
       const double JxW = fe_values.JxW(q);
       for (unsigned int i = 0; i < dpc; ++i) B[i] = to_mandel(fe_values[displacement].symmetric_gradient(i, q));
       for (unsigned int i = 0; i < dpc; ++i) {
@@ -241,7 +253,7 @@ double StrengthReductionSolver::assemble_system(bool with_matrix, double load_fa
                         dot(B[i], r.stress)) * JxW;
       }
       if (with_matrix) {
-        for (unsigned int j = 0; j < dpc; ++j) CB[j] = mat_vec(r.tangent, B[j]);
+        for (unsigned int j = 0; j < dpc; ++j) CB[j] = mat_vec(use_elastic ? D : r.tangent, B[j]);
         for (unsigned int i = 0; i < dpc; ++i)
           for (unsigned int j = 0; j < dpc; ++j) cell_matrix(i, j) += dot(B[i], CB[j]) * JxW;
       }
@@ -269,23 +281,35 @@ bool StrengthReductionSolver::solve_newton(double load_factor, int step, int n_s
     direct.solve(newton_update);
     constraints.distribute(newton_update);
 
-    // Backtracking line search on |R|: the first step length that reduces it, or the best.
+    // Backtracking line search on |R|: the first step length that reduces it.
     const Vector<double> start = solution;
-    double best_step = 1.0, best_residual = INFINITY;
+    double step_length = 0.0;
     for (double a = 1.0; a > 1.0 / 64; a *= 0.5) {
       solution = start;
       solution.add(a, newton_update);
-      const double r = assemble_system(false, load_factor);
-      if (r < best_residual) {
-        best_residual = r;
-        best_step = a;
+      if (assemble_system(false, load_factor) < (1.0 - 1e-4 * a) * residual) {
+        step_length = a;
+        break;
       }
-      if (r < (1.0 - 1e-4 * a) * residual) break;
     }
-    solution = start;
-    solution.add(best_step, newton_update);
+    if (step_length == 0.0) {
+      // The consistent-tangent direction does not reduce |R| (elastic/plastic switching near
+      // the limit state): take one full initial-stiffness step instead, du = D_el^-1 (-R),
+      // the iteration Griffiths & Lane's scheme is built on.
+      solution = start;
+      assemble_system(true, load_factor, true);
+      newton_update = system_rhs;
+      direct.initialize(system_matrix);
+      direct.solve(newton_update);
+      constraints.distribute(newton_update);
+      solution.add(1.0, newton_update);
+      ++initial_stiffness_steps;
+    }
     residual = assemble_system(true, load_factor);
     converged = residual <= target;
+    if (std::getenv("SLOPE_FEM_DEBUG"))
+      std::cout << "    it " << it << " step " << step_length << " |R|/|F| " << residual / (load_factor * external_force_norm)
+                << " apex " << n_apex << " plastic " << n_plastic << "\n";
   }
   result.iterations += it;
   result.final_residual = residual / (load_factor * external_force_norm);

@@ -36,6 +36,7 @@ enum class KernelType { cubic_spline, wendland_c2 };
 enum class BoundaryTreatment { treated, untreated };
 enum class SrfPlan { bisect, paper };
 enum class VerificationCase { none, gravity_column };
+enum class FemIntegration { full, reduced };
 
 // A pre-crack: an open, traction-free slot of given width around the segment a-b.
 struct Crack {
@@ -90,7 +91,8 @@ struct FemSettings {
   int max_iterations = 1000;
   double tolerance = 1e-6;    // relative residual of the Newton iterations
   int load_steps = 5;
-  double jump_factor = 3.0;   // SRM second failure signal: |u_feature| > jump_factor |u_feature(SRF_0)|
+  double jump_factor = 10.0;  // SRM second failure signal: |u_feature| > jump_factor |u_feature(SRF_0)|
+  FemIntegration integration = FemIntegration::full;  // Gauss points per direction: degree+1 (full), degree (reduced)
 };
 
 struct StrengthReduction {

@@ -263,12 +263,16 @@ void read_fem(TableReader& r, FemSettings& f) {
   f.tolerance = r.number("tolerance", f.tolerance);
   f.load_steps = r.integer("load_steps", f.load_steps);
   f.jump_factor = r.number("jump_factor", f.jump_factor);
+  f.integration = r.choice<FemIntegration>("integration", f.integration,
+                                           {{"full", FemIntegration::full}, {"reduced", FemIntegration::reduced}});
   if (!(f.element_size >= 0)) r.fail("element_size", "must be >= 0");
   if (f.degree < 1 || f.degree > 2) r.fail("degree", "must be 1 or 2");
   if (f.max_iterations < 1) r.fail("max_iterations", "must be >= 1");
   if (!(f.tolerance > 0 && f.tolerance < 1)) r.fail("tolerance", "must be in (0, 1)");
   if (f.load_steps < 1) r.fail("load_steps", "must be >= 1");
   if (!(f.jump_factor > 1)) r.fail("jump_factor", "must be > 1 (got " + format_number(f.jump_factor) + ")");
+  if (f.integration == FemIntegration::reduced && f.degree < 2)
+    r.fail("integration", "reduced integration needs degree = 2 (one Gauss point would leave hourglass modes)");
   r.finish();
 }
 
