@@ -307,7 +307,7 @@ bool StrengthReductionSolver::solve_newton(double load_factor, int step, int n_s
     }
     residual = assemble_system(true, load_factor);
     converged = residual <= target;
-    if (std::getenv("SLOPE_FEM_DEBUG"))
+    if (std::getenv("SLOPE_FEM_DEBUG"))  // diagnostics: one line per iteration
       std::cout << "    it " << it << " step " << step_length << " |R|/|F| " << residual / (load_factor * external_force_norm)
                 << " apex " << n_apex << " plastic " << n_plastic << "\n";
   }

@@ -34,4 +34,17 @@ for i, (cmd, scene, sets, key) in enumerate(cases):
     c.check(f"{label}: one line naming {key}", len(lines) == 1 and key in lines[0],
             f"stderr = {se.strip()!r}")
     c.check(f"{label}: nothing written", not os.path.exists(out), "")
+
+# A plan that cannot bracket: exit 3, a message on stderr, fos.json with the run made.
+import json
+out = os.path.join(work, "no_bracket")
+rc, so, se, _ = run_fem(exe, ["fos", gl, "--set", "strength_reduction.min = 1.6",
+                              "--set", "strength_reduction.max = 2.0"], out)
+c.check("plan min = 1.6 (fails): exit 3", rc == 3, f"rc = {rc}")
+c.check("plan min = 1.6: message names strength_reduction.min", "strength_reduction.min" in se,
+        f"stderr = {se.strip()!r}")
+fos_json = os.path.join(out, "fos.json")
+runs = json.load(open(fos_json))["runs"] if os.path.exists(fos_json) else []
+c.check("plan min = 1.6: fos.json holds the run made", len(runs) == 1 and not runs[0]["converged"],
+        f"{len(runs)} run(s)")
 c.finish()
