@@ -76,6 +76,7 @@ struct SphSettings {
   double viscosity_beta = 0.0;     // quadratic term
   double artificial_stress = 0.0;  // Monaghan/Gray epsilon; 0 switches it off
   bool plastic_factor = true;      // eqs. (16)-(17)
+  double plastic_factor_strain = 0.0;  // >0: plastic for f_Plastic once eps_p exceeds it
   BoundaryTreatment boundary = BoundaryTreatment::treated;
   double ghost_range = 2.0;        // ghosts mirror particles within ghost_range * h of a wall
   double end_time = 1.0;           // s, simulated time of the run (after the geostatic stage)

@@ -231,6 +231,8 @@ void read_sph(TableReader& r, SphSettings& s) {
   s.viscosity_beta = r.number("viscosity_beta", s.viscosity_beta);
   s.artificial_stress = r.number("artificial_stress", s.artificial_stress);
   s.plastic_factor = r.boolean("plastic_factor", s.plastic_factor);
+  s.plastic_factor_strain = r.number("plastic_factor_strain", s.plastic_factor_strain);
+  if (!(s.plastic_factor_strain >= 0)) r.fail("plastic_factor_strain", "must be >= 0");
   s.boundary = r.choice<BoundaryTreatment>("boundary_treatment", s.boundary,
                                            {{"treated", BoundaryTreatment::treated},
                                             {"untreated", BoundaryTreatment::untreated}});

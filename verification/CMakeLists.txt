@@ -30,6 +30,12 @@ set_tests_properties(gravity_column PROPERTIES LABELS "quick;verification" TIMEO
 add_test(NAME gravity_column_full COMMAND case_gravity_column --gtest_filter=*Full*)
 set_tests_properties(gravity_column_full PROPERTIES LABELS "full;verification" TIMEOUT 3600)
 
+slope_case(case_slope_collapse)
+add_test(NAME slope_collapse COMMAND case_slope_collapse --gtest_filter=-*Full*)
+set_tests_properties(slope_collapse PROPERTIES LABELS "quick;verification" TIMEOUT 1200)
+add_test(NAME slope_collapse_full COMMAND case_slope_collapse --gtest_filter=*Full*)
+set_tests_properties(slope_collapse_full PROPERTIES LABELS "full;verification" TIMEOUT 7200)
+
 # Command-line behaviour: bad input exits 2 with a one-line message and writes nothing.
 add_test(NAME cli_bad_input
          COMMAND ${CMAKE_COMMAND} -DSLOPE_SPH=$<TARGET_FILE:slope-sph> -DSCENES=${SLOPE_SCENES}

@@ -76,6 +76,7 @@ void FreeSlipGhosts::refresh(Particles& p) const {
     p.rho[g] = p.rho[i];
     p.mass[g] = p.mass[i];
     p.state[g] = p.state[i];
+    p.cracked[g] = p.cracked[i];
     p.eps_p[g] = p.eps_p[i];
   }
 }

@@ -42,6 +42,7 @@ void for_each_output_field(const Particles& p, Kind kind, F&& f) {
     return out;
   };
   std::vector<double> ux(idx.size()), uy(idx.size()), speed(idx.size()), state(idx.size()),
+      cracked(idx.size()),
       id(idx.size());
   for (size_t k = 0; k < idx.size(); ++k) {
     const size_t i = idx[k];
@@ -49,6 +50,7 @@ void for_each_output_field(const Particles& p, Kind kind, F&& f) {
     uy[k] = p.y[i] - p.y0[i];
     speed[k] = std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
     state[k] = p.state[i];
+    cracked[k] = p.cracked[i];
     id[k] = p.id[i];
   }
   f("x", gather(p.x));
@@ -67,6 +69,7 @@ void for_each_output_field(const Particles& p, Kind kind, F&& f) {
   f("sigma_zz", gather(p.szz));
   f("eps_p", gather(p.eps_p));
   f("state", state);
+  f("cracked", cracked);
   f("id", id);
 }
 

@@ -1,5 +1,7 @@
 #include "interactions.h"
 
+#include <algorithm>
+
 namespace sph {
 
 void StressOverRho2::compute(const Particles& p, double eps) {
@@ -7,6 +9,7 @@ void StressOverRho2::compute(const Particles& p, double eps) {
   xx.resize(n);
   yy.resize(n);
   xy.resize(n);
+  compressed.resize(n);
   if (eps > 0) {
     rxx.resize(n);
     ryy.resize(n);
@@ -22,6 +25,7 @@ void StressOverRho2::compute(const Particles& p, double eps) {
     xx[i] = p.sxx[i] * inv;
     yy[i] = p.syy[i] * inv;
     xy[i] = p.sxy[i] * inv;
+    compressed[i] = p.sxx[i] + p.syy[i] < 0.0;
     if (eps > 0) {
       // Gray et al. (2001): in the principal frame R' = -eps sigma' / rho^2 where sigma' > 0.
       const double c = 0.5 * (p.sxx[i] + p.syy[i]);

@@ -12,10 +12,17 @@
 //                            + (R_i + R_j) phi_ij^n - Pi_ij I ] . grad_i W_ij
 //                + g - zeta v_i + (wall repulsion of untreated dummies)
 // with grad_i W_ij = F(r_ij) (x_i - x_j), the plastic factor f_ij = 0 when both particles are
-// plastic and the scene switches the factor on (1 otherwise), Monaghan's artificial viscosity
+// plastic (Particles::cracked) and the scene switches the factor on (1 otherwise), Monaghan's artificial viscosity
 //   Pi_ij = (-alpha c mu_ij + beta mu_ij^2) / rho_ij,  mu_ij = h v_ij . x_ij / (r_ij^2 + 0.01 h^2)
 // for approaching pairs (v_ij . x_ij < 0), and the Monaghan/Gray artificial stress R (only
 // where a scene asks for it), phi_ij = W(r_ij) / W(dx).
+//
+// Contact of plastic pairs: with f_ij = 0 two plastic particles would pass through each other
+// under compression. A plastic pair whose particles are both in compression (in-plane mean
+// stress < 0) therefore still exchanges its stress terms: the faces of a crack pressed
+// together carry normal stress and friction, bounded by the (reduced) Drucker-Prager surface
+// of the particles; a plastic pair with a particle in tension exchanges nothing: the crack is
+// open. The artificial viscosity of approaching pairs stays on in both cases.
 #pragma once
 
 #include "cell_list.h"
@@ -40,7 +47,6 @@ struct InteractionParams {
   double repulsion_D = 0.0, repulsion_r0 = 0.0;
 };
 
-inline bool is_plastic(uint8_t state) { return state != 0; }
 
 template <typename Kernel>
 void compute_kinematics(Particles& p, const CellList& cells, const Kernel& kernel,
@@ -52,7 +58,7 @@ void compute_kinematics(Particles& p, const CellList& cells, const Kernel& kerne
   for (size_t i = 0; i < n; ++i) {
     if (p.kind[i] != Kind::real) continue;
     const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i];
-    const bool plastic_i = pf && is_plastic(p.state[i]);
+    const bool plastic_i = pf && p.cracked[i];
     double lxx = 0, lxy = 0, lyx = 0, lyy = 0, drho = 0;
     cells.for_each_candidate(xi, yi, [&](uint32_t j) {
       const double rx = xi - p.x[j], ry = yi - p.y[j];
@@ -66,7 +72,7 @@ void compute_kinematics(Particles& p, const CellList& cells, const Kernel& kerne
       lxy += vol * dvx * gyw;
       lyx += vol * dvy * gxw;
       lyy += vol * dvy * gyw;
-      if (!(plastic_i && is_plastic(p.state[j]))) drho -= p.mass[j] * (dvx * gxw + dvy * gyw);
+      if (!(plastic_i && p.cracked[j])) drho -= p.mass[j] * (dvx * gxw + dvy * gyw);
     });
     p.lxx[i] = lxx;
     p.lxy[i] = lxy;
@@ -79,6 +85,7 @@ void compute_kinematics(Particles& p, const CellList& cells, const Kernel& kerne
 // Scratch arrays of pass 2: sigma / rho^2 and the artificial stress of every particle.
 struct StressOverRho2 {
   std::vector<double> xx, yy, xy;
+  std::vector<uint8_t> compressed;    // in-plane mean stress < 0
   std::vector<double> rxx, ryy, rxy;  // artificial stress R (empty when off)
   void compute(const Particles& p, double art_stress_eps);
 };
@@ -97,7 +104,7 @@ void compute_acceleration(Particles& p, const CellList& cells, const Kernel& ker
     if (p.kind[i] != Kind::real) continue;
     const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i], rhoi = p.rho[i];
     const double axx = A.xx[i], ayy = A.yy[i], axy = A.xy[i];
-    const bool plastic_i = pf && is_plastic(p.state[i]);
+    const bool plastic_i = pf && p.cracked[i];
     double ax = 0, ay = 0;
     cells.for_each_candidate(xi, yi, [&](uint32_t j) {
       const double rx = xi - p.x[j], ry = yi - p.y[j];
@@ -106,11 +113,17 @@ void compute_acceleration(Particles& p, const CellList& cells, const Kernel& ker
       const double r = std::sqrt(r2);
       const double F = kernel.F(r);
       const double gxw = F * rx, gyw = F * ry;
-      double txx = 0, tyy = 0, txy = 0;
-      if (!(plastic_i && is_plastic(p.state[j]))) {
+      double txx, tyy, txy;
+      if (!(plastic_i && p.cracked[j])) {
         txx = axx + A.xx[j];
         tyy = ayy + A.yy[j];
         txy = axy + A.xy[j];
+      } else if (A.compressed[i] && A.compressed[j]) {
+        txx = axx + A.xx[j];
+        tyy = ayy + A.yy[j];
+        txy = axy + A.xy[j];
+      } else {
+        txx = tyy = txy = 0.0;
       }
       if (art) {
         const double phi = kernel.W(r) * inv_w_dx;

@@ -20,6 +20,7 @@ void Particles::resize(size_t n) {
   wall.resize(n, -1);
   kind.resize(n, Kind::real);
   state.resize(n, 0);
+  cracked.resize(n, 0);
 }
 
 void Particles::reserve(size_t n) {
@@ -29,6 +30,7 @@ void Particles::reserve(size_t n) {
   wall.reserve(n);
   kind.reserve(n);
   state.reserve(n);
+  cracked.reserve(n);
 }
 
 size_t Particles::add(Kind k, double px, double py, double m, double density) {
@@ -62,6 +64,7 @@ void Particles::permute(const std::vector<uint32_t>& order) {
   {
     std::vector<uint8_t> t;
     apply_order(state, order, t);
+    apply_order(cracked, order, t);
   }
   // Ghost sources refer to old indices: map them through the inverse permutation.
   std::vector<int32_t> inverse(order.size());

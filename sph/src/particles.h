@@ -34,6 +34,7 @@ struct Particles {
   std::vector<int16_t> wall;       // ghost: the free-slip wall it mirrors across; dummy: its wall
   std::vector<Kind> kind;
   std::vector<uint8_t> state;      // plastic state (0 elastic, 1 shear, 2 tension)
+  std::vector<uint8_t> cracked;    // 1: plastic for the plastic factor (no stress exchange)
 
   size_t size() const { return x.size(); }
   void resize(size_t n);

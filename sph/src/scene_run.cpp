@@ -1,6 +1,7 @@
 #include "scene_run.h"
 
 #include "column_verification.h"
+#include "failure_path.h"
 #include "field_writer.h"
 #include "progress.h"
 #include "sph_solver.h"
@@ -67,16 +68,27 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
     }
   };
 
+  // Failure-path events of plastic scenes, checked every 0.01 s of simulated time.
+  std::unique_ptr<FailureTracker> tracker;
+  if (solver.plastic()) tracker = std::make_unique<FailureTracker>(scene, cfg.dx);
+  const double check_interval = 0.01;
+  double next_check = t_geo;
+
   StepDiagnostics last;
   try {
     snapshot_if_due(true);
+    // The geostatic stage loads gravity at full strength with damping; the run stage is
+    // undamped at the scene's strength reduction factor.
     struct Stage {
       const char* name;
-      double until, zeta;
+      double until, zeta, srf;
     };
-    for (const Stage& stage : {Stage{"geostatic", t_geo, damping}, Stage{"run", t_end, 0.0}}) {
+    const double srf = scene.strength_reduction.srf;
+    for (const Stage& stage :
+         {Stage{"geostatic", t_geo, damping, 1.0}, Stage{"run", t_end, 0.0, srf}}) {
       if (solver.time() >= stage.until - 1e-12) continue;
       solver.set_damping(stage.zeta);
+      solver.set_strength_reduction(stage.srf);
       Progress progress(stage.name, solver.time(), stage.until, opt.quiet, cfg.progress_every);
       while (solver.time() < stage.until - 1e-12) {
         last = solver.step();
@@ -85,6 +97,16 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
         dt_max = std::max(dt_max, last.dt);
         progress.update(solver.steps(), solver.time(), last.dt, last.vmax);
         snapshot_if_due(false);
+        if (tracker && solver.time() >= next_check) {
+          const size_t before = tracker->events().size();
+          tracker->check(solver.particles(), solver.time(), solver.feature_index(),
+                         solver.kinetic_energy());
+          if (!opt.quiet && tracker->events().size() > before)
+            for (const auto& [name, t] : tracker->events())
+              if (std::abs(t - solver.time()) < 1e-12)
+                std::printf("[event] t = %.3f s: %s\n", t, name.c_str());
+          next_check += check_interval;
+        }
       }
     }
     if (writer && (writer->times().empty() || writer->times().back() < solver.time()))
@@ -105,7 +127,8 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
                          {"boundary_treatment", slope::to_string(cfg.boundary)},
                          {"plane", slope::to_string(scene.plane)},
                          {"material", slope::to_string(scene.material.model)},
-                         {"srf", solver.strength_reduction()},
+                         {"srf", scene.strength_reduction.srf},
+                         {"geostatic_srf", 1.0},
                          {"plastic_factor", cfg.plastic_factor},
                          {"geostatic_damping", damping},
                          {"sound_speed", solver.sound_speed()}};
@@ -120,6 +143,7 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
   if (writer)
     summary["outputs"] = {{"fields", "fields.h5"}, {"xdmf", "fields.xdmf"},
                           {"snapshots", writer->snapshots()}, {"times", writer->times()}};
+  if (tracker) summary["failure"] = tracker->report(solver.particles());
   if (scene.verification == slope::VerificationCase::gravity_column) {
     const ColumnErrors e = gravity_column_errors(solver.particles(), scene, cfg.dx);
     summary["verification"] = {{"case", "gravity_column"},

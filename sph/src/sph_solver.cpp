@@ -131,6 +131,7 @@ void SphSolver::update_stress(double dt) {
   const size_t n = p_.size();
   const DruckerPrager* dp = dp_.get();
   const ElasticModuli m = moduli_;
+  const double crack_strain = scene_.sph.plastic_factor_strain;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
     if (p_.kind[i] != Kind::real) continue;
@@ -142,6 +143,10 @@ void SphSolver::update_stress(double dt) {
       out = r.stress;
       p_.eps_p[i] += r.d_eq_plastic_strain;
       p_.state[i] = static_cast<uint8_t>(r.state);
+      // Plastic for the plastic factor: yielding in this step (the paper), or, when the scene
+      // sets sph.plastic_factor_strain, accumulated plastic strain beyond it (a crack, once
+      // opened, stays open).
+      p_.cracked[i] = crack_strain > 0 ? (p_.eps_p[i] >= crack_strain) : (r.state != PlasticState::elastic);
     }
     p_.sxx[i] = out.xx;
     p_.syy[i] = out.yy;

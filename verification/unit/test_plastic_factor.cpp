@@ -1,0 +1,80 @@
+// Plastic factor (eqs. 16-17): a pair of plastic particles exchanges no stress or density
+// terms while a crack is open (tension); pressed together (both in compression) the pair
+// keeps its stress exchange, so crack faces neither interpenetrate nor slide without friction.
+#include "cell_list.h"
+#include "interactions.h"
+#include "kernel.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct Pair {
+  sph::Particles p;
+  sph::CellList cells{-1.0, 1.0, -1.0, 1.0, 0.1};
+  sph::CubicSpline kernel{0.048};
+  sph::InteractionParams prm;
+  Pair(double sxx, double syy, double sxy, uint8_t state_a, uint8_t state_b) {
+    for (double x : {0.0, 0.04}) {
+      const size_t i = p.add(sph::Kind::real, x, 0.0, 1850.0 * 0.04 * 0.04, 1850.0);
+      p.sxx[i] = sxx;
+      p.syy[i] = syy;
+      p.sxy[i] = sxy;
+    }
+    p.state[0] = p.cracked[0] = state_a != 0;
+    p.state[1] = p.cracked[1] = state_b != 0;
+    p.vx[0] = 0.1;  // approaching: x_ij . v_ij < 0 for the pair
+    p.vx[1] = -0.1;
+    prm.h = 0.048;
+    prm.dx = 0.04;
+    prm.sound_speed = 190.0;
+    prm.plastic_factor = true;
+    cells.sort(p);
+  }
+  // Acceleration of the particle on the left (x = 0).
+  std::array<double, 2> left_acceleration() {
+    sph::StressOverRho2 A;
+    A.compute(p, 0.0);
+    sph::compute_acceleration(p, cells, kernel, prm, A);
+    sph::compute_kinematics(p, cells, kernel, prm);
+    const size_t i = p.x[0] < p.x[1] ? 0 : 1;
+    return {p.ax[i], p.ay[i]};
+  }
+  double left_density_rate() {
+    sph::compute_kinematics(p, cells, kernel, prm);
+    return p.drho[p.x[0] < p.x[1] ? 0 : 1];
+  }
+};
+
+}  // namespace
+
+TEST(PlasticFactor, ElasticPairExchangesStressAndDensity) {
+  Pair pair(-2e4, -5e4, 1e4, 0, 1);  // one elastic particle: f = 1
+  const auto a = pair.left_acceleration();
+  EXPECT_LT(a[0], 0.0);             // compression pushes the left particle to the left
+  EXPECT_NE(a[1], 0.0);             // the shear stress acts too
+  EXPECT_GT(pair.left_density_rate(), 0.0);  // approaching: density grows
+}
+
+TEST(PlasticFactor, PlasticPairInCompressionKeepsContactOpenCrackCarriesNothing) {
+  Pair plastic(-2e4, -5e4, 1e4, 1, 2);
+  Pair elastic(-2e4, -5e4, 1e4, 0, 0);
+  const auto a = plastic.left_acceleration();
+  const auto e = elastic.left_acceleration();
+  EXPECT_LT(a[0], 0.0);       // pressed together: the contact pushes them apart
+  EXPECT_EQ(a[0], e[0]);      // with the stress of the (yield-limited) particles
+  EXPECT_EQ(a[1], e[1]);      // including friction (shear)
+  EXPECT_EQ(plastic.left_density_rate(), 0.0);  // no density term between plastic particles
+  // The same pair in tension: nothing holds the crack faces together; only the artificial
+  // viscosity of the approaching pair acts (switch it off to see the stress part alone).
+  Pair tension(3e4, 1e4, 1e4, 1, 1);
+  tension.prm.alpha = 0.0;
+  const auto t = tension.left_acceleration();
+  EXPECT_EQ(t[0], 0.0);
+  EXPECT_EQ(t[1], 0.0);
+  // With the factor switched off, the tensile pair does pull together.
+  Pair off(3e4, 1e4, 1e4, 1, 1);
+  off.prm.alpha = 0.0;
+  off.prm.plastic_factor = false;
+  EXPECT_GT(off.left_acceleration()[0], 0.0);
+}
