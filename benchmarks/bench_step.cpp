@@ -1,0 +1,173 @@
+// One whole SphSolver::step() of the gravity column (verification/scenes/gravity_column.toml):
+// neighbour update (ghost mirroring + cell sort), kinematics, stress update, boundaries,
+// momentum, integration.
+//
+//   Step/elastic/N/threads     the elastic column
+//   Step/yielding/N/threads    the same with Drucker-Prager, c = 1 kPa, phi = 20 deg
+// N is the target number of real particles (sph.dx = sqrt(4 m x 2 m / N)). Setup is outside the
+// timed loop: the solver of each (variant, N) is built once per process, given the K0
+// geostatic stress (bench_common.h; in the yielding variant about 3/4 of the particles are then
+// beyond yield), and stepped on by every repetition and thread count. Wall time; 1 or 2
+// OpenMP threads; a fixed number of steps per repetition.
+// Counters:
+//   ns_per_particle      wall ns per real particle per step (SPHinXsys' unit: per soil particle)
+//   ns_per_any_particle  the same per particle of any kind (real, dummy, ghost)
+//   items_per_second     real particles times steps per second
+//   real, all            particle counts; plastic = fraction of real particles not elastic
+//   bytes_per_particle   heap bytes the solver holds after setup and one step, per particle of
+//                        any kind (operator new/delete are counted in this binary)
+//   peak_bytes_per_particle  the heap's peak during one step, per particle
+//   soa_bytes_per_particle   the Particles arrays alone (capacity), per particle
+// At the end a table prints ns per particle-step against size and the 2-thread speed-up.
+#include "bench_common.h"
+
+#include <atomic>
+#include <cstdlib>
+#include <malloc.h>
+#include <new>
+
+// ---- heap accounting: live and peak bytes of everything allocated through operator new ----
+namespace {
+std::atomic<size_t> g_live{0}, g_peak{0};
+void note_alloc(void* p) {
+  const size_t now = g_live.fetch_add(malloc_usable_size(p)) + malloc_usable_size(p);
+  size_t peak = g_peak.load();
+  while (now > peak && !g_peak.compare_exchange_weak(peak, now)) {
+  }
+}
+}  // namespace
+
+void* operator new(size_t n) {
+  void* p = std::malloc(n ? n : 1);
+  if (!p) throw std::bad_alloc();
+  note_alloc(p);
+  return p;
+}
+void* operator new[](size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept {
+  if (!p) return;
+  g_live.fetch_sub(malloc_usable_size(p));
+  std::free(p);
+}
+void operator delete[](void* p) noexcept { operator delete(p); }
+void operator delete(void* p, size_t) noexcept { operator delete(p); }
+void operator delete[](void* p, size_t) noexcept { operator delete(p); }
+
+namespace {
+
+struct Column {
+  std::unique_ptr<sph::SphSolver> solver;
+  double bytes_per_particle = 0, peak_bytes_per_particle = 0, soa_bytes_per_particle = 0;
+};
+
+double dx_for(size_t n_real) { return std::sqrt(8.0 / static_cast<double>(n_real)); }
+
+Column& column(bool yielding, size_t n_target) {
+  static std::map<std::pair<bool, size_t>, std::unique_ptr<Column>> cache;
+  auto& c = cache[{yielding, n_target}];
+  if (!c) {
+    c.reset(new Column);
+    const slope::Scene scene = bench::column_scene(dx_for(n_target), yielding);
+    const size_t before = g_live.load();
+    c->solver.reset(new sph::SphSolver(scene));
+    c->solver->setup();
+    bench::set_geostatic_stress(*c->solver);
+    c->solver->step();
+    const size_t held = g_live.load() - before;
+    g_peak.store(g_live.load());
+    const size_t base = g_live.load();
+    c->solver->step();
+    const double n_all = static_cast<double>(c->solver->particles().size());
+    c->bytes_per_particle = static_cast<double>(held) / n_all;
+    c->peak_bytes_per_particle =
+        static_cast<double>(held + (g_peak.load() - base)) / n_all;
+    c->soa_bytes_per_particle =
+        static_cast<double>(bench::particle_bytes(c->solver->particles())) / n_all;
+  }
+  return *c;
+}
+
+void BM_Step(benchmark::State& st, bool yielding) {
+  const size_t n_target = static_cast<size_t>(st.range(0));
+  omp_set_num_threads(static_cast<int>(st.range(1)));
+  Column& c = column(yielding, n_target);
+  sph::SphSolver& s = *c.solver;
+  try {
+    for (auto _ : st) benchmark::DoNotOptimize(s.step());
+  } catch (const std::exception& e) {
+    st.SkipWithError(e.what());
+    return;
+  }
+  const double n_real = static_cast<double>(s.real_count());
+  const double n_all = static_cast<double>(s.particles().size());
+  const auto inv_rate = benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert;
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations()) * static_cast<int64_t>(n_real));
+  st.counters["ns_per_particle"] = benchmark::Counter(n_real * 1e-9, inv_rate);
+  st.counters["ns_per_any_particle"] = benchmark::Counter(n_all * 1e-9, inv_rate);
+  st.counters["real"] = n_real;
+  st.counters["all"] = n_all;
+  size_t plastic = 0;
+  const sph::Particles& p = s.particles();
+  for (size_t i = 0; i < p.size(); ++i) plastic += p.kind[i] == sph::Kind::real && p.state[i] != 0;
+  st.counters["plastic"] = static_cast<double>(plastic) / n_real;
+  st.counters["bytes_per_particle"] = c.bytes_per_particle;
+  st.counters["peak_bytes_per_particle"] = c.peak_bytes_per_particle;
+  st.counters["soa_bytes_per_particle"] = c.soa_bytes_per_particle;
+}
+
+void register_all(bool quick) {
+  // (target real particles, steps per repetition, repetitions): about 0.2-2 s per repetition.
+  struct Size {
+    int64_t n, steps;
+    int reps;
+  };
+  const std::vector<Size> sizes =
+      quick ? std::vector<Size>{{1000, 50, 2}, {10000, 10, 2}}
+            : std::vector<Size>{{1000, 200, 3}, {10000, 40, 3}, {100000, 6, 3}, {1000000, 2, 2}};
+  for (const auto& [name, yielding] : {std::pair{"Step/elastic", false}, std::pair{"Step/yielding", true}})
+    for (const Size& sz : sizes)
+      for (int64_t t : {1, 2})
+        benchmark::RegisterBenchmark(name, BM_Step, yielding)
+            ->Args({sz.n, t})
+            ->ArgNames({"", "threads"})
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond)
+            ->Iterations(sz.steps)
+            ->Repetitions(sz.reps)
+            ->DisplayAggregatesOnly(true);
+}
+
+void print_table(const bench::KeepingReporter& rep) {
+  std::printf("\nWhole step, ns per real particle per step (mean of repetitions): wall time on\n"
+              "1 and 2 threads, their ratio, and the CPU time of the 1-thread run (what one core\n"
+              "spent, less sensitive to other processes); heap bytes per particle of any kind\n");
+  std::printf("%-10s %9s %9s %10s %10s %10s %8s %8s %9s\n", "variant", "target", "real",
+              "1 thr CPU", "1 thread", "2 threads", "speedup", "B/part", "peak B/p");
+  for (const auto& [name, r] : rep.results) {
+    if (name.rfind("Step/", 0) != 0 || name.find("threads:1") == std::string::npos) continue;
+    std::string two = name;
+    two.replace(two.find("threads:1"), 9, "threads:2");
+    const auto* r2 = rep.find(two);
+    const std::string rest = name.substr(5);  // variant/N/threads:1/...
+    const std::string variant = rest.substr(0, rest.find('/'));
+    const std::string tail = rest.substr(rest.find('/') + 1);
+    const std::string n = tail.substr(0, tail.find('/'));
+    const double a = r.counters.at("ns_per_particle");
+    const double b = r2 ? r2->counters.at("ns_per_particle") : NAN;
+    const double cpu = r.cpu_time_ns / r.counters.at("real");
+    std::printf("%-10s %9s %9.0f %10.0f %10.0f %10.0f %7.2fx %8.0f %9.0f\n", variant.c_str(),
+                n.c_str(), r.counters.at("real"), cpu, a, b, a / b,
+                r.counters.at("bytes_per_particle"), r.counters.at("peak_bytes_per_particle"));
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool quick = bench::take_flag(argc, argv, "--quick");
+  register_all(quick);
+  bench::KeepingReporter rep;
+  const int rc = bench::run_main(argc, argv, rep, quick);
+  if (rc == 0) print_table(rep);
+  return rc;
+}

@@ -1,0 +1,96 @@
+// Thread independence: the SPH step gives the same particles, bit for bit, on 1 and on 2
+// OpenMP threads (every pass is a gather that writes only its own particle, and the step's
+// reductions are max, which does not depend on the order). Checked on the gravity column,
+// elastic and Drucker-Prager (started from the K0 geostatic stress so that particles yield).
+// The speed-up on 2 cores is measured by benchmarks/bench_step, not asserted here.
+#include "scene.h"
+#include "sph_solver.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+slope::Scene column(bool yielding) {
+  std::vector<std::string> ov = {"sph.dx = 0.1"};
+  if (yielding) {
+    ov.push_back("material.model = \"drucker_prager\"");
+    ov.push_back("material.cohesion = 1.0e3");
+    ov.push_back("material.friction_angle = 20.0");
+  }
+  return slope::read_scene(std::string(SLOPE_SCENES) + "/gravity_column.toml", ov);
+}
+
+// sigma_yy = -rho g (H - y), sigma_xx = K0 sigma_yy, sigma_zz = nu (sigma_xx + sigma_yy).
+void set_geostatic_stress(sph::SphSolver& s) {
+  const slope::Scene& sc = s.scene();
+  const double nu = sc.material.poisson_ratio, k0 = nu / (1.0 - nu);
+  sph::Particles& p = s.particles();
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != sph::Kind::real) continue;
+    p.syy[i] = -sc.material.density * 9.81 * (sc.height() - p.y0[i]);
+    p.sxx[i] = k0 * p.syy[i];
+    p.szz[i] = nu * (p.sxx[i] + p.syy[i]);
+  }
+}
+
+sph::Particles run(const slope::Scene& scene, int threads, int steps, bool geostatic) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  sph::SphSolver s(scene);
+  s.setup();
+  if (geostatic) set_geostatic_stress(s);
+  for (int i = 0; i < steps; ++i) s.step();
+  omp_set_num_threads(saved);
+  return s.particles();
+}
+
+template <typename T>
+bool bitwise_equal(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+void expect_bitwise_equal(sph::Particles& a, sph::Particles& b) {
+  ASSERT_EQ(a.size(), b.size());
+  std::vector<const std::vector<double>*> fb;
+  b.for_each_double_field([&](const char*, std::vector<double>& v) { fb.push_back(&v); });
+  size_t k = 0;
+  a.for_each_double_field([&](const char* name, std::vector<double>& v) {
+    const std::vector<double>& w = *fb[k++];
+    if (bitwise_equal(v, w)) return;
+    size_t i = 0;
+    while (i < v.size() && std::memcmp(&v[i], &w[i], sizeof(double)) == 0) ++i;
+    ADD_FAILURE() << "field " << name << " differs first at particle " << i << ": " << v[i]
+                  << " (1 thread) vs " << w[i] << " (2 threads)";
+  });
+  EXPECT_TRUE(bitwise_equal(a.id, b.id));
+  EXPECT_TRUE(bitwise_equal(a.kind, b.kind));
+  EXPECT_TRUE(bitwise_equal(a.state, b.state));
+  EXPECT_TRUE(bitwise_equal(a.source, b.source));
+  EXPECT_TRUE(bitwise_equal(a.wall, b.wall));
+}
+
+}  // namespace
+
+TEST(Threads, ElasticColumnIsBitwiseEqualOnOneAndTwoThreads) {
+  const slope::Scene scene = column(false);
+  sph::Particles one = run(scene, 1, 20, false), two = run(scene, 2, 20, false);
+  expect_bitwise_equal(one, two);
+  double vmax = 0;
+  for (size_t i = 0; i < one.size(); ++i) vmax = std::max(vmax, std::abs(one.vy[i]));
+  EXPECT_GT(vmax, 0.0);  // the particles have moved: the comparison is not vacuous
+}
+
+TEST(Threads, YieldingColumnIsBitwiseEqualOnOneAndTwoThreads) {
+  const slope::Scene scene = column(true);
+  sph::Particles one = run(scene, 1, 20, true), two = run(scene, 2, 20, true);
+  expect_bitwise_equal(one, two);
+  size_t plastic = 0;
+  for (size_t i = 0; i < one.size(); ++i) plastic += one.kind[i] == sph::Kind::real && one.state[i] != 0;
+  EXPECT_GT(plastic, 0u);  // the plastic branches ran
+}
