@@ -36,6 +36,16 @@ set_tests_properties(slope_collapse PROPERTIES LABELS "quick;verification" TIMEO
 add_test(NAME slope_collapse_full COMMAND case_slope_collapse --gtest_filter=*Full*)
 set_tests_properties(slope_collapse_full PROPERTIES LABELS "full;verification" TIMEOUT 7200)
 
+slope_case(case_fos)
+if(TARGET slope-fem)
+  target_compile_definitions(case_fos PRIVATE SLOPE_FEM_BIN="$<TARGET_FILE:slope-fem>")
+  add_dependencies(case_fos slope-fem)
+endif()
+add_test(NAME factor_of_safety COMMAND case_fos --gtest_filter=-*Full*)
+set_tests_properties(factor_of_safety PROPERTIES LABELS "quick;verification" TIMEOUT 1500)
+add_test(NAME factor_of_safety_full COMMAND case_fos --gtest_filter=*Full*)
+set_tests_properties(factor_of_safety_full PROPERTIES LABELS "full;verification" TIMEOUT 7200)
+
 # Command-line behaviour: bad input exits 2 with a one-line message and writes nothing.
 add_test(NAME cli_bad_input
          COMMAND ${CMAKE_COMMAND} -DSLOPE_SPH=$<TARGET_FILE:slope-sph> -DSCENES=${SLOPE_SCENES}

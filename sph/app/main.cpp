@@ -1,6 +1,9 @@
 // slope-sph: command-line front end of the SPH solver.
 //   slope-sph run SCENE --out DIR [--set key=value ...] [--threads N] [--quiet]
-// Exit codes: 0 done, 2 bad input (one line naming file and key), 4 the run diverged.
+//   slope-sph fos SCENE --out DIR [--set key=value ...] [--parallel N] [--quiet]
+// Exit codes: 0 done, 2 bad input (one line naming file and key), 3 the strength-reduction
+// plan could not bracket the factor of safety, 4 the run diverged.
+#include "fos_analysis.h"
 #include "scene.h"
 #include "scene_run.h"
 
@@ -27,6 +30,14 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", quiet, "no progress lines");
   run->add_flag("--no-fields", no_fields, "do not write fields.h5");
 
+  int parallel = 0;
+  CLI::App* fos = app.add_subcommand("fos", "factor of safety by strength reduction (fos.json)");
+  fos->add_option("scene", scene_path, "scene file (TOML)")->required();
+  fos->add_option("--out", out_dir, "output directory (created)")->required();
+  fos->add_option("--set", overrides, "override a scene key, e.g. --set sph.dx=0.08");
+  fos->add_option("--parallel", parallel, "SRF runs at a time (default: the number of cores)");
+  fos->add_flag("--quiet", quiet, "no progress lines");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -47,6 +58,22 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "slope-sph: %s: cannot create output directory: %s\n", out_dir.c_str(),
                  ec.message().c_str());
     return 2;
+  }
+  if (fos->parsed()) {
+    sph::FosOptions fo;
+    fo.out_dir = out_dir;
+    fo.parallel_runs = parallel;
+    fo.quiet = quiet;
+    const nlohmann::json j = sph::run_factor_of_safety(scene, fo);
+    if (!j["bracketed"].get<bool>()) {
+      std::fprintf(stderr, "slope-sph: %s: cannot bracket the factor of safety: %s (%zu SRF runs; see %s/fos.json)\n",
+                   scene.file.c_str(), j["message"].get<std::string>().c_str(), j["runs"].size(), out_dir.c_str());
+      return 3;
+    }
+    std::printf("slope-sph: %s FOS = %.3f, bracket [%.3f, %.3f], %zu SRF runs, %.1f s wall; %s/fos.json\n",
+                scene.name.c_str(), j["fos"].get<double>(), j["bracket"][0].get<double>(),
+                j["bracket"][1].get<double>(), j["runs"].size(), j["wall_time_s"].get<double>(), out_dir.c_str());
+    return 0;
   }
   sph::RunOptions opt;
   opt.out_dir = out_dir;

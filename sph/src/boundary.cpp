@@ -54,7 +54,7 @@ void FreeSlipGhosts::generate(Particles& p) const {
 
 void FreeSlipGhosts::refresh(Particles& p) const {
   const size_t n = p.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (size_t g = 0; g < n; ++g) {
     if (p.kind[g] != Kind::ghost) continue;
     const size_t i = static_cast<size_t>(p.source[g]);

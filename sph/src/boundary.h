@@ -17,6 +17,7 @@
 #pragma once
 
 #include "cell_list.h"
+#include "parallel.h"
 #include "particles.h"
 #include "scene.h"
 
@@ -77,7 +78,7 @@ void DummyWallBoundary::update_stress(Particles& p, const CellList& cells,
                                       const Kernel& kernel) const {
   const size_t n = p.size();
   const double support2 = kernel.support() * kernel.support();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (size_t d = 0; d < n; ++d) {
     if (p.kind[d] != Kind::dummy) continue;
     double sxx = 0, syy = 0, sxy = 0, szz = 0, wsum = 0;

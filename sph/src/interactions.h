@@ -26,6 +26,7 @@
 #pragma once
 
 #include "cell_list.h"
+#include "parallel.h"
 #include "particles.h"
 
 #include <cmath>
@@ -54,7 +55,7 @@ void compute_kinematics(Particles& p, const CellList& cells, const Kernel& kerne
   const size_t n = p.size();
   const double support2 = kernel.support() * kernel.support();
   const bool pf = prm.plastic_factor;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (size_t i = 0; i < n; ++i) {
     if (p.kind[i] != Kind::real) continue;
     const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i];
@@ -99,7 +100,7 @@ void compute_acceleration(Particles& p, const CellList& cells, const Kernel& ker
   const bool art = !A.rxx.empty();
   const double inv_w_dx = 1.0 / kernel.W(prm.dx);
   const double h = prm.h, eta2 = 0.01 * h * h;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (size_t i = 0; i < n; ++i) {
     if (p.kind[i] != Kind::real) continue;
     const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i], rhoi = p.rho[i];

@@ -2,6 +2,7 @@
 
 #include "drucker_prager.h"
 #include "kernel.h"
+#include "parallel.h"
 #include "particle_generator.h"
 
 #include <algorithm>
@@ -132,7 +133,7 @@ void SphSolver::update_stress(double dt) {
   const DruckerPrager* dp = dp_.get();
   const ElasticModuli m = moduli_;
   const double crack_strain = scene_.sph.plastic_factor_strain;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (size_t i = 0; i < n; ++i) {
     if (p_.kind[i] != Kind::real) continue;
     const Stress s{p_.sxx[i], p_.syy[i], p_.sxy[i], p_.szz[i]};
@@ -182,7 +183,7 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
   const size_t n = p_.size();
   double vmax2 = 0.0, amax2 = 0.0;
   long bad = -1;
-#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2, bad)
+#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2, bad) if (n >= kMinParallelParticles)
   for (size_t i = 0; i < n; ++i) {
     if (p_.kind[i] != Kind::real) continue;
     p_.vx[i] += dt * p_.ax[i];

@@ -40,3 +40,20 @@ expect_bad(dx_too_large "sph.dx" ${GOOD} --set "sph.dx = 5.0")
 expect_bad(crack_outside "crack[0]" ${GOOD} --set "crack = [{from = [1.0, 1.0], to = [1.0, 3.0], width = 0.04}]")
 expect_bad(srf_no_bracket "strength_reduction.max" ${GOOD} --set "strength_reduction = {min = 2.0, max = 1.0}")
 expect_bad(missing_file "nonexistent.toml" ${WORK}/nonexistent.toml)
+
+# A strength-reduction plan that cannot bracket: exit 3, a message saying what was tried, and
+# fos.json holding the runs made.
+set(out ${WORK}/out_no_bracket)
+execute_process(COMMAND ${SLOPE_SPH} fos ${SCENES}/griffiths_lane_ex1.toml --out ${out} --quiet
+                        --set "sph.dx = 1.0" --set "strength_reduction = {min = 1.0, max = 1.1, step = 0.1, tolerance = 0.01}"
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE stdout)
+if(NOT rc EQUAL 3)
+  message(FATAL_ERROR "no_bracket: exit code ${rc}, expected 3 (${err})")
+endif()
+file(READ ${out}/fos.json fos)
+string(JSON nruns LENGTH "${fos}" runs)
+string(JSON msg GET "${fos}" message)
+if(nruns LESS 2)
+  message(FATAL_ERROR "no_bracket: fos.json holds ${nruns} runs")
+endif()
+message(STATUS "no_bracket: exit 3, ${nruns} runs kept, '${msg}'")

@@ -14,10 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "parallel.h"
+
 namespace {
 
+// dx = 0.025 m: 12800 real particles, above kMinParallelParticles, so two threads do split
+// the loops (checked below).
 slope::Scene column(bool yielding) {
-  std::vector<std::string> ov = {"sph.dx = 0.1"};
+  std::vector<std::string> ov = {"sph.dx = 0.025"};
   if (yielding) {
     ov.push_back("material.model = \"drucker_prager\"");
     ov.push_back("material.cohesion = 1.0e3");
@@ -44,6 +48,7 @@ sph::Particles run(const slope::Scene& scene, int threads, int steps, bool geost
   omp_set_num_threads(threads);
   sph::SphSolver s(scene);
   s.setup();
+  EXPECT_GE(s.particles().size(), sph::kMinParallelParticles);  // the loops do run in parallel
   if (geostatic) set_geostatic_stress(s);
   for (int i = 0; i < steps; ++i) s.step();
   omp_set_num_threads(saved);

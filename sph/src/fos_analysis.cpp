@@ -1,0 +1,225 @@
+#include "fos_analysis.h"
+
+#include "scene_run.h"
+#include "sph_solver.h"
+#include "srf_search.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+namespace sph {
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+double seconds_since(clock_type::time_point t0) {
+  return std::chrono::duration<double>(clock_type::now() - t0).count();
+}
+
+struct Criterion {
+  double u_ref;      // gamma H^2 / E, m
+  double delta_fail;
+  double settle_change;  // delta change over a window that counts as converged
+  double t_settle, t_max, damping;
+};
+
+// One SRF run from the geostatic state.
+nlohmann::json run_one_srf(const slope::Scene& scene, const SphSolver::State& geostatic,
+                           double srf, const Criterion& c) {
+  const auto t0 = clock_type::now();
+  SphSolver solver(scene);
+  solver.setup();
+  solver.restore_state(geostatic);
+  solver.set_strength_reduction(srf);
+  solver.set_damping(c.damping);
+  const size_t f = solver.feature_index();
+  const double ux0 = solver.particles().x[f], uy0 = solver.particles().y[f];
+  const double t_start = solver.time();
+  auto delta = [&]() {
+    const size_t i = solver.feature_index();
+    return std::hypot(solver.particles().x[i] - ux0, solver.particles().y[i] - uy0) / c.u_ref;
+  };
+  std::vector<std::array<double, 2>> history{{0.0, 0.0}};
+  const double sample = std::max(c.t_settle / 50.0, 1e-4);
+  double next_sample = sample;
+  std::string verdict, reason;
+  long steps = 0;
+  try {
+    while (verdict.empty()) {
+      solver.step();
+      ++steps;
+      const double t = solver.time() - t_start;
+      if (t < next_sample) continue;
+      next_sample += sample;
+      const double d = delta();
+      history.push_back({t, d});
+      if (d > c.delta_fail) {
+        verdict = "failed";
+        reason = "E|du|/(gamma H^2) exceeded delta_fail";
+        break;
+      }
+      // Change over the last t_settle / 2.
+      double change = INFINITY;
+      for (auto it = history.rbegin(); it != history.rend(); ++it)
+        if ((*it)[0] <= t - 0.5 * c.t_settle) {
+          change = d - (*it)[1];
+          break;
+        }
+      if (t >= c.t_settle && std::abs(change) < c.settle_change) {
+        verdict = "stable";
+        reason = "displacement converged";
+      } else if (t >= c.t_max) {
+        verdict = std::abs(change) < c.settle_change ? "stable" : "failed";
+        reason = verdict == "stable" ? "displacement converged at t_max" : "still moving at t_max";
+      }
+    }
+  } catch (const Diverged& e) {
+    verdict = "failed";
+    reason = std::string("diverged: ") + e.what();
+  }
+  const size_t i = solver.feature_index();
+  const double t_run = solver.time() - t_start;
+  return {{"srf", srf},
+          {"verdict", verdict},
+          {"failed", verdict == "failed"},
+          {"reason", reason},
+          {"simulated_time", t_run},
+          {"early_stop", t_run < c.t_max - 1e-12},
+          {"steps", steps},
+          {"wall_time_s", seconds_since(t0)},
+          {"final_displacement", {solver.particles().x[i] - ux0, solver.particles().y[i] - uy0}},
+          {"final_displacement_magnitude", history.back()[1] * c.u_ref},
+          {"final_normalised_displacement", history.back()[1]},
+          {"final_speed", std::hypot(solver.particles().vx[i], solver.particles().vy[i])},
+          {"history", history}};
+}
+
+}  // namespace
+
+nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions& opt) {
+  const auto t0 = clock_type::now();
+  const int workers = opt.parallel_runs > 0 ? opt.parallel_runs
+                                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const double gamma = scene.material.density * std::hypot(scene.gravity[0], scene.gravity[1]);
+  const double H = scene.height();
+
+  // Geostatic stage, once, at full strength (all cores).
+  SphSolver geo(scene);
+  geo.setup();
+  geo.set_strength_reduction(1.0);
+  geo.set_damping(scene.sph.damping >= 0 ? scene.sph.damping : geo.critical_damping());
+  const double t_geo = scene.sph.geostatic_time > 0 ? scene.sph.geostatic_time
+                                                    : 10.0 * 4.0 * H / geo.sound_speed();
+  while (geo.time() < t_geo) geo.step();
+  const SphSolver::State geostatic = geo.save_state();
+  const double geo_wall = seconds_since(t0);
+  if (!opt.quiet)
+    std::printf("[fos] geostatic stage: %.3f s simulated in %.1f s wall (%zu real particles)\n",
+                geo.time(), geo_wall, geo.real_count());
+
+  Criterion c;
+  c.u_ref = gamma * H * H / scene.material.youngs_modulus;
+  c.delta_fail = opt.delta_fail;
+  c.settle_change = opt.settle_fraction * opt.delta_fail;
+  const double period = 4.0 * H / geo.sound_speed();
+  c.t_settle = opt.settle_periods * period;
+  c.t_max = opt.max_over_settle * c.t_settle;
+  c.damping = opt.damping_fraction * geo.critical_damping();
+
+  nlohmann::json runs = nlohmann::json::array();
+  std::mutex mutex;
+  auto evaluate = [&](const std::vector<double>& srfs) {
+    std::vector<nlohmann::json> results(srfs.size());
+    std::vector<std::thread> threads;
+    const int inner = std::max(1, workers / static_cast<int>(srfs.size()));
+    for (size_t k = 0; k < srfs.size(); ++k)
+      threads.emplace_back([&, k]() {
+        omp_set_num_threads(inner);
+        results[k] = run_one_srf(scene, geostatic, srfs[k], c);
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!opt.quiet)
+          std::printf("[fos] SRF %.4f: %s after %.3f s simulated (E|du|/(gamma H^2) = %.3g), %.1f s wall\n",
+                      srfs[k], results[k]["verdict"].get<std::string>().c_str(),
+                      results[k]["simulated_time"].get<double>(),
+                      results[k]["final_normalised_displacement"].get<double>(),
+                      results[k]["wall_time_s"].get<double>());
+        std::fflush(stdout);
+      });
+    for (auto& t : threads) t.join();
+    std::vector<bool> failed;
+    for (auto& r : results) {
+      failed.push_back(r["failed"].get<bool>());
+      runs.push_back(std::move(r));
+    }
+    if (!opt.out_dir.empty()) write_json_atomically(opt.out_dir + "/fos.json", {{"runs", runs}, {"status", "running"}});
+    return failed;
+  };
+  const SrfSearchResult s = search_factor_of_safety(scene.strength_reduction, workers, evaluate);
+
+  // Savings: early stopping (simulated time not run, wall estimated at each run's own rate)
+  // and the geostatic state reused by every run after the first.
+  double sim_saved = 0.0, wall_saved = 0.0, run_wall = 0.0;
+  nlohmann::json curve = nlohmann::json::array();
+  for (const auto& r : runs) {
+    const double ts = r["simulated_time"].get<double>(), w = r["wall_time_s"].get<double>();
+    run_wall += w;
+    if (ts > 0 && ts < c.t_max) {
+      sim_saved += c.t_max - ts;
+      wall_saved += w * (c.t_max - ts) / ts;
+    }
+    curve.push_back({r["srf"], r["final_normalised_displacement"], r["final_displacement_magnitude"]});
+  }
+  std::sort(curve.begin(), curve.end());
+  nlohmann::json j;
+  j["scene"] = scene.name;
+  j["solver"] = "sph";
+  j["status"] = s.bracketed ? "bracketed" : "not_bracketed";
+  j["bracketed"] = s.bracketed;
+  if (s.bracketed) {
+    j["fos"] = s.fos;
+    j["bracket"] = {s.stable, s.failed};
+  } else {
+    j["fos"] = nullptr;
+    j["bracket"] = {std::isfinite(s.stable) ? nlohmann::json(s.stable) : nlohmann::json(nullptr),
+                    std::isfinite(s.failed) ? nlohmann::json(s.failed) : nlohmann::json(nullptr)};
+    j["message"] = s.message;
+  }
+  j["plan"] = scene.strength_reduction.plan == slope::SrfPlan::bisect ? "bisect" : "paper";
+  j["tolerance"] = scene.strength_reduction.tolerance;
+  j["criterion"] = {
+      {"text", "feature-point displacement since the geostatic state, delta = E|du|/(gamma H^2): "
+               "failed when delta > delta_fail; stable when, after t_settle, delta changed by less "
+               "than settle_fraction * delta_fail over the last t_settle/2; at t_max still moving "
+               "is failed"},
+      {"delta_fail", c.delta_fail},
+      {"settle_fraction", opt.settle_fraction},
+      {"u_ref_m", c.u_ref},
+      {"t_settle_s", c.t_settle},
+      {"t_max_s", c.t_max},
+      {"damping_per_s", c.damping},
+      {"damping_fraction_of_critical", opt.damping_fraction}};
+  j["feature_point"] = {scene.feature_point[0], scene.feature_point[1]};
+  j["particles"] = geo.real_count();
+  j["dx"] = scene.sph.dx;
+  j["geostatic"] = {{"simulated_time", geo.time()}, {"wall_time_s", geo_wall}};
+  j["runs"] = runs;
+  j["srf_runs"] = runs.size();
+  j["displacement_vs_srf"] = curve;
+  j["parallel_runs"] = workers;
+  j["savings"] = {{"early_stop_simulated_time_s", sim_saved},
+                  {"early_stop_wall_time_s_estimate", wall_saved},
+                  {"geostatic_reuse_wall_time_s", geo_wall * std::max<double>(0, runs.size() - 1)},
+                  {"srf_runs_wall_time_s", run_wall}};
+  j["wall_time_s"] = seconds_since(t0);
+  if (!opt.out_dir.empty()) write_json_atomically(opt.out_dir + "/fos.json", j);
+  return j;
+}
+
+}  // namespace sph

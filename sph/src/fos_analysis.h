@@ -1,0 +1,41 @@
+// Factor of safety by strength reduction in SPH (the paper's section 4.2, made exact).
+//
+// Owns the SPH strength-reduction procedure: one geostatic stage at full strength, then one
+// run per SRF, each restarted from that equilibrium state, judged by the feature point
+// (the crest), and the search of srf_search.h over those verdicts. Writes DIR/fos.json.
+//
+// Judgement of one SRF run, on the feature point's displacement since the geostatic state,
+// normalised as delta = E |du| / (gamma H^2) (Griffiths & Lane's dimensionless displacement):
+//   failed   as soon as delta > delta_fail (the slope is running away);
+//   stable   as soon as t >= t_settle and delta changed by less than settle_fraction *
+//            delta_fail over the last t_settle / 2 (it has converged);
+//   at t_max whichever holds for the last window: still moving (change >= settle_fraction
+//            * delta_fail) is failed, else stable.
+// t_settle = 10 periods of the fundamental mode, T1 = 4 H / c_p; t_max = 4 t_settle.
+// The runs carry light damping (a fraction of critical) so that a stable slope settles.
+#pragma once
+
+#include "scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace sph {
+
+struct FosOptions {
+  std::string out_dir;     // must exist; fos.json goes there
+  int parallel_runs = 0;   // SRF runs at a time; 0: the number of cores
+  bool quiet = false;
+  double delta_fail = 5.0;          // failure threshold on E |du| / (gamma H^2)
+  double settle_fraction = 0.02;    // stable when the last window moved less than this * delta_fail
+  double damping_fraction = 0.25;   // of critical damping, during the SRF runs
+  double settle_periods = 10.0;     // t_settle in fundamental periods
+  double max_over_settle = 4.0;     // t_max / t_settle
+};
+
+// Runs the procedure; returns fos.json's content. ["bracketed"] false: the plan could not
+// bracket (the caller exits 3).
+nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions& options);
+
+}  // namespace sph

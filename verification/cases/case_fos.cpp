@@ -1,0 +1,111 @@
+// Verification: factors of safety by strength reduction in SPH (the paper's section 4.2).
+//   - Griffiths & Lane (1999) Example 1: SPH FOS within [1.30, 1.45] (published FE 1.4,
+//     Bishop & Morgenstern 1.380; FE results range 1.36-1.42 with the mesh).
+//   - The same slope by SPH and by the FEM reference: FOS differ by no more than 0.1.
+//   - The one-crack slope: SPH FOS bracketed (compared with the paper's 1.1 in docs/fos.md).
+#include "fos_analysis.h"
+#include "record.h"
+#include "scene.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+std::string scene_path(const std::string& name) { return std::string(SLOPE_SCENES) + "/" + name; }
+
+nlohmann::json sph_fos(const std::string& file, double dx) {
+  std::ostringstream d;
+  d << "sph.dx = " << dx;
+  const slope::Scene scene = slope::read_scene(scene_path(file), {d.str()});
+  sph::FosOptions opt;
+  opt.quiet = true;
+  const nlohmann::json j = sph::run_factor_of_safety(scene, opt);
+  std::printf("SPH %s at dx = %g: FOS %s, bracket %s, %zu SRF runs, %.1f s wall "
+              "(geostatic %.1f s; early stopping saved %.1f s of simulated time, ~%.0f s wall)\n",
+              file.c_str(), dx, j["fos"].dump().c_str(), j["bracket"].dump().c_str(),
+              j["runs"].size(), j["wall_time_s"].get<double>(),
+              j["geostatic"]["wall_time_s"].get<double>(),
+              j["savings"]["early_stop_simulated_time_s"].get<double>(),
+              j["savings"]["early_stop_wall_time_s_estimate"].get<double>());
+  return j;
+}
+
+std::string resolution(double dx) {
+  std::ostringstream r;
+  r << "SPH dx = " << dx << " m";
+  return r.str();
+}
+
+void check_griffiths_lane(double dx) {
+  const nlohmann::json j = sph_fos("griffiths_lane_ex1.toml", dx);
+  ASSERT_TRUE(j["bracketed"].get<bool>()) << j.value("message", "");
+  EXPECT_LE(j["bracket"][1].get<double>() - j["bracket"][0].get<double>(), 0.01 + 1e-9);
+  EXPECT_TRUE(verification::write_record(
+      {"griffiths_lane_ex1_sph", "fos", j["fos"].get<double>(), "range", 1.30, 1.45,
+       "published: Griffiths & Lane (1999) FE 1.4, Bishop & Morgenstern 1.380", resolution(dx),
+       j["wall_time_s"].get<double>()}));
+}
+
+}  // namespace
+
+TEST(FactorOfSafety, GriffithsLaneExample1) { check_griffiths_lane(0.5); }
+
+TEST(FactorOfSafetyFull, GriffithsLaneExample1Fine) { check_griffiths_lane(0.25); }
+
+TEST(FactorOfSafety, OneCrackSlopeIsBracketed) {
+  const nlohmann::json j = sph_fos("slope_one_crack.toml", 0.08);
+  ASSERT_TRUE(j["bracketed"].get<bool>()) << j.value("message", "");
+  const double fos = j["fos"].get<double>();
+  // Third opinion: Bishop's simplified method gives 3.42 for this slope (docs/lem.md); SPH
+  // and limit equilibrium should agree to within the 10 % that separates methods here.
+  EXPECT_TRUE(verification::write_record({"slope_one_crack_sph", "fos", fos, "range", 3.42 * 0.9,
+                                          3.42 * 1.1, "LEM: Bishop simplified 3.42 (paper: 1.1)",
+                                          resolution(0.08), j["wall_time_s"].get<double>()}));
+}
+
+#ifdef SLOPE_FEM_BIN
+namespace {
+
+double fem_fos(const std::string& file, double element_size) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("slope_fem_fos_" + std::to_string(::getpid()));
+  std::ostringstream cmd;
+  cmd << SLOPE_FEM_BIN << " fos " << scene_path(file) << " --out " << out.string()
+      << " --set \"fem.element_size = " << element_size << "\" > " << out.string() << ".log 2>&1";
+  const int rc = std::system(cmd.str().c_str());
+  EXPECT_EQ(rc, 0) << cmd.str();
+  nlohmann::json j;
+  std::ifstream(out / "fos.json") >> j;
+  std::filesystem::remove_all(out);
+  std::filesystem::remove(out.string() + ".log");
+  std::printf("FEM %s at h = %g: FOS %.4f, bracket %s\n", file.c_str(), element_size,
+              j["fos"].get<double>(), j["bracket"].dump().c_str());
+  return j["fos"].get<double>();
+}
+
+}  // namespace
+
+TEST(FactorOfSafety, SphAgreesWithFemOnGriffithsLane) {
+  const double sph = sph_fos("griffiths_lane_ex1.toml", 0.5)["fos"].get<double>();
+  const double fem = fem_fos("griffiths_lane_ex1.toml", 1.0);
+  EXPECT_TRUE(verification::write_record({"griffiths_lane_ex1_sph_vs_fem", "abs_fos_difference",
+                                          std::abs(sph - fem), "max", 0, 0.1,
+                                          "the other solver: FEM reference (h = 1 m)",
+                                          resolution(0.5), 0.0}));
+}
+
+TEST(FactorOfSafetyFull, SphAgreesWithFemOnOneCrackSlope) {
+  const double sph = sph_fos("slope_one_crack.toml", 0.04)["fos"].get<double>();
+  const double fem = fem_fos("slope_one_crack.toml", 0.1);
+  EXPECT_TRUE(verification::write_record({"slope_one_crack_sph_vs_fem", "abs_fos_difference",
+                                          std::abs(sph - fem), "max", 0, 0.1,
+                                          "the other solver: FEM reference (h = 0.1 m)",
+                                          resolution(0.04), 0.0}));
+}
+#endif
