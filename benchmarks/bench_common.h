@@ -61,9 +61,10 @@ inline double lattice_extent(size_t n) {
   return std::ceil(std::sqrt(static_cast<double>(n))) * kDx;
 }
 
+// The solver's grid: cells of side h = support / 2, neighbours within two cells.
 inline sph::CellList lattice_cells(size_t n) {
   const double L = lattice_extent(n);
-  return sph::CellList(-kDx, L + kDx, -kDx, L + kDx, kSupport);
+  return sph::CellList(-kDx, L + kDx, -kDx, L + kDx, 0.5 * kSupport, 2);
 }
 
 // Bytes held by the particle arrays (capacity, not size: what the process really holds).

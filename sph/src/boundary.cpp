@@ -32,6 +32,8 @@ void FreeSlipGhosts::generate(Particles& p) const {
   p.remove_ghosts();
   if (lines_.empty()) return;
   const size_t n = p.size();
+  // First the mirror pairs (source, line), then one resize for all the ghosts.
+  std::vector<std::pair<uint32_t, uint16_t>> mirrors;
   for (size_t l = 0; l < lines_.size(); ++l) {
     const MirrorLine& m = lines_[l];
     for (size_t i = 0; i < n; ++i) {
@@ -40,14 +42,22 @@ void FreeSlipGhosts::generate(Particles& p) const {
       if (d < 0.0 || d >= range_) continue;
       const double s = rx * m.tx + ry * m.ty;
       if (s < -margin_ || s > m.length + margin_) continue;
-      const size_t g = p.add(Kind::ghost, p.x[i] - 2.0 * d * m.nx, p.y[i] - 2.0 * d * m.ny,
-                             p.mass[i], p.rho[i]);
-      p.source[g] = static_cast<int32_t>(i);
-      p.wall[g] = static_cast<int16_t>(l);
-      p.id[g] = p.id[i];
-      p.x0[g] = p.x0[i];
-      p.y0[g] = p.y0[i];
+      mirrors.emplace_back(static_cast<uint32_t>(i), static_cast<uint16_t>(l));
     }
+  }
+  p.resize(n + mirrors.size());
+  for (size_t k = 0; k < mirrors.size(); ++k) {
+    const size_t g = n + k, i = mirrors[k].first;
+    const MirrorLine& m = lines_[mirrors[k].second];
+    const double d = (p.x[i] - m.ax) * m.nx + (p.y[i] - m.ay) * m.ny;
+    p.x[g] = p.x[i] - 2.0 * d * m.nx;
+    p.y[g] = p.y[i] - 2.0 * d * m.ny;
+    p.kind[g] = Kind::ghost;
+    p.source[g] = static_cast<int32_t>(i);
+    p.wall[g] = static_cast<int16_t>(mirrors[k].second);
+    p.id[g] = p.id[i];
+    p.x0[g] = p.x0[i];
+    p.y0[g] = p.y0[i];
   }
   refresh(p);
 }

@@ -5,8 +5,8 @@
 
 namespace sph {
 
-CellList::CellList(double xmin, double xmax, double ymin, double ymax, double cell)
-    : xmin_(xmin), ymin_(ymin), cell_(cell), inv_cell_(1.0 / cell) {
+CellList::CellList(double xmin, double xmax, double ymin, double ymax, double cell, int reach)
+    : xmin_(xmin), ymin_(ymin), cell_(cell), inv_cell_(1.0 / cell), reach_(reach) {
   nx_ = std::max(1, static_cast<int>(std::ceil((xmax - xmin) / cell)));
   ny_ = std::max(1, static_cast<int>(std::ceil((ymax - ymin) / cell)));
   start_.assign(static_cast<size_t>(nx_) * ny_ + 1, 0);

@@ -1,6 +1,8 @@
 // Cell-linked-list neighbour search, with particles sorted by cell (DualSPHysics style).
 //
-// Owns the background grid (cell size = kernel support) and the cell ranges. `sort()` computes
+// Owns the background grid and the cell ranges. With cells of side support / reach, the
+// neighbours of a particle lie in the (2 reach + 1)^2 cells around it; the solver uses
+// reach 2 (cells of side h), which tests 30 % fewer candidates than cells of side 2h. `sort()` computes
 // each particle's cell, counting-sorts them and reorders every particle field, so that the
 // particles of a cell, and of a row of three neighbouring cells, are contiguous in memory.
 // A brute-force search is kept for tests.
@@ -22,8 +24,9 @@ struct ParticleEscaped : std::runtime_error {
 
 class CellList {
 public:
-  // Grid covering [xmin, xmax] x [ymin, ymax] with square cells of side `cell` (>= support).
-  CellList(double xmin, double xmax, double ymin, double ymax, double cell);
+  // Grid covering [xmin, xmax] x [ymin, ymax] with square cells of side `cell`; neighbours
+  // within reach * cell are found.
+  CellList(double xmin, double xmax, double ymin, double ymax, double cell, int reach = 1);
 
   // Sorts the particles by cell (reordering all their fields) and builds the cell ranges.
   // Throws ParticleEscaped if a particle lies outside the grid or is not finite.
@@ -37,12 +40,13 @@ public:
   int ny() const { return ny_; }
   double cell_size() const { return cell_; }
 
-  // Calls f(j) for every particle j in the 3x3 cells around (px, py); j may be i itself.
+  // Calls f(j) for every particle j in the cells within `reach` of (px, py)'s cell; j may be
+  // i itself. The cells of one row are contiguous in memory: one range per row.
   template <typename F>
   void for_each_candidate(double px, double py, F&& f) const {
     const int cx = cell_x(px), cy = cell_y(py);
-    const int x_lo = cx > 0 ? cx - 1 : 0, x_hi = cx + 1 < nx_ ? cx + 1 : nx_ - 1;
-    const int y_lo = cy > 0 ? cy - 1 : 0, y_hi = cy + 1 < ny_ ? cy + 1 : ny_ - 1;
+    const int x_lo = cx > reach_ ? cx - reach_ : 0, x_hi = cx + reach_ < nx_ ? cx + reach_ : nx_ - 1;
+    const int y_lo = cy > reach_ ? cy - reach_ : 0, y_hi = cy + reach_ < ny_ ? cy + reach_ : ny_ - 1;
     for (int yy = y_lo; yy <= y_hi; ++yy) {
       const uint32_t begin = start_[yy * nx_ + x_lo], end = start_[yy * nx_ + x_hi + 1];
       for (uint32_t j = begin; j < end; ++j) f(j);
@@ -54,7 +58,7 @@ public:
 
 private:
   double xmin_, ymin_, cell_, inv_cell_;
-  int nx_, ny_;
+  int nx_, ny_, reach_;
   std::vector<uint32_t> start_;
   std::vector<uint32_t> cell_of_, order_, count_;
   void compute_cells(const Particles& p);

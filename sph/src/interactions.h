@@ -55,6 +55,8 @@ void compute_kinematics(Particles& p, const CellList& cells, const Kernel& kerne
   const size_t n = p.size();
   const double support2 = kernel.support() * kernel.support();
   const bool pf = prm.plastic_factor;
+  p.vol.resize(n);
+  for (size_t i = 0; i < n; ++i) p.vol[i] = p.mass[i] / p.rho[i];
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (size_t i = 0; i < n; ++i) {
     if (p.kind[i] != Kind::real) continue;
@@ -68,7 +70,7 @@ void compute_kinematics(Particles& p, const CellList& cells, const Kernel& kerne
       const double F = kernel.F(std::sqrt(r2));
       const double gxw = F * rx, gyw = F * ry;
       const double dvx = p.vx[j] - vxi, dvy = p.vy[j] - vyi;
-      const double vol = p.mass[j] / p.rho[j];
+      const double vol = p.vol[j];
       lxx += vol * dvx * gxw;
       lxy += vol * dvx * gyw;
       lyx += vol * dvy * gxw;

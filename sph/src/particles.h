@@ -19,8 +19,8 @@ struct Particles {
   std::vector<double> x, y, vx, vy, ax, ay;
   // Reference (initial) position, m: displacements and exact solutions use it.
   std::vector<double> x0, y0;
-  // Density (kg/m^3), its rate, and mass (kg per m of thickness).
-  std::vector<double> rho, drho, mass;
+  // Density (kg/m^3), its rate, mass (kg per m of thickness) and volume m / rho (m^2).
+  std::vector<double> rho, drho, mass, vol;
   // Cauchy stress, Pa, tension positive; zz is out of plane.
   std::vector<double> sxx, syy, sxy, szz;
   // Velocity gradient L_ab = d v_a / d x_b, 1/s.
@@ -59,7 +59,7 @@ struct Particles {
   // reordering need not move them.
   template <typename F>
   void for_each_scratch_field(F&& f) {
-    f("ax", ax); f("ay", ay); f("drho", drho);
+    f("ax", ax); f("ay", ay); f("drho", drho); f("vol", vol);
     f("L_xx", lxx); f("L_xy", lxy); f("L_yx", lyx); f("L_yy", lyy);
   }
   template <typename F>

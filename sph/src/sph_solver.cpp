@@ -64,7 +64,7 @@ void SphSolver::setup() {
   const double support = 2.0 * h_;
   const double margin = scene_.sph.ghost_range * h_ + kDummyLayers * dx_ + 2.0 * support;
   cells_.emplace(xmin - margin, xmax + margin, ymin - margin,
-                 ymax + margin + 0.5 * scene_.height(), support);
+                 ymax + margin + 0.5 * scene_.height(), 0.5 * support, 2);
   dummies_.emplace(scene_.sph.boundary, scene_.gravity, dx_, scene_.height());
   params_.wall_repulsion = !dummies_->treated();
   params_.repulsion_D = dummies_->repulsion_strength();
