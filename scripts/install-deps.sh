@@ -10,7 +10,7 @@ packages=(
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev libhdf5-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libnanoflann-dev
   valgrind
-  python3-matplotlib python3-h5py python3-numpy
+  python3-matplotlib python3-h5py python3-numpy chromium
 )
 if [ "${1:-}" != "--no-fem" ]; then
   packages+=(libdeal.ii-dev)

@@ -1,0 +1,156 @@
+#!/usr/bin/env bash
+# Runs what the comparison report needs and writes each step into RESULTS_DIR/<step>/.
+#
+#   reports/run_comparison.sh RESULTS_DIR [--quick] [--threads N] [--no-bench] [--build DIR]
+#
+#     --quick      tiny resolutions (the ctest fixture, well under a minute)
+#     --threads N  OpenMP threads of slope-sph (default 1: the machines are shared)
+#     --no-bench   do not run the quick micro-benchmarks (the report then shows the latest
+#                  benchmark JSON it finds under RESULTS_DIR/bench, or "not available")
+#     --build DIR  the CMake build holding bin/slope-sph, slope-fem, slope-lem (default: build)
+#
+# A step that finished has RESULTS_DIR/<step>/.done and is skipped on a rerun, so a rerun is
+# cheap; delete a step's folder to redo it. A step that fails is logged (RESULTS_DIR/<step>/log)
+# and the others go on; the exit status is 1 when any step failed. `slope-sph fos` steps run only
+# when the slope-sph binary has that subcommand. The full set takes about 8-10 minutes on a
+# shared 2-core machine. Then: /usr/bin/python3 reports/make_report.py RESULTS_DIR OUT_DIR
+set -uo pipefail
+src=$(cd "$(dirname "$0")/.." && pwd)
+results=""; quick=0; threads=1; bench=1; build="$src/build"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) quick=1 ;;
+    --threads) threads=$2; shift ;;
+    --no-bench) bench=0 ;;
+    --build) build=$(cd "$2" && pwd); shift ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -*) echo "run_comparison: unknown option $1" >&2; exit 2 ;;
+    *) results=$1 ;;
+  esac
+  shift
+done
+[ -n "$results" ] || { sed -n '2,17p' "$0"; exit 2; }
+mkdir -p "$results" || exit 2
+results=$(cd "$results" && pwd)
+sph="$build/bin/slope-sph"; fem="$build/bin/slope-fem"; lem="$build/bin/slope-lem"
+for b in "$sph" "$fem" "$lem"; do
+  [ -x "$b" ] || { echo "run_comparison: $b missing: build first (./test.sh or scripts/build.sh)" >&2; exit 2; }
+done
+scenes="$src/verification/scenes"
+cd "$src" || exit 2   # summary.json records the scene path relative to the repository
+failed=()
+sph_has_fos=0
+"$sph" fos --help > /dev/null 2>&1 && sph_has_fos=1
+
+# step NAME KIND -- COMMAND...: runs COMMAND with its output in RESULTS_DIR/NAME/ (the token
+# @OUT in COMMAND is replaced by that folder) unless NAME/.done exists. KIND is recorded in
+# NAME/meta.json together with the command, for the report.
+step() {
+  local name=$1 kind=$2; shift 3
+  local dir="$results/$name"
+  if [ -f "$dir/.done" ]; then echo "run_comparison: $name: done before, skipped"; return 0; fi
+  rm -rf "$dir"; mkdir -p "$dir"
+  local args=() a
+  for a in "$@"; do args+=("${a//@OUT/$dir}"); done
+  printf '{"step": "%s", "kind": "%s", "command": [' "$name" "$kind" > "$dir/meta.json"
+  local first=1
+  for a in "$@"; do
+    [ $first -eq 1 ] || printf ', ' >> "$dir/meta.json"; first=0
+    a=${a//\\/\\\\}; a=${a//\"/\\\"}
+    printf '"%s"' "${a//$src\//}" >> "$dir/meta.json"
+  done
+  printf ']}\n' >> "$dir/meta.json"
+  echo "run_comparison: $name ..."
+  local t0=$SECONDS
+  if "${args[@]}" > "$dir/log" 2>&1; then
+    touch "$dir/.done"; echo "run_comparison: $name done in $((SECONDS - t0)) s"
+  else
+    local rc=$?
+    # slope-fem fos exits 3 when the plan cannot bracket; its fos.json still holds the runs.
+    echo "run_comparison: $name FAILED (exit $rc), see $dir/log" >&2; tail -5 "$dir/log" >&2
+    failed+=("$name")
+  fi
+}
+
+S=("$sph" run --threads "$threads" --quiet)
+if [ $quick -eq 1 ]; then
+  col_dx=(0.16 0.08); col_fine=0.08; fem_h=(0.4 0.2); slope_dx=0.16; slope_end=1.0; slope_int=0.25
+  gl_h=(2.0); one_h=0.4; gl_sph_dx=(1.0); one_sph_dx=0.2
+else
+  col_dx=(0.16 0.08 0.04); col_fine=0.04; fem_h=(0.4 0.2 0.1); slope_dx=0.08; slope_end=3.0; slope_int=0.5
+  gl_h=(2.0 1.0 0.5); one_h=0.1; gl_sph_dx=(1.0 0.7 0.5); one_sph_dx=0.08
+fi
+
+# 1. Gravity column: SPH treated at every dx, untreated at the finest; FEM at every h.
+for dx in "${col_dx[@]}"; do
+  step "column_sph_treated_dx$dx" column_sph -- "${S[@]}" "$scenes/gravity_column.toml" --out @OUT \
+    --set "sph.dx = $dx"
+done
+step "column_sph_untreated_dx$col_fine" column_sph -- "${S[@]}" "$scenes/gravity_column.toml" \
+  --out @OUT --set "sph.dx = $col_fine" --set 'sph.boundary_treatment = "untreated"'
+for h in "${fem_h[@]}"; do
+  step "column_fem_h$h" column_fem -- "$fem" run "$scenes/gravity_column.toml" --out @OUT \
+    --set "fem.element_size = $h"
+done
+
+# 2. Collapses (SRF 3.8 from the scenes), about six snapshots.
+for s in one_crack three_cracks; do
+  step "${s}_sph_dx$slope_dx" collapse_sph -- "${S[@]}" "$scenes/slope_$s.toml" --out @OUT \
+    --set "sph.dx = $slope_dx" --set "sph.end_time = $slope_end" \
+    --set "sph.output_interval = $slope_int"
+done
+
+# 3. Factors of safety: LEM, FEM (G&L at every h; one crack with the settings of
+#    docs/fem_reference.md), SPH when slope-sph has `fos`.
+step gl_lem lem -- "$lem" "$scenes/griffiths_lane_ex1.toml" --out @OUT/lem.json
+step one_crack_lem lem -- "$lem" "$scenes/slope_one_crack.toml" --out @OUT/lem.json
+for h in "${gl_h[@]}"; do
+  step "gl_fem_fos_h$h" fos_fem -- "$fem" fos "$scenes/griffiths_lane_ex1.toml" --out @OUT \
+    --set "fem.element_size = $h"
+done
+step "one_crack_fem_fos_h$one_h" fos_fem -- "$fem" fos "$scenes/slope_one_crack.toml" --out @OUT \
+  --set "fem.element_size = $one_h" --set "fem.max_iterations = 100" --set "fem.load_steps = 4"
+if [ $sph_has_fos -eq 1 ]; then
+  F=("$sph" fos)
+  "$sph" fos --help 2>&1 | grep -q -- --threads && F+=(--threads "$threads")
+  "$sph" fos --help 2>&1 | grep -q -- --parallel && F+=(--parallel "$threads")
+  "$sph" fos --help 2>&1 | grep -q -- --quiet && F+=(--quiet)
+  for dx in "${gl_sph_dx[@]}"; do
+    step "gl_sph_fos_dx$dx" fos_sph -- "${F[@]}" "$scenes/griffiths_lane_ex1.toml" --out @OUT \
+      --set "sph.dx = $dx"
+  done
+  step "one_crack_sph_fos_dx$one_sph_dx" fos_sph -- "${F[@]}" "$scenes/slope_one_crack.toml" \
+    --out @OUT --set "sph.dx = $one_sph_dx"
+else
+  echo "run_comparison: slope-sph has no 'fos' subcommand yet: SPH factors of safety skipped"
+fi
+
+# 4. Micro-benchmarks (quick set, about 30 s; in --quick mode two tiny neighbour-search
+#    benchmarks, run directly so that nothing is rebuilt).
+if [ $bench -eq 1 ]; then
+  if [ $quick -eq 1 ]; then
+    if [ -x "$build/bin/bench_neighbours" ]; then
+      step bench bench -- "$build/bin/bench_neighbours" --benchmark_out=@OUT/bench_neighbours.json \
+        --benchmark_out_format=json --benchmark_color=false \
+        '--benchmark_filter=(CellList|Nanoflann)/Query/1000/' --benchmark_min_time=0.01
+    else
+      echo "run_comparison: $build/bin/bench_neighbours missing: benchmarks skipped"
+    fi
+  else
+    step bench bench -- "$src/benchmarks/run_benchmarks.sh" @OUT --quick --build "$build"
+  fi
+fi
+
+# 5. Verification records: those the ctest cases wrote (a copy, refreshed every run), and the
+#    report's own comparison records computed from the results above.
+rm -rf "$results/records/ctest"
+if compgen -G "$build/records/*.json" > /dev/null; then
+  mkdir -p "$results/records/ctest" && cp "$build"/records/*.json "$results/records/ctest/"
+fi
+/usr/bin/python3 "$src/reports/write_records.py" "$results" || failed+=(records)
+
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "run_comparison: failed steps: ${failed[*]}" >&2
+  exit 1
+fi
+echo "run_comparison: results in $results"

@@ -1,0 +1,114 @@
+#!/usr/bin/python3
+"""The comparison report's own verification records, from the results of run_comparison.sh.
+
+    /usr/bin/python3 reports/write_records.py RESULTS_DIR
+
+Writes RESULTS_DIR/records/report/<case>__<metric>.json in the format of
+verification/cases/record.h (case, metric, value, tolerance {kind, lower, upper}, reference,
+verdict, resolution, wall_time_s) and prints one line per record. A record whose inputs are
+missing is not written. Exit status 0 (the verdicts are for the report, not for this script).
+"""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import results as R  # noqa: E402
+
+
+def passed(value, kind, lower, upper):
+    if kind == "max":
+        return value <= upper
+    if kind == "min":
+        return value >= lower
+    return lower <= value <= upper
+
+
+def write(outdir, case, metric, value, kind, lower, upper, reference, resolution, wall):
+    import json
+    ok = passed(value, kind, lower, upper)
+    rec = {"case": case, "metric": metric, "value": float(value),
+           "tolerance": {"kind": kind, "lower": float(lower), "upper": float(upper)},
+           "reference": reference, "verdict": "pass" if ok else "fail",
+           "resolution": resolution, "wall_time_s": float(wall)}
+    os.makedirs(outdir, exist_ok=True)
+    with open(os.path.join(outdir, f"{case}__{metric}.json"), "w") as f:
+        json.dump(rec, f, indent=2)
+        f.write("\n")
+    print(f"[record] {case:34s} {metric:28s} {value:12.6g}  {'PASS' if ok else 'FAIL'}  [{resolution}]")
+
+
+def main(results):
+    out = os.path.join(results, "records", "report")
+    if os.path.isdir(out):
+        for f in os.listdir(out):
+            os.remove(os.path.join(out, f))
+
+    # Gravity column, finest SPH (treated) and FEM; boundary-treatment contrast.
+    sph = [(R.number_suffix(d, "_dx"), R.sph_summary(d)) for d in
+           R.step_dirs(results, "column_sph_treated_dx")]
+    sph = sorted([t for t in sph if t[1] and t[0]], key=lambda t: t[0])
+    if sph:
+        dx, s = sph[0]
+        v = s["verification"]
+        write(out, "report_column_sph", "sigma_yy_rel_l2", v["sigma_yy_rel_l2"], "max", 0, 0.02,
+              "exact: sigma_yy = -rho g (H - y)", f"dx = {dx:g} m", s["wall_time_s"])
+        unt = R.step_dirs(results, f"column_sph_untreated_dx{dx:g}")
+        su = R.sph_summary(unt[0]) if unt else None
+        if su:
+            ratio = (su["verification"]["bottom_rows_max_rel_dev"] /
+                     max(v["bottom_rows_max_rel_dev"], 1e-300))
+            write(out, "report_column_boundary", "untreated_over_treated", ratio, "min", 3.0, 0,
+                  "paper Fig. 4A vs 4B: treatment removes the base error", f"dx = {dx:g} m",
+                  su["wall_time_s"])
+    fem = [(R.number_suffix(d, "_h"), R.fem_summary(d)) for d in R.step_dirs(results, "column_fem_h")]
+    fem = sorted([t for t in fem if t[1] and t[0]], key=lambda t: t[0])
+    if fem:
+        h, s = fem[0]
+        write(out, "report_column_fem", "sigma_yy_rel_l2", s["verification"]["sigma_yy_rel_l2"],
+              "max", 0, 0.005, "exact: sigma_yy = -rho g (H - y)", f"h = {h:g} m",
+              s["run"]["wall_time_s"])
+
+    # Griffiths & Lane Example 1: FEM at each h, LEM; SPH against FEM when available.
+    gl_fem = R.finished_fem_fos(results, "gl_fem_fos_h")
+    for h, d, j in gl_fem:
+        if j.get("fos") is None:
+            continue
+        write(out, f"report_gl_fem_h{h:g}", "fos_rel_dev_from_chart",
+              abs(j["fos"] / R.GL_BISHOP_PUBLISHED - 1), "max", 0, 0.05,
+              f"published: Bishop & Morgenstern {R.GL_BISHOP_PUBLISHED} (G&L 1999); FOS {j['fos']:.4f}",
+              f"h = {h:g} m", R.fos_wall(j))
+    lem_dirs = R.step_dirs(results, "gl_lem")
+    lem = R.lem_json(lem_dirs[0]) if lem_dirs else None
+    if lem:
+        write(out, "report_gl_lem", "fos_rel_dev_from_chart", abs(lem["fos"] / R.GL_BISHOP_PUBLISHED - 1),
+              "max", 0, 0.03, f"published: Bishop & Morgenstern {R.GL_BISHOP_PUBLISHED}; FOS {lem['fos']:.4f}",
+              f"{R.n_slices(lem)} slices", 0)
+    gl_sph = R.finished_sph_fos(results, "gl_sph_fos_dx")
+    if gl_sph and gl_fem and gl_fem[-1][2].get("fos"):
+        ref = gl_fem[-1][2]["fos"]
+        for dx, d, j in gl_sph:
+            if j.get("fos") is None:
+                continue
+            write(out, f"report_gl_sph_dx{dx:g}", "fos_rel_dev_from_fem", abs(j["fos"] / ref - 1),
+                  "max", 0, 0.10, f"other solver: FEM FOS {ref:.4f} (h = {gl_fem[-1][0]:g} m); SPH {j['fos']:.4f}",
+                  f"dx = {dx:g} m", R.fos_wall(j))
+
+    # One-crack slope: FEM and SPH against the LEM.
+    one_lem_dirs = R.step_dirs(results, "one_crack_lem")
+    one_lem = R.lem_json(one_lem_dirs[0]) if one_lem_dirs else None
+    for prefix, label, key in (("one_crack_fem_fos_h", "fem", "h"), ("one_crack_sph_fos_dx", "sph", "dx")):
+        runs = (R.finished_fem_fos if label == "fem" else R.finished_sph_fos)(results, prefix)
+        for size, d, j in runs:
+            if one_lem is None or j.get("fos") is None:
+                continue
+            write(out, f"report_one_crack_{label}_{key}{size:g}", "fos_rel_dev_from_lem",
+                  abs(j["fos"] / one_lem["fos"] - 1), "max", 0, 0.10,
+                  f"other method: Bishop LEM {one_lem['fos']:.3f}; {label.upper()} {j['fos']:.3f}",
+                  f"{key} = {size:g} m", R.fos_wall(j))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        print(__doc__)
+        sys.exit(2)
+    main(sys.argv[1])
