@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -351,6 +352,7 @@ double Scene::height() const {
 
 Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
   toml::table root;
+  if (!std::ifstream(path).good()) throw SceneError(path, "<file>", "cannot be opened for reading");
   try {
     root = toml::parse_file(path);
   } catch (const toml::parse_error& e) {

@@ -57,3 +57,28 @@ if(nruns LESS 2)
   message(FATAL_ERROR "no_bracket: fos.json holds ${nruns} runs")
 endif()
 message(STATUS "no_bracket: exit 3, ${nruns} runs kept, '${msg}'")
+
+# A diverging run (a sideways gravity of 3e5 m/s^2 throws the column out of the domain) stops
+# with exit 4 and a message naming the particle, where and when, and keeps what it wrote.
+set(out ${WORK}/out_diverged)
+execute_process(COMMAND ${SLOPE_SPH} run ${SCENES}/gravity_column.toml --out ${out} --quiet
+                        --set "sph.dx = 0.1" --set "loading.gravity = [3.0e5, -9.81]"
+                        --set "sph.output_interval = 0.001"
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE stdout)
+if(NOT rc EQUAL 4)
+  message(FATAL_ERROR "diverged: exit code ${rc}, expected 4 (${err})")
+endif()
+if(NOT err MATCHES "diverged at t = [0-9.e-]+ s \\(step [0-9]+\\): particle [0-9]+ left the domain at \\(")
+  message(FATAL_ERROR "diverged: message does not say which particle, where and when: ${err}")
+endif()
+if(NOT EXISTS ${out}/fields.h5 OR NOT EXISTS ${out}/fields.xdmf)
+  message(FATAL_ERROR "diverged: the fields written before the divergence are gone")
+endif()
+file(READ ${out}/summary.json summary)
+string(JSON status GET "${summary}" status)
+string(JSON snapshots GET "${summary}" outputs snapshots)
+if(NOT status STREQUAL "diverged" OR snapshots LESS 2)
+  message(FATAL_ERROR "diverged: summary says ${status} with ${snapshots} snapshots")
+endif()
+string(STRIP "${err}" err)
+message(STATUS "diverged: exit 4, ${snapshots} snapshots kept, '${err}'")
