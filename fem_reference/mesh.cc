@@ -69,13 +69,7 @@ double element_size(const Scene& scene) {
 
 QuadMesh build_quad_mesh(const Scene& s) {
   const double h = element_size(s);
-  double ymin = INFINITY, ymax = -INFINITY, xmin = INFINITY, xmax = -INFINITY;
-  for (const Vec2& p : s.polygon) {
-    ymin = std::min(ymin, p[1]);
-    ymax = std::max(ymax, p[1]);
-    xmin = std::min(xmin, p[0]);
-    xmax = std::max(xmax, p[0]);
-  }
+  const auto [xmin, xmax, ymin, ymax] = bounding_box(s.polygon);
   const double H = ymax - ymin;
   if (!(h > 0) || h > 0.5 * std::min(H, xmax - xmin))
     throw SceneError(s.file, "fem.element_size", "must be in (0, half the domain's smaller extent]");

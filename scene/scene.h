@@ -132,6 +132,10 @@ struct Scene {
 Scene read_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // Geometry queries shared by both solvers.
+struct BoundingBox {
+  double xmin, xmax, ymin, ymax;
+};
+BoundingBox bounding_box(const std::vector<Vec2>& polygon);
 bool point_in_polygon(const std::vector<Vec2>& polygon, const Vec2& p);
 bool point_in_crack(const Crack& crack, const Vec2& p);
 // Inside the polygon and outside every crack.

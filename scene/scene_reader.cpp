@@ -295,13 +295,7 @@ void read_strength_reduction(TableReader& r, StrengthReduction& s) {
 }
 
 void validate_geometry(const std::string& file, Scene& s) {
-  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
-  for (const Vec2& p : s.polygon) {
-    xmin = std::min(xmin, p[0]);
-    xmax = std::max(xmax, p[0]);
-    ymin = std::min(ymin, p[1]);
-    ymax = std::max(ymax, p[1]);
-  }
+  const auto [xmin, xmax, ymin, ymax] = bounding_box(s.polygon);
   const double tol = 1e-9 * std::max(xmax - xmin, ymax - ymin);
   if (s.sph.dx * 2 > std::min(xmax - xmin, ymax - ymin))
     throw SceneError(file, "sph.dx", "larger than half the domain (" + format_number(s.sph.dx) + " m)");
@@ -341,13 +335,20 @@ void validate_geometry(const std::string& file, Scene& s) {
 
 }  // namespace
 
-double Scene::height() const {
-  double lo = INFINITY, hi = -INFINITY;
+BoundingBox bounding_box(const std::vector<Vec2>& polygon) {
+  BoundingBox b{INFINITY, -INFINITY, INFINITY, -INFINITY};
   for (const Vec2& p : polygon) {
-    lo = std::min(lo, p[1]);
-    hi = std::max(hi, p[1]);
+    b.xmin = std::min(b.xmin, p[0]);
+    b.xmax = std::max(b.xmax, p[0]);
+    b.ymin = std::min(b.ymin, p[1]);
+    b.ymax = std::max(b.ymax, p[1]);
   }
-  return hi - lo;
+  return b;
+}
+
+double Scene::height() const {
+  const BoundingBox b = bounding_box(polygon);
+  return b.ymax - b.ymin;
 }
 
 Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {

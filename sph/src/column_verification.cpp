@@ -7,11 +7,8 @@
 namespace sph {
 
 ColumnErrors gravity_column_errors(const Particles& p, const slope::Scene& scene, double dx) {
-  double base = INFINITY, top = -INFINITY;
-  for (const auto& v : scene.polygon) {
-    base = std::min(base, v[1]);
-    top = std::max(top, v[1]);
-  }
+  const slope::BoundingBox box = slope::bounding_box(scene.polygon);
+  const double base = box.ymin, top = box.ymax;
   const double nu = scene.material.poisson_ratio;
   ColumnErrors e;
   e.k0 = scene.plane == slope::PlaneMode::strain ? nu / (1.0 - nu) : nu;

@@ -20,15 +20,11 @@ double distance_to_segment(double px, double py, const std::array<double, 2>& a,
 
 FailureTracker::FailureTracker(const slope::Scene& scene, double dx, double eps_threshold)
     : scene_(scene), dx_(dx), eps_(eps_threshold) {
-  double xmax = -INFINITY;
-  xmin_ = ymin_ = INFINITY;
-  ymax_ = -INFINITY;
-  for (const auto& v : scene.polygon) {
-    xmin_ = std::min(xmin_, v[0]);
-    xmax = std::max(xmax, v[0]);
-    ymin_ = std::min(ymin_, v[1]);
-    ymax_ = std::max(ymax_, v[1]);
-  }
+  const slope::BoundingBox box = slope::bounding_box(scene.polygon);
+  xmin_ = box.xmin;
+  ymin_ = box.ymin;
+  ymax_ = box.ymax;
+  const double xmax = box.xmax;
   ni_ = static_cast<int>(std::round((xmax - xmin_) / dx)) + 1;
   nj_ = static_cast<int>(std::round((ymax_ - ymin_) / dx)) + 1;
   // The toe: a base-level vertex where a non-horizontal edge (the face) starts or ends.

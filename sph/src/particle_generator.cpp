@@ -6,13 +6,7 @@
 namespace sph {
 
 size_t generate_real_particles(const slope::Scene& scene, double dx, Particles& p) {
-  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
-  for (const auto& v : scene.polygon) {
-    xmin = std::min(xmin, v[0]);
-    xmax = std::max(xmax, v[0]);
-    ymin = std::min(ymin, v[1]);
-    ymax = std::max(ymax, v[1]);
-  }
+  const auto [xmin, xmax, ymin, ymax] = slope::bounding_box(scene.polygon);
   const double rho0 = scene.material.density, m = rho0 * dx * dx;
   const int ni = static_cast<int>(std::round((xmax - xmin) / dx));
   const int nj = static_cast<int>(std::round((ymax - ymin) / dx));
