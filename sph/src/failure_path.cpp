@@ -114,16 +114,21 @@ std::vector<Band> FailureTracker::bands(const Particles& p) const {
       hi = std::max(hi, s);
     }
     const int bins = std::max(1, std::min(40, static_cast<int>((hi - lo) / (2 * dx_))));
-    std::vector<double> bx(bins, 0), by(bins, 0), bn(bins, 0);
+    std::vector<double> bx(bins, 0), by(bins, 0), bx0(bins, 0), by0(bins, 0), bn(bins, 0);
     for (size_t i : band.members) {
       const double s = (p.x0[i] - mx) * ux + (p.y0[i] - my) * uy;
       const int b = std::min(bins - 1, static_cast<int>((s - lo) / (hi - lo + 1e-12) * bins));
       bx[b] += p.x[i];
       by[b] += p.y[i];
+      bx0[b] += p.x0[i];
+      by0[b] += p.y0[i];
       bn[b] += 1;
     }
     for (int b = 0; b < bins; ++b)
-      if (bn[b] > 0) band.centreline.push_back({bx[b] / bn[b], by[b] / bn[b]});
+      if (bn[b] > 0) {
+        band.centreline.push_back({bx[b] / bn[b], by[b] / bn[b]});
+        band.initial_centreline.push_back({bx0[b] / bn[b], by0[b] / bn[b]});
+      }
     out.push_back(std::move(band));
   }
   std::sort(out.begin(), out.end(),

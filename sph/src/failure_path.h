@@ -29,7 +29,8 @@ namespace sph {
 
 struct Band {
   std::vector<size_t> members;                    // particle indices
-  std::vector<std::array<double, 2>> centreline;  // current positions, along the band
+  std::vector<std::array<double, 2>> centreline;          // current positions, along the band
+  std::vector<std::array<double, 2>> initial_centreline;  // the same on the initial positions
   std::vector<std::string> touches;               // features it touches
 };
 

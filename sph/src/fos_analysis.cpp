@@ -1,5 +1,6 @@
 #include "fos_analysis.h"
 
+#include "failure_path.h"
 #include "scene_run.h"
 #include "sph_solver.h"
 #include "srf_search.h"
@@ -86,7 +87,21 @@ nlohmann::json run_one_srf(const slope::Scene& scene, const SphSolver::State& ge
   }
   const size_t i = solver.feature_index();
   const double t_run = solver.time() - t_start;
+  // The failure surface of a failed run: the centreline of its largest plastic band (eps_p
+  // at least a quarter of the run's largest), on the initial positions, to compare with FEM
+  // and limit equilibrium.
+  nlohmann::json surface = nlohmann::json::array();
+  if (verdict == "failed") {
+    const Particles& p = solver.particles();
+    double eps_max = 0.0;
+    for (size_t k = 0; k < p.size(); ++k)
+      if (p.kind[k] == Kind::real) eps_max = std::max(eps_max, p.eps_p[k]);
+    const std::vector<Band> bands =
+        FailureTracker(scene, scene.sph.dx, std::max(0.25 * eps_max, 1e-6)).bands(p);
+    if (!bands.empty()) surface = bands.front().initial_centreline;
+  }
   return {{"srf", srf},
+          {"failure_surface", surface},
           {"verdict", verdict},
           {"failed", verdict == "failed"},
           {"reason", reason},
@@ -211,6 +226,15 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   j["geostatic"] = {{"simulated_time", geo.time()}, {"wall_time_s", geo_wall}};
   j["runs"] = runs;
   j["srf_runs"] = runs.size();
+  // The failure surface at the smallest failed SRF (cf. slope-fem's).
+  j["failure_surface"] = nlohmann::json::array();
+  double smallest = INFINITY;
+  for (const auto& r : runs)
+    if (r["failed"].get<bool>() && r["srf"].get<double>() < smallest && !r["failure_surface"].empty()) {
+      smallest = r["srf"].get<double>();
+      j["failure_surface"] = r["failure_surface"];
+      j["failure_surface_srf"] = smallest;
+    }
   j["displacement_vs_srf"] = curve;
   j["parallel_runs"] = workers;
   j["savings"] = {{"early_stop_simulated_time_s", sim_saved},
