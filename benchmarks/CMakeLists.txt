@@ -48,3 +48,11 @@ exec \"${SLOPE_PYTHON}\" \"${CMAKE_CURRENT_SOURCE_DIR}/perf_check.py\" \\
 add_test(NAME perf_instructions COMMAND sh ${CMAKE_CURRENT_BINARY_DIR}/perf_check.sh)
 set_tests_properties(perf_instructions PROPERTIES LABELS "perf" TIMEOUT 300 SKIP_RETURN_CODE 77
                      ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# The benchmark suite as a ctest label (`./test.sh bench`): the full run, results in
+# build/bench_results (compare two runs with benchmarks/compare.py). Not a pass/fail check of
+# speed: it fails only if a benchmark binary fails.
+add_test(NAME benchmarks
+         COMMAND ${CMAKE_SOURCE_DIR}/benchmarks/run_benchmarks.sh ${CMAKE_BINARY_DIR}/bench_results
+                 --build ${CMAKE_BINARY_DIR})
+set_tests_properties(benchmarks PROPERTIES LABELS "bench" TIMEOUT 1800)
