@@ -17,7 +17,7 @@ cases = [  # (command, scene, overrides, key the message must name)
     ("fos", gl, ["strength_reduction.max = 0.5"], "strength_reduction.max"),
     ("run", gl, ["fem.element_size = 50.0"], "fem.element_size"),
     ("fos", gl, ["loading.plane = 'stress'"], "loading.plane"),
-    ("run", os.path.join(work, "no_such_scene.toml"), [], "<syntax>"),
+    ("run", os.path.join(work, "no_such_scene.toml"), [], "<file>"),
 ]
 c = Checks()
 if os.path.isdir(work):

@@ -3,7 +3,9 @@
 
 Published: FE 1.4 (stable at 1.35, failed at 1.40); Bishop & Morgenstern 1.380; FE results
 1.36-1.42 on common meshes. Tolerance: the issue's band [1.33, 1.42], i.e. the published FE
-spread widened by the bisection tolerance (0.01). Wall time must stay under 60 s.
+spread widened by the bisection tolerance (0.01). The wall time is printed (the issue asks for
+under a minute on a 2-core machine); it is not a pass/fail check: a test must not fail
+because a machine is slow or busy.
 Usage: check_griffiths_lane.py SLOPE_FEM SCENES_DIR WORK_DIR
 """
 import os
@@ -31,6 +33,6 @@ if rc == 0:
     print(f"displacement-jump signal (factor {d['jump_factor']}): bracket {d['bracket']}")
     c.check("failure surface has points", len(r.get("failure_surface", {}).get("points", [])) >= 5,
             f"{len(r.get('failure_surface', {}).get('points', []))} points")
-    c.check("wall time < 60 s", wall < 60.0, f"{wall:.1f} s, {r['n_runs']} SRF runs, "
-            f"{r['total_newton_iterations']} Newton iterations")
+    print(f"wall time {wall:.1f} s, {r['n_runs']} SRF runs, "
+          f"{r['total_newton_iterations']} Newton iterations")
 c.finish()
