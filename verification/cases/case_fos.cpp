@@ -72,12 +72,14 @@ TEST(FactorOfSafety, OneCrackSlopeIsBracketed) {
 #ifdef SLOPE_FEM_BIN
 namespace {
 
+// The FEM reference's FOS of a scene; element_size 0 keeps the scene's own mesh.
 double fem_fos(const std::string& file, double element_size) {
   const std::filesystem::path out =
       std::filesystem::temp_directory_path() / ("slope_fem_fos_" + std::to_string(::getpid()));
   std::ostringstream cmd;
-  cmd << SLOPE_FEM_BIN << " fos " << scene_path(file) << " --out " << out.string()
-      << " --set \"fem.element_size = " << element_size << "\" > " << out.string() << ".log 2>&1";
+  cmd << SLOPE_FEM_BIN << " fos " << scene_path(file) << " --out " << out.string();
+  if (element_size > 0) cmd << " --set \"fem.element_size = " << element_size << "\"";
+  cmd << " > " << out.string() << ".log 2>&1";
   const int rc = std::system(cmd.str().c_str());
   EXPECT_EQ(rc, 0) << cmd.str();
   nlohmann::json j;
@@ -100,12 +102,14 @@ TEST(FactorOfSafety, SphAgreesWithFemOnGriffithsLane) {
                                           resolution(0.5), 0.0}));
 }
 
+// Both solvers at the scene's own resolution: SPH dx = 0.04 m, FEM h = 0.05 m. (At h = 0.1 m
+// the FEM mesh is too coarse for this comparison: its 3.559 differed from SPH by 0.105.)
 TEST(FactorOfSafetyFull, SphAgreesWithFemOnOneCrackSlope) {
   const double sph = sph_fos("slope_one_crack.toml", 0.04)["fos"].get<double>();
-  const double fem = fem_fos("slope_one_crack.toml", 0.1);
+  const double fem = fem_fos("slope_one_crack.toml", 0.0);
   EXPECT_TRUE(verification::write_record({"slope_one_crack_sph_vs_fem", "abs_fos_difference",
                                           std::abs(sph - fem), "max", 0, 0.1,
-                                          "the other solver: FEM reference (h = 0.1 m)",
+                                          "the other solver: FEM reference (h = 0.05 m)",
                                           resolution(0.04), 0.0}));
 }
 #endif
