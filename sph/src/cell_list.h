@@ -38,7 +38,6 @@ public:
   int cell_y(double y) const { return static_cast<int>((y - ymin_) * inv_cell_); }
   int nx() const { return nx_; }
   int ny() const { return ny_; }
-  double cell_size() const { return cell_; }
 
   // Calls f(j) for every particle j in the cells within `reach` of (px, py)'s cell; j may be
   // i itself. The cells of one row are contiguous in memory: one range per row.

@@ -1,6 +1,5 @@
 #include "particles.h"
 
-#include <algorithm>
 
 namespace sph {
 
@@ -89,10 +88,6 @@ void Particles::remove_ghosts() {
     if (kind[i] == Kind::ghost) order.push_back(static_cast<uint32_t>(i));
   permute(order);
   resize(keep.size());
-}
-
-size_t Particles::count(Kind k) const {
-  return static_cast<size_t>(std::count(kind.begin(), kind.end(), k));
 }
 
 }  // namespace sph

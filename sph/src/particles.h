@@ -45,7 +45,6 @@ struct Particles {
   void permute(const std::vector<uint32_t>& order);
   // Removes all ghost particles, keeping the order of the others.
   void remove_ghosts();
-  size_t count(Kind k) const;
 
   // Visits the double fields that carry state from step to step, by name.
   template <typename F>
