@@ -136,6 +136,9 @@ struct BoundingBox {
   double xmin, xmax, ymin, ymax;
 };
 BoundingBox bounding_box(const std::vector<Vec2>& polygon);
+// Distance from p to the segment a-b; `t_out`, if given, receives the foot point's parameter
+// along a-b, clamped to [0, 1].
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b, double* t_out = nullptr);
 bool point_in_polygon(const std::vector<Vec2>& polygon, const Vec2& p);
 bool point_in_crack(const Crack& crack, const Vec2& p);
 // Inside the polygon and outside every crack.

@@ -160,17 +160,6 @@ double signed_area(const std::vector<Vec2>& poly) {
   return 0.5 * a;
 }
 
-// Distance from p to segment a-b, and the segment parameter of the foot point.
-double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b, double* t_out = nullptr) {
-  const double ex = b[0] - a[0], ey = b[1] - a[1];
-  const double len2 = ex * ex + ey * ey;
-  double t = len2 > 0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  if (t_out) *t_out = t;
-  const double dx = a[0] + t * ex - p[0], dy = a[1] + t * ey - p[1];
-  return std::sqrt(dx * dx + dy * dy);
-}
-
 double distance_to_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
   double d = INFINITY;
   for (size_t i = 0; i < poly.size(); ++i)
@@ -334,6 +323,16 @@ void validate_geometry(const std::string& file, Scene& s) {
 }
 
 }  // namespace
+
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b, double* t_out) {
+  const double ex = b[0] - a[0], ey = b[1] - a[1];
+  const double len2 = ex * ex + ey * ey;
+  double t = len2 > 0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  if (t_out) *t_out = t;
+  const double dx = a[0] + t * ex - p[0], dy = a[1] + t * ey - p[1];
+  return std::sqrt(dx * dx + dy * dy);
+}
 
 BoundingBox bounding_box(const std::vector<Vec2>& polygon) {
   BoundingBox b{INFINITY, -INFINITY, INFINITY, -INFINITY};

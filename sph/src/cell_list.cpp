@@ -40,18 +40,6 @@ void CellList::sort(Particles& p) {
   p.permute(order_);
 }
 
-void CellList::build_ranges(const Particles& p) {
-  compute_cells(p);
-  const size_t n = p.size(), ncell = static_cast<size_t>(nx_) * ny_;
-  start_.assign(ncell + 1, 0);
-  for (size_t i = 0; i < n; ++i) {
-    if (i > 0 && cell_of_[i] < cell_of_[i - 1])
-      throw std::logic_error("CellList::build_ranges: particles are not sorted by cell");
-    ++start_[cell_of_[i] + 1];
-  }
-  for (size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
-}
-
 std::vector<std::vector<uint32_t>> brute_force_neighbours(const Particles& p, double radius) {
   const size_t n = p.size();
   std::vector<std::vector<uint32_t>> nb(n);

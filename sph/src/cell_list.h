@@ -31,8 +31,6 @@ public:
   // Sorts the particles by cell (reordering all their fields) and builds the cell ranges.
   // Throws ParticleEscaped if a particle lies outside the grid or is not finite.
   void sort(Particles& p);
-  // Builds the cell ranges for particles already sorted (no reordering).
-  void build_ranges(const Particles& p);
 
   int cell_x(double x) const { return static_cast<int>((x - xmin_) * inv_cell_); }
   int cell_y(double y) const { return static_cast<int>((y - ymin_) * inv_cell_); }

@@ -5,19 +5,6 @@
 
 namespace sph {
 
-namespace {
-
-double distance_to_segment(double px, double py, const std::array<double, 2>& a,
-                           const std::array<double, 2>& b) {
-  const double ex = b[0] - a[0], ey = b[1] - a[1];
-  const double len2 = ex * ex + ey * ey;
-  double t = len2 > 0 ? ((px - a[0]) * ex + (py - a[1]) * ey) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(a[0] + t * ex - px, a[1] + t * ey - py);
-}
-
-}  // namespace
-
 FailureTracker::FailureTracker(const slope::Scene& scene, double dx, double eps_threshold)
     : scene_(scene), dx_(dx), eps_(eps_threshold) {
   const slope::BoundingBox box = slope::bounding_box(scene.polygon);
@@ -139,7 +126,7 @@ std::vector<Band> FailureTracker::bands(const Particles& p) const {
 bool FailureTracker::touches(const Particles& p, const std::vector<size_t>& members,
                              const Feature& f) const {
   for (size_t i : members)
-    if (distance_to_segment(p.x0[i], p.y0[i], f.a, f.b) <= 1.5 * dx_) return true;
+    if (slope::distance_to_segment({p.x0[i], p.y0[i]}, f.a, f.b) <= 1.5 * dx_) return true;
   return false;
 }
 

@@ -93,7 +93,7 @@ void SphSolver::restore_state(const State& s) {
   time_ = s.time;
   steps_ = s.steps;
   last_ = s.last;
-  cells_->build_ranges(p_);
+  // No cell ranges to rebuild here: every step starts by sorting the particles by cell.
 }
 
 size_t SphSolver::feature_index() const {
