@@ -24,6 +24,8 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 enable_testing()
 
 add_subdirectory(scene)
+add_subdirectory(reference_solutions)
+add_subdirectory(strength_reduction)
 add_subdirectory(sph)
 if(SLOPE_BUILD_FEM)
   add_subdirectory(fem_reference)

@@ -8,7 +8,7 @@ set(SLOPE_BENCH_SCENES ${CMAKE_SOURCE_DIR}/verification/scenes)
 
 function(slope_benchmark name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE slope_sph benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE slope_sph slope_reference benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE SLOPE_SCENES="${SLOPE_BENCH_SCENES}")
   target_compile_options(${name} PRIVATE ${SLOPE_WARNINGS})
 endfunction()
@@ -22,7 +22,7 @@ target_compile_options(bench_step PRIVATE -Wno-mismatched-new-delete)
 
 # ---- instruction-count regression check (ctest -L perf) ----
 add_executable(perf_probe perf_probe.cpp)
-target_link_libraries(perf_probe PRIVATE slope_sph)
+target_link_libraries(perf_probe PRIVATE slope_sph slope_reference)
 target_compile_definitions(perf_probe PRIVATE SLOPE_SCENES="${SLOPE_BENCH_SCENES}")
 target_compile_options(perf_probe PRIVATE ${SLOPE_WARNINGS})
 

@@ -9,6 +9,7 @@
 
 #include "cell_list.h"
 #include "particles.h"
+#include "reference_solutions.h"
 #include "scene.h"
 #include "sph_solver.h"
 
@@ -96,24 +97,21 @@ inline slope::Scene column_scene(double dx, bool yielding) {
   return slope::read_scene(std::string(SLOPE_SCENES) + "/gravity_column.toml", ov);
 }
 
-// Sets the K0 geostatic stress sigma_yy = -rho g (H - y0), sigma_xx = K0 sigma_yy,
-// sigma_zz = nu (sigma_xx + sigma_yy) (plane strain) on the real particles, so that a few
-// steps see a loaded column (with c = 1 kPa, phi = 20 deg about 3/4 of it is beyond yield)
-// instead of the stress-free start. Dummies and ghosts get theirs in the next step.
+// Sets the exact K0 geostatic stress of the gravity column (reference_solutions.h:
+// sigma_yy = -rho |g| (y_top - y0), sigma_xx = K0 sigma_yy, sigma_zz = nu (sigma_xx + sigma_yy) in
+// plane strain) on the real particles, so that a few steps see a loaded column (with c = 1 kPa,
+// phi = 20 deg about 3/4 of it is beyond yield) instead of the stress-free start. Dummies and
+// ghosts get theirs in the next step.
 inline void set_geostatic_stress(sph::SphSolver& s) {
-  const slope::Scene& sc = s.scene();
-  const double nu = sc.material.poisson_ratio, k0 = nu / (1.0 - nu);
-  const double g = std::hypot(sc.gravity[0], sc.gravity[1]);
-  double ytop = -INFINITY;
-  for (const auto& v : sc.polygon) ytop = std::max(ytop, v[1]);
+  const slope::exact::GravityColumn column(s.scene());
   sph::Particles& p = s.particles();
   for (size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != sph::Kind::real) continue;
-    const double syy = -sc.material.density * g * (ytop - p.y0[i]);
-    p.syy[i] = syy;
-    p.sxx[i] = k0 * syy;
-    p.szz[i] = nu * (p.sxx[i] + syy);
-    p.sxy[i] = 0.0;
+    const slope::exact::Stress e = column.stress(p.y0[i]);
+    p.sxx[i] = e.xx;
+    p.syy[i] = e.yy;
+    p.szz[i] = e.zz;
+    p.sxy[i] = e.xy;
   }
 }
 

@@ -2,46 +2,53 @@
 # Only strength_reduction_solver.cc includes deal.II; everything else is plain C++.
 find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
 
-# Plain C++ parts: structured mesher and strength-reduction plan.
-add_library(slope_fem_core STATIC mesh.cc strength_reduction.cc)
+# Plain C++ parts: the structured mesher.
+add_library(slope_fem_core STATIC mesh.cc)
 target_include_directories(slope_fem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slope_fem_core PUBLIC slope_scene)
+target_link_libraries(slope_fem_core PUBLIC slope_scene slope_srm)
 target_compile_options(slope_fem_core PRIVATE ${SLOPE_WARNINGS})
 
 add_executable(slope-fem main.cc strength_reduction_solver.cc)
 DEAL_II_SETUP_TARGET(slope-fem)
-target_link_libraries(slope-fem slope_fem_core nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(slope-fem slope_fem_core slope_reference nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(slope-fem PRIVATE ${SLOPE_WARNINGS} -Wno-missing-braces)
 
 # ---- tests -------------------------------------------------------------------------------
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# Every test of this folder carries the label "fem". (gtest_discover_tests cannot pass a list as
+# one property value, LABELS "quick;fem" would come out as LABELS quick, so "fem" comes from
+# the directory and "quick" from each discovered test.)
+set_property(DIRECTORY APPEND PROPERTY LABELS fem)
+
+# One Gauss point of the return mapping against hand-computed values (no deal.II).
 add_executable(test_fem_return_mapping tests/test_return_mapping.cc)
 target_include_directories(test_fem_return_mapping PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_fem_return_mapping PRIVATE GTest::gtest GTest::gtest_main)
 target_compile_options(test_fem_return_mapping PRIVATE ${SLOPE_WARNINGS})
+gtest_discover_tests(test_fem_return_mapping PROPERTIES LABELS quick DISCOVERY_TIMEOUT 60)
 
-set(SLOPE_FEM_PYTHON /usr/bin/python3)
 set(SLOPE_FEM_SCENES ${PROJECT_SOURCE_DIR}/verification/scenes)
-set(SLOPE_FEM_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 set(SLOPE_FEM_WORK ${CMAKE_BINARY_DIR}/fem_test_output)
 
-add_test(NAME fem_return_mapping COMMAND test_fem_return_mapping)
-set_tests_properties(fem_return_mapping PROPERTIES LABELS "quick;fem")
+# The slope-fem command line run as a child process: gravity column, bad input.
+add_executable(test_fem_cli tests/test_fem_cli.cpp)
+target_link_libraries(test_fem_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_options(test_fem_cli PRIVATE ${SLOPE_WARNINGS})
+target_compile_definitions(test_fem_cli PRIVATE SLOPE_FEM_EXE="$<TARGET_FILE:slope-fem>"
+                           SLOPE_FEM_SCENES="${SLOPE_FEM_SCENES}" SLOPE_FEM_WORK="${SLOPE_FEM_WORK}")
+add_dependencies(test_fem_cli slope-fem)
+gtest_discover_tests(test_fem_cli NO_PRETTY_VALUES PROPERTIES LABELS quick TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
-add_test(NAME fem_gravity_column
-         COMMAND ${SLOPE_FEM_PYTHON} ${SLOPE_FEM_TESTS}/check_gravity_column.py
-                 $<TARGET_FILE:slope-fem> ${SLOPE_FEM_SCENES} ${SLOPE_FEM_WORK}/column)
-set_tests_properties(fem_gravity_column PROPERTIES LABELS "quick;fem")
-
-add_test(NAME fem_bad_input
-         COMMAND ${SLOPE_FEM_PYTHON} ${SLOPE_FEM_TESTS}/check_bad_input.py
-                 $<TARGET_FILE:slope-fem> ${SLOPE_FEM_SCENES} ${SLOPE_FEM_WORK}/bad_input)
-set_tests_properties(fem_bad_input PROPERTIES LABELS "quick;fem")
-
-add_test(NAME fem_griffiths_lane_fos
-         COMMAND ${SLOPE_FEM_PYTHON} ${SLOPE_FEM_TESTS}/check_griffiths_lane.py
-                 $<TARGET_FILE:slope-fem> ${SLOPE_FEM_SCENES} ${SLOPE_FEM_WORK}/griffiths_lane)
-set_tests_properties(fem_griffiths_lane_fos PROPERTIES LABELS "quick;fem" TIMEOUT 120)
-
-add_test(NAME fem_griffiths_lane_refinement
-         COMMAND ${SLOPE_FEM_PYTHON} ${SLOPE_FEM_TESTS}/check_refinement.py
-                 $<TARGET_FILE:slope-fem> ${SLOPE_FEM_SCENES} ${SLOPE_FEM_WORK}/refinement)
-set_tests_properties(fem_griffiths_lane_refinement PROPERTIES LABELS "full;fem" TIMEOUT 3600)
+# Factors of safety against published values: Griffiths & Lane Example 1 (quick), its mesh
+# refinement (full).
+add_executable(test_fem_fos tests/test_fem_fos.cpp)
+target_link_libraries(test_fem_fos PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_options(test_fem_fos PRIVATE ${SLOPE_WARNINGS})
+target_compile_definitions(test_fem_fos PRIVATE SLOPE_FEM_EXE="$<TARGET_FILE:slope-fem>"
+                           SLOPE_FEM_SCENES="${SLOPE_FEM_SCENES}" SLOPE_FEM_WORK="${SLOPE_FEM_WORK}")
+add_dependencies(test_fem_fos slope-fem)
+add_test(NAME fem_griffiths_lane_fos COMMAND test_fem_fos --gtest_filter=FemFactorOfSafety.*)
+set_tests_properties(fem_griffiths_lane_fos PROPERTIES LABELS quick TIMEOUT 300)
+add_test(NAME fem_griffiths_lane_refinement COMMAND test_fem_fos --gtest_filter=FemFactorOfSafetyFull.*)
+set_tests_properties(fem_griffiths_lane_refinement PROPERTIES LABELS full TIMEOUT 3600)

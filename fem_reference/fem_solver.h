@@ -8,6 +8,7 @@
 
 #include "scene.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -17,9 +18,12 @@ struct SolveOptions {
   std::string vtu_path;      // where to write the solution; empty: no output
   bool failure_surface = false;  // extract the plastic-strain band centreline
   bool verbose = true;           // progress per load step
+  bool timing = false;           // print deal.II's TimerOutput summary (setup, assembly,
+                                 // residual, solve, output) at the end of the solve
 };
 
-// Relative L2 errors of the gravity-column stresses at the Gauss points.
+// Relative L2 errors of the gravity-column stresses at the Gauss points, against the exact
+// solution of reference_solutions/reference_solutions.h (slope::exact::GravityColumn).
 struct ColumnErrors {
   bool evaluated = false;
   double sigma_yy_rel_l2 = 0.0;
@@ -31,6 +35,9 @@ struct SolveResult {
   double srf = 1.0;
   bool converged = false;
   int iterations = 0;            // Newton iterations over all load steps
+  int initial_stiffness_steps = 0;  // of those, iterations that fell back to the initial
+                                    // (elastic) stiffness because the line search along the
+                                    // consistent-tangent direction found no decrease of |R|
   int load_steps_done = 0;       // converged load steps
   double final_residual = 0.0;   // relative residual of the last iteration
   std::array<double, 2> feature_displacement{0.0, 0.0};

@@ -8,8 +8,10 @@
 // it does not include deal.II.
 #include "fem_solver.h"
 #include "mesh.h"
+#include "fos_result.h"
+#include "scene_rules.h"
+#include "srf_search.h"
 #include "strength.h"
-#include "strength_reduction.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -25,6 +27,7 @@
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace slope;
+namespace srm = slope::srm;
 
 namespace {
 
@@ -52,19 +55,16 @@ std::string srf_tag(double srf) {
 
 double unit_weight(const Scene& s) { return s.material.density * std::hypot(s.gravity[0], s.gravity[1]); }
 
-json run_record(const Scene& s, const fem::SolveResult& r) {
-  const double gamma = unit_weight(s), H = s.height();
-  return {{"srf", r.srf},
-          {"converged", r.converged},
+// The FEM reference's own figures of one solve (fos.json's runs, summary.json's run).
+json run_record(const fem::SolveResult& r) {
+  return {{"converged", r.converged},
           {"iterations", r.iterations},
           {"load_steps_converged", r.load_steps_done},
           {"final_relative_residual", r.final_residual},
           {"feature_displacement", {r.feature_displacement[0], r.feature_displacement[1]}},
           {"feature_displacement_norm", r.feature_displacement_norm},
-          {"normalised_displacement", s.material.youngs_modulus * r.feature_displacement_norm / (gamma * H * H)},
           {"max_plastic_strain", r.max_plastic_strain},
-          {"plastic_gauss_points", r.plastic_points},
-          {"wall_time_s", r.wall_time}};
+          {"plastic_gauss_points", r.plastic_points}};
 }
 
 json scene_info(const Scene& s, const fem::SolveResult& r) {
@@ -90,95 +90,129 @@ json scene_info(const Scene& s, const fem::SolveResult& r) {
             {"load_steps", s.fem.load_steps}}}};
 }
 
-void write_json(const fs::path& p, const json& j) {
-  std::ofstream out(p);
-  out << std::setw(2) << j << "\n";
+// The second failure signal (reported beside the primary one, not used for the FOS): a run is
+// flagged when its feature displacement exceeds jump_factor times that of the smallest
+// converged SRF; the bracket is [largest unflagged SRF below the first flagged, first flagged].
+json displacement_signal(const std::vector<srm::SrfRun>& runs, double jump_factor, std::vector<bool>& jump) {
+  jump.assign(runs.size(), false);
+  double srf0 = INFINITY, reference = 0.0;
+  for (const srm::SrfRun& r : runs)
+    if (!r.failed && r.srf < srf0) {
+      srf0 = r.srf;
+      reference = r.displacement;
+    }
+  json j = {{"jump_factor", jump_factor}, {"reference_displacement", reference}, {"bracketed", false},
+            {"bracket", nullptr}};
+  if (!std::isfinite(srf0)) return j;
+  double first_flagged = INFINITY;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    jump[i] = !std::isfinite(runs[i].displacement) || runs[i].displacement > jump_factor * reference;
+    if (jump[i]) first_flagged = std::min(first_flagged, runs[i].srf);
+  }
+  if (!std::isfinite(first_flagged)) return j;
+  double below = -INFINITY;
+  for (size_t i = 0; i < runs.size(); ++i)
+    if (!jump[i] && runs[i].srf < first_flagged) below = std::max(below, runs[i].srf);
+  if (std::isfinite(below)) {
+    j["bracketed"] = true;
+    j["bracket"] = {below, first_flagged};
+  }
+  return j;
 }
 
-int command_fos(const Scene& s, const fs::path& dir) {
+int command_fos(const Scene& s, const fs::path& dir, bool timing) {
   const auto t0 = std::chrono::steady_clock::now();
   fem::SolveOptions options;
   options.failure_surface = true;
+  options.timing = timing;
+  const double gamma = unit_weight(s), H = s.height();
+  json first_scene_info;
+  int iterations = 0;
+  // One SRF run: failed when Newton's method does not converge in a load step.
   auto solve = [&](double srf) {
     std::cout << "SRF " << srf_tag(srf) << ": solving\n" << std::flush;
     options.vtu_path = (dir / ("solution_" + srf_tag(srf) + ".vtu")).string();
-    fem::SolveResult r = fem::solve_at_srf(s, srf, options);
+    const fem::SolveResult r = fem::solve_at_srf(s, srf, options);
     std::cout << "SRF " << srf_tag(srf) << ": " << (r.converged ? "stable (converged)" : "FAILED (no convergence)")
               << ", " << r.iterations << " Newton iterations, |u_feature| = " << r.feature_displacement_norm
               << " m, " << std::setprecision(3) << r.wall_time << " s" << std::setprecision(6) << std::endl;
-    return r;
+    if (first_scene_info.is_null()) first_scene_info = scene_info(s, r);
+    iterations += r.iterations;
+    srm::SrfRun run;
+    run.srf = srf;
+    run.failed = !r.converged;
+    run.displacement = r.feature_displacement_norm;
+    run.normalised_displacement = s.material.youngs_modulus * r.feature_displacement_norm / (gamma * H * H);
+    run.wall_time_s = r.wall_time;
+    if (run.failed) run.failure_surface = r.failure_surface;
+    run.details = run_record(r);
+    run.details["initial_stiffness_steps"] = r.initial_stiffness_steps;
+    run.details["vtu"] = "solution_" + srf_tag(srf) + ".vtu";
+    return run;
   };
-  const fem::PlanOutcome out = fem::run_plan(s.strength_reduction, s.fem.jump_factor, solve);
+  srm::SolverInfo info;
+  info.solver = "fem";
+  info.batch = 1;
+  info.criterion = {
+      {"text", "failure = Newton's method does not reach |R| <= fem.tolerance * |F_ext| within "
+               "fem.max_iterations iterations in a load step (gravity in fem.load_steps increments, "
+               "strength c/SRF, tan(phi)/SRF). Second signal (reported, not used): feature-point "
+               "displacement above fem.jump_factor times that of the smallest converged SRF."},
+      {"max_iterations", s.fem.max_iterations},
+      {"tolerance", s.fem.tolerance},
+      {"load_steps", s.fem.load_steps}};
+  auto write_partial = [&](const std::vector<srm::SrfRun>& runs) {
+    srm::write_json_atomically((dir / "fos.json").string(), srm::partial_fos_json(s, info, runs));
+  };
+  srm::SearchResult out = srm::search_factor_of_safety(
+      s.strength_reduction, 1, [&](const std::vector<double>& srfs) {
+        std::vector<srm::SrfRun> runs;
+        for (double srf : srfs) runs.push_back(solve(srf));
+        return runs;
+      }, write_partial);
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  json j = scene_info(s, out.runs.front());
-  const StrengthReduction& sr = s.strength_reduction;
-  j["plan"] = {{"plan", sr.plan == SrfPlan::bisect ? "bisect" : "paper"},
-               {"min", sr.min}, {"max", sr.max}, {"step", sr.step}, {"tolerance", sr.tolerance}};
-  j["criterion"] =
-      "failure = Newton's method does not reach |R| <= fem.tolerance * |F_ext| within fem.max_iterations "
-      "iterations in a load step (gravity in fem.load_steps increments, strength c/SRF, tan(phi)/SRF); "
-      "FOS = midpoint of [largest stable SRF, smallest failed SRF]. Second signal: feature-point "
-      "displacement above fem.jump_factor times that of the smallest converged SRF.";
-  j["bracketed"] = out.bracketed;
-  j["fos"] = out.bracketed ? json(out.fos) : json(nullptr);
-  j["bracket"] = out.bracketed ? json({out.stable, out.failed}) : json(nullptr);
-  if (!out.bracketed) j["error"] = out.message;
-  int iterations = 0;
-  json runs = json::array();
-  for (size_t i = 0; i < out.runs.size(); ++i) {
-    json r = run_record(s, out.runs[i]);
-    r["displacement_jump"] = out.jump[i];
-    r["vtu"] = "solution_" + srf_tag(out.runs[i].srf) + ".vtu";
-    runs.push_back(r);
-    iterations += out.runs[i].iterations;
+  std::vector<bool> jump;
+  const json signal = displacement_signal(out.runs, s.fem.jump_factor, jump);
+  for (size_t i = 0; i < out.runs.size(); ++i) out.runs[i].details["displacement_jump"] = static_cast<bool>(jump[i]);
+  info.resolution = first_scene_info["mesh"];
+  info.details = {{"mesh", first_scene_info["mesh"]},
+                  {"drucker_prager_srf1", first_scene_info["drucker_prager_srf1"]},
+                  {"element", first_scene_info["mesh"]["element"]},
+                  {"total_newton_iterations", iterations},
+                  {"displacement_signal", signal}};
+  json j = srm::fos_json(s, info, out, total);
+  if (!j["failure_surface"].is_null()) {
+    std::ofstream csv(dir / "failure_surface.csv");
+    csv << "x,y\n";
+    for (const auto& p : j["failure_surface"]["points"]) csv << p[0].get<double>() << "," << p[1].get<double>() << "\n";
+    j["failure_surface"]["csv"] = "failure_surface.csv";
   }
-  j["runs"] = runs;
-  j["n_runs"] = out.runs.size();
-  j["total_newton_iterations"] = iterations;
-  j["total_wall_time_s"] = total;
-  j["displacement_signal"] = {{"jump_factor", out.jump_factor},
-                              {"reference_displacement", out.reference_displacement},
-                              {"bracketed", out.jump_bracketed},
-                              {"bracket", out.jump_bracketed ? json({out.jump_stable, out.jump_failed}) : json(nullptr)}};
-  if (out.bracketed) {
-    for (const fem::SolveResult& r : out.runs)
-      if (r.srf == out.failed) {
-        json pts = json::array();
-        std::ofstream csv(dir / "failure_surface.csv");
-        csv << "x,y\n";
-        for (const Vec2& p : r.failure_surface) {
-          pts.push_back({p[0], p[1]});
-          csv << p[0] << "," << p[1] << "\n";
-        }
-        j["failure_surface"] = {{"srf", r.srf},
-                                {"method", "centre line of the equivalent-plastic-strain band at the smallest "
-                                           "failed SRF (eps_p-weighted, per element-wide x bin)"},
-                                {"points", pts},
-                                {"csv", "failure_surface.csv"}};
-      }
-  }
-  write_json(dir / "fos.json", j);
+  srm::write_json_atomically((dir / "fos.json").string(), j);
   if (!out.bracketed) {
-    std::cerr << s.file << ": strength_reduction: " << out.message << "\n";
+    std::cerr << s.file << ": strength_reduction: cannot bracket the FOS: " << out.message << "\n";
     return 3;
   }
   std::cout << "FOS = " << out.fos << ", bracket [" << out.stable << ", " << out.failed << "], " << out.runs.size()
             << " SRF runs, " << iterations << " Newton iterations, " << total << " s\n";
-  if (out.jump_bracketed)
-    std::cout << "displacement-jump signal: bracket [" << out.jump_stable << ", " << out.jump_failed << "]\n";
+  if (signal["bracketed"].get<bool>()) std::cout << "displacement-jump signal: bracket " << signal["bracket"].dump() << "\n";
   return 0;
 }
 
-int command_run(const Scene& s, const fs::path& dir) {
+int command_run(const Scene& s, const fs::path& dir, bool timing) {
   fem::SolveOptions options;
+  options.timing = timing;
   options.vtu_path = (dir / "solution.vtu").string();
   options.failure_surface = true;
   const double srf = s.strength_reduction.srf;
   std::cout << "SRF " << srf_tag(srf) << ": solving\n";
   const fem::SolveResult r = fem::solve_at_srf(s, srf, options);
   json j = scene_info(s, r);
-  j["run"] = run_record(s, r);
+  j["run"] = run_record(r);
+  j["run"]["srf"] = r.srf;
+  j["run"]["normalised_displacement"] =
+      s.material.youngs_modulus * r.feature_displacement_norm / (unit_weight(s) * s.height() * s.height());
+  j["run"]["wall_time_s"] = r.wall_time;
   j["run"]["vtu"] = "solution.vtu";
   if (r.column.evaluated)
     j["verification"] = {{"case", "gravity_column"},
@@ -186,7 +220,7 @@ int command_run(const Scene& s, const fs::path& dir) {
                          {"sigma_xx_rel_l2", r.column.sigma_xx_rel_l2},
                          {"k0", r.column.k0},
                          {"evaluated_at", "Gauss points, weighted by JxW"}};
-  write_json(dir / "summary.json", j);
+  srm::write_json_atomically((dir / "summary.json").string(), j);
   std::cout << "SRF " << srf_tag(srf) << ": " << (r.converged ? "converged" : "NOT converged") << " in "
             << r.iterations << " Newton iterations, |u_feature| = " << r.feature_displacement_norm << " m\n";
   if (r.column.evaluated)
@@ -202,6 +236,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string scene_path, out_dir;
   std::vector<std::string> overrides;
+  bool verbose = false;
   for (const char* name : {"fos", "run"}) {
     CLI::App* sub = app.add_subcommand(name, std::string(name) == "fos"
                                                  ? "factor of safety by strength reduction"
@@ -209,6 +244,7 @@ int main(int argc, char** argv) {
     sub->add_option("scene", scene_path, "scene file (TOML)")->required();
     sub->add_option("--out", out_dir, "output directory")->required();
     sub->add_option("--set", overrides, "override a scene key, e.g. --set 'fem.element_size = 0.5'");
+    sub->add_flag("--verbose", verbose, "print the solver's timing sections (deal.II TimerOutput) per solve");
   }
   CLI11_PARSE(app, argc, argv);
   const bool fos = app.got_subcommand("fos");
@@ -217,13 +253,14 @@ int main(int argc, char** argv) {
   try {
     scene = read_scene(scene_path, overrides);
     validate_for_fem(scene);
+    if (fos) check_strength_reduction_scene(scene, Solver::fem);
   } catch (const SceneError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   }
   try {
     fs::create_directories(out_dir);
-    return fos ? command_fos(scene, out_dir) : command_run(scene, out_dir);
+    return fos ? command_fos(scene, out_dir, verbose) : command_run(scene, out_dir, verbose);
   } catch (const std::exception& e) {
     std::string what = e.what();
     for (char& c : what)

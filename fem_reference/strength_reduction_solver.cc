@@ -1,17 +1,52 @@
 // The deal.II program of the FEM reference: a plane-strain elastoplastic solve of a scene under
-// its own weight at one strength reduction factor.
+// its own weight at one strength reduction factor (SRF).
 //
 // This file owns everything that touches deal.II: the triangulation built from the structured
-// mesh (mesh.h), the degrees of freedom, the Newton iterations and the output. The material law
-// at a Gauss point is constitutive.h; the strength-reduction plan is strength_reduction.cc.
+// mesh (mesh.h), the degrees of freedom and constraints, the quadrature-point history, the
+// Newton iterations and the output. The material law at a Gauss point is constitutive.h; the
+// choice of SRFs to solve at belongs to the strength-reduction driver, not to this file.
 //
-// Problem (small strain, quasi-static, tension positive): find u with u = 0 on fixed walls and
-// u . n = 0 on free-slip walls such that for all admissible v
+// The program follows the shape of deal.II's tutorial step-42 (elastoplastic contact), less its
+// contact and adaptivity, and serial:
+//
+//   run()
+//     make_grid()                         mesh.h's quadrilaterals, boundary ids of the walls
+//     setup_system()                      DoFs, make_constraints(), sparsity, vectors,
+//                                         setup_quadrature_point_history()
+//     compute_external_force_norm()       |F_ext| at full gravity, the scale of the tolerance
+//     solve_load_steps()                  for lambda = 1/N, ..., 1:
+//       solve_newton(lambda)                Newton's method with a line search:
+//         assemble_newton_system()            tangent K and residual -R
+//         solve_newton_system()               K du = -R (UMFPACK)
+//         compute_nonlinear_residual()        -R only, for the line search
+//       accept_load_step()                  the trial state becomes the converged one
+//     postprocess()                       feature displacement, plastic points,
+//                                         compute_column_errors(), extract_failure_surface()
+//     output_results()                    solution.vtu
+//
+// The problem (small strain, quasi-static, tension positive). Find the displacement u with
+// u = 0 on fixed walls and u . n = 0 on free-slip walls such that for all admissible v
+//
 //     R(u; v) = int_Omega eps(v) : sigma(u) dx - lambda int_Omega v . rho g dx = 0,
-// where sigma(u) comes from the Drucker-Prager return mapping of the strain increment since the
-// last converged load step, and lambda = 1/N, 2/N, ..., 1 over N load steps.
-// Newton's method: K du = -R with the consistent tangent K = int eps(v) : C : eps(du) dx,
-// followed by a backtracking line search on |R|.
+//
+// where eps(v) = (grad v + grad v^T) / 2 and lambda = n/N is the load factor of load step n of
+// N. Gravity is applied in N increments from the unstressed state. The stress sigma(u) at a
+// Gauss point comes from the backward-Euler return mapping of constitutive.h applied to the
+// strain increment since the last converged load step,
+//
+//     sigma_tr = sigma_n + D (eps(u) - eps(u_n)),
+//     sigma    = sigma_tr                             if f(sigma_tr) <= 0 (elastic),
+//     sigma    = sigma_tr - d_lambda D dg/dsigma      on the smooth Drucker-Prager cone,
+//     sigma    = k_c / (3 alpha_phi) 1                at the cone's apex,
+//
+// with f = sqrt(J2) + alpha_phi I1 - k_c, g = sqrt(J2) + alpha_psi I1, strength c/SRF and
+// tan(phi)/SRF. Newton's method solves K du = -R with the consistent tangent
+//
+//     K(du, v) = int_Omega eps(v) : C : eps(du) dx,     C = d sigma_{n+1} / d eps_{n+1}
+//
+// (constitutive.h gives C on the cone; it is non-symmetric when psi != phi, hence the direct
+// solver), followed by a backtracking line search on |R|. The load step converges when
+// |R| <= fem.tolerance * lambda * |F_ext| within fem.max_iterations linear solves.
 //
 // Elements: FE_Q(2) with its centre node constrained to the serendipity interpolation of the
 // eight others, u_c = -1/4 sum(corners) + 1/2 sum(mid-sides), which is exactly the 8-node
@@ -25,10 +60,13 @@
 #include "constitutive.h"
 #include "fem_solver.h"
 #include "mesh.h"
+#include "reference_solutions.h"
 #include "strength.h"
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/quadrature_point_data.h>
+#include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
@@ -47,12 +85,14 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <utility>
 
 namespace slope::fem {
 
@@ -62,10 +102,42 @@ namespace {
 
 Mandel to_mandel(const SymmetricTensor<2, 2>& e) { return {e[0][0], e[1][1], 0.0, sqrt2 * e[0][1]}; }
 
-// Accumulated state at one Gauss point.
-struct PointState {
-  Mandel stress{};
-  double eps_p = 0.0;
+// The history of one Gauss point, kept in a CellDataStorage (one per quadrature point of every
+// active cell). `converged_*` is the state at the end of the last converged load step (sigma_n,
+// the accumulated equivalent plastic strain); the trial fields are what the last assembly's
+// return mapping gave from it for the current iterate, and become the converged state when the
+// load step converges. Post-processing and output read the trial fields: at the end of a solve
+// they belong to the last iterate, converged or not.
+struct PointHistory {
+  Mandel converged_stress{};
+  double converged_eps_p = 0.0;
+  Mandel stress{};     // trial sigma_{n+1}
+  double eps_p = 0.0;  // trial accumulated equivalent plastic strain
+};
+
+// Per-assembly scratch space of the cell integration (as deal.II's WorkStream scratch data,
+// here used serially): FEValues and the Gauss-point strains and Mandel vectors.
+struct AssemblyScratch {
+  AssemblyScratch(const FiniteElement<2>& fe, const Quadrature<2>& quadrature)
+      : fe_values(fe, quadrature,
+                  update_values | update_gradients | update_quadrature_points | update_JxW_values),
+        eps_now(quadrature.size()),
+        eps_old(quadrature.size()),
+        B(fe.n_dofs_per_cell()),
+        CB(fe.n_dofs_per_cell()),
+        dofs(fe.n_dofs_per_cell()),
+        cell_rhs(fe.n_dofs_per_cell()) {}
+  FEValues<2> fe_values;
+  std::vector<SymmetricTensor<2, 2>> eps_now, eps_old;  // eps(u), eps(u_n) at the Gauss points
+  std::vector<Mandel> B, CB;                            // eps(phi_i), C eps(phi_j)
+  std::vector<types::global_dof_index> dofs;
+  Vector<double> cell_rhs;
+};
+
+// Which material tangent the Newton matrix is built from.
+enum class Tangent {
+  consistent,  // C of the return mapping: Newton's method proper
+  initial,     // the elastic D: the initial-stiffness iteration of Griffiths & Lane
 };
 
 class StrengthReductionSolver {
@@ -74,15 +146,30 @@ public:
   SolveResult run();
 
 private:
+  // Set-up.
   void make_grid();
   void setup_system();
-  // Assembles -R (into system_rhs) and, if asked, K; returns |R| and updates trial_state.
-  double assemble_system(bool with_matrix, double load_factor, bool use_elastic = false);
+  void make_constraints();
+  void setup_quadrature_point_history();
+  void compute_external_force_norm();
+
+  // The nonlinear solve.
+  double assemble_newton_system(double load_factor, Tangent tangent);
+  double compute_nonlinear_residual(double load_factor);
+  void integrate_cell(const DoFHandler<2>::active_cell_iterator& cell, double load_factor,
+                      AssemblyScratch& scratch, FullMatrix<double>* cell_matrix, Tangent tangent);
+  void solve_newton_system();
   bool solve_newton(double load_factor, int step, int n_steps);
-  void output_results() const;
-  void evaluate_column_errors();
-  void extract_failure_surface();
+  bool solve_load_steps();
+  void accept_load_step();
+  void reset_trial_state();
+
+  // Post-processing and output.
+  void postprocess();
   Tensor<1, 2> feature_displacement() const;
+  void compute_column_errors();
+  void extract_failure_surface();
+  void output_results();
 
   const Scene& scene;
   const double srf;
@@ -99,11 +186,14 @@ private:
   AffineConstraints<double> constraints;
   SparsityPattern sparsity_pattern;
   SparseMatrix<double> system_matrix;
+  // solution: the current iterate u; converged_solution: u_n of the last converged load step;
+  // system_rhs: -R of the last assembly (condensed); newton_update: du.
   Vector<double> solution, converged_solution, newton_update, system_rhs;
-  std::vector<PointState> converged_state, trial_state;
-  double external_force_norm = 0.0;
+  CellDataStorage<Triangulation<2>::cell_iterator, PointHistory> quadrature_point_history;
+
+  double external_force_norm = 0.0;  // |F_ext| at full gravity (after condensation)
   int n_apex = 0, n_plastic = 0;     // return types in the last assembly
-  int initial_stiffness_steps = 0;   // fall-back iterations taken  // |F_ext| at full gravity (after condensation)
+  TimerOutput computing_timer;
   SolveResult result;
 };
 
@@ -118,12 +208,16 @@ StrengthReductionSolver::StrengthReductionSolver(const Scene& scene_, double srf
       plastic(scene_.material.model == MaterialModel::drucker_prager),
       fe(FE_Q<2>(scene_.fem.degree), 2),
       dof_handler(triangulation),
-      quadrature(scene_.fem.integration == FemIntegration::full ? scene_.fem.degree + 1 : scene_.fem.degree) {
+      quadrature(scene_.fem.integration == FemIntegration::full ? scene_.fem.degree + 1 : scene_.fem.degree),
+      // Sections are always timed; the summary is printed by run() only when options.timing.
+      computing_timer(std::cout, TimerOutput::never, TimerOutput::wall_times) {
   const DruckerPragerConstants k = drucker_prager_constants(scene.material, srf);
   dp = {k.alpha_phi, k.k_c, k.alpha_psi};
   for (int d = 0; d < 2; ++d) body_force[d] = scene.material.density * scene.gravity[d];
   result.srf = srf;
 }
+
+// ---- set-up ---------------------------------------------------------------------------------
 
 // The structured mesh of mesh.h as a deal.II triangulation; boundary id 1 + w on the faces of
 // wall w, 0 (traction free) elsewhere, crack faces included.
@@ -159,12 +253,37 @@ void StrengthReductionSolver::make_grid() {
               << " cut out for cracks, " << mesh.aligned_cracks << " crack(s) aligned)\n";
 }
 
+// Degrees of freedom, constraints, the sparsity pattern of the condensed matrix, the vectors and
+// the quadrature-point history.
 void StrengthReductionSolver::setup_system() {
   dof_handler.distribute_dofs(fe);
-  constraints.clear();
+  make_constraints();
 
-  // Serendipity constraint of the centre node (degree 2): in FE_Q(2), base shape functions
-  // 0-3 sit at the vertices, 4-7 on the lines, 8 at the centre.
+  DynamicSparsityPattern dsp(dof_handler.n_dofs());
+  DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false);
+  sparsity_pattern.copy_from(dsp);
+  system_matrix.reinit(sparsity_pattern);
+  solution.reinit(dof_handler.n_dofs());
+  converged_solution.reinit(dof_handler.n_dofs());
+  newton_update.reinit(dof_handler.n_dofs());
+  system_rhs.reinit(dof_handler.n_dofs());
+  setup_quadrature_point_history();
+  result.n_cells = triangulation.n_active_cells();
+  result.n_dofs = dof_handler.n_dofs();
+  if (options.verbose)
+    std::cout << "dofs: " << dof_handler.n_dofs() << " (" << constraints.n_constraints()
+              << " constrained)\n";
+}
+
+// All constraints are homogeneous and do not change during the solve, so the Newton update
+// (and hence every iterate, starting from u = 0) satisfies them:
+// - serendipity (degree 2): the centre node of each FE_Q(2) cell follows the eight others,
+//   u_c = -1/4 sum(corner values) + 1/2 sum(mid-side values), per component. In FE_Q(2),
+//   base shape functions 0-3 sit at the vertices, 4-7 on the lines, 8 at the centre;
+// - fixed walls: u = 0;
+// - free-slip walls (horizontal or vertical only): u . n = 0, i.e. the normal component zero.
+void StrengthReductionSolver::make_constraints() {
+  constraints.clear();
   if (scene.fem.degree == 2) {
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
     for (const auto& cell : dof_handler.active_cell_iterators()) {
@@ -183,8 +302,6 @@ void StrengthReductionSolver::setup_system() {
       }
     }
   }
-  // Walls: fixed -> both components zero; free slip on a horizontal/vertical wall -> the
-  // normal component zero.
   for (size_t w = 0; w < scene.walls.size(); ++w) {
     const Wall& wall = scene.walls[w];
     ComponentMask mask(2, true);
@@ -196,116 +313,155 @@ void StrengthReductionSolver::setup_system() {
                                              Functions::ZeroFunction<2>(2), constraints, mask);
   }
   constraints.close();
-
-  DynamicSparsityPattern dsp(dof_handler.n_dofs());
-  DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false);
-  sparsity_pattern.copy_from(dsp);
-  system_matrix.reinit(sparsity_pattern);
-  solution.reinit(dof_handler.n_dofs());
-  converged_solution.reinit(dof_handler.n_dofs());
-  newton_update.reinit(dof_handler.n_dofs());
-  system_rhs.reinit(dof_handler.n_dofs());
-  const size_t n_points = triangulation.n_active_cells() * quadrature.size();
-  converged_state.assign(n_points, PointState{});
-  trial_state = converged_state;
-  result.n_cells = triangulation.n_active_cells();
-  result.n_dofs = dof_handler.n_dofs();
-  if (options.verbose)
-    std::cout << "dofs: " << dof_handler.n_dofs() << " (" << constraints.n_constraints()
-              << " constrained)\n";
 }
 
-// -R(u) = lambda F_ext - F_int(u) and, if asked, K = dF_int/du, both condensed.
-double StrengthReductionSolver::assemble_system(bool with_matrix, double load_factor, bool use_elastic) {
-  FEValues<2> fe_values(fe, quadrature,
-                        update_values | update_gradients | update_quadrature_points | update_JxW_values);
-  const unsigned int dpc = fe.n_dofs_per_cell(), nq = quadrature.size();
-  FullMatrix<double> cell_matrix(dpc, dpc);
-  Vector<double> cell_rhs(dpc);
-  std::vector<types::global_dof_index> dofs(dpc);
-  std::vector<SymmetricTensor<2, 2>> eps_now(nq), eps_old(nq);
-  std::vector<Mandel> B(dpc), CB(dpc);
-  const FEValuesExtractors::Vector displacement(0);
-  const MandelMatrix D = slope::fem::elastic_tangent(elasticity);
+// One PointHistory per Gauss point of every active cell, unstressed.
+void StrengthReductionSolver::setup_quadrature_point_history() {
+  quadrature_point_history.initialize(triangulation.begin_active(), triangulation.end(),
+                                      quadrature.size());
+}
 
-  if (with_matrix) system_matrix = 0;
+// |F_ext|: the condensed body-force vector at full gravity, i.e. -R at lambda = 1 with u = 0
+// and zero stress. The residual evaluation writes trial states (all elastic and zero here),
+// which are reset to the converged (unstressed) ones.
+void StrengthReductionSolver::compute_external_force_norm() {
+  compute_nonlinear_residual(1.0);
+  external_force_norm = system_rhs.l2_norm();
+  reset_trial_state();
+}
+
+// ---- assembly -------------------------------------------------------------------------------
+
+// The contribution of one cell to -R and, when cell_matrix is given, to K. At each Gauss point
+// x_q with weight JxW_q, the return mapping of constitutive.h turns the strain increment
+// eps(u) - eps(u_n) and the converged stress sigma_n into sigma_{n+1} and its tangent C; the
+// result is stored as the point's trial state, and with the Mandel vectors B_i = eps(phi_i)
+//     (-R)_i += (lambda phi_i . rho g - B_i . sigma_{n+1}) JxW_q,
+//     K_ij   += B_i . (C B_j) JxW_q        (C replaced by D for Tangent::initial).
+void StrengthReductionSolver::integrate_cell(const DoFHandler<2>::active_cell_iterator& cell,
+                                             double load_factor, AssemblyScratch& scratch,
+                                             FullMatrix<double>* cell_matrix, Tangent tangent) {
+  const unsigned int dpc = fe.n_dofs_per_cell(), nq = quadrature.size();
+  const FEValuesExtractors::Vector displacement(0);
+  FEValues<2>& fe_values = scratch.fe_values;
+  std::vector<Mandel>& B = scratch.B;
+  std::vector<Mandel>& CB = scratch.CB;
+  Vector<double>& cell_rhs = scratch.cell_rhs;
+  const std::vector<std::shared_ptr<PointHistory>> history = quadrature_point_history.get_data(cell);
+
+  fe_values.reinit(cell);
+  fe_values[displacement].get_function_symmetric_gradients(solution, scratch.eps_now);
+  fe_values[displacement].get_function_symmetric_gradients(converged_solution, scratch.eps_old);
+  cell->get_dof_indices(scratch.dofs);
+  cell_rhs = 0;
+  if (cell_matrix) *cell_matrix = 0;
+  const MandelMatrix D = slope::fem::elastic_tangent(elasticity);
+  for (unsigned int q = 0; q < nq; ++q) {
+    PointHistory& point = *history[q];
+    const ConstitutiveResult r = update_stress(elasticity, dp, plastic, point.converged_stress,
+                                               to_mandel(scratch.eps_now[q] - scratch.eps_old[q]));
+    point.stress = r.stress;
+    point.eps_p = point.converged_eps_p + r.delta_eps_p;
+    n_apex += r.type == ReturnType::apex;
+    n_plastic += r.type == ReturnType::smooth_cone;
+    const double JxW = fe_values.JxW(q);
+    for (unsigned int i = 0; i < dpc; ++i) B[i] = to_mandel(fe_values[displacement].symmetric_gradient(i, q));
+    for (unsigned int i = 0; i < dpc; ++i) {
+      cell_rhs(i) += (load_factor * (fe_values[displacement].value(i, q) * body_force) -
+                      dot(B[i], r.stress)) * JxW;
+    }
+    if (cell_matrix) {
+      for (unsigned int j = 0; j < dpc; ++j) CB[j] = mat_vec(tangent == Tangent::initial ? D : r.tangent, B[j]);
+      for (unsigned int i = 0; i < dpc; ++i)
+        for (unsigned int j = 0; j < dpc; ++j) (*cell_matrix)(i, j) += dot(B[i], CB[j]) * JxW;
+    }
+  }
+}
+
+// The linear system of one Newton iteration, K du = -R, condensed with the constraints; K from
+// the consistent tangent (or the elastic one, see Tangent). Returns |R| (condensed) and leaves
+// the trial states of the current iterate in the quadrature-point history.
+double StrengthReductionSolver::assemble_newton_system(double load_factor, Tangent tangent) {
+  TimerOutput::Scope t(computing_timer, "Assembly");
+  AssemblyScratch scratch(fe, quadrature);
+  FullMatrix<double> cell_matrix(fe.n_dofs_per_cell(), fe.n_dofs_per_cell());
+
+  system_matrix = 0;
   system_rhs = 0;
   n_apex = n_plastic = 0;
   for (const auto& cell : dof_handler.active_cell_iterators()) {
-    fe_values.reinit(cell);
-    cell->get_dof_indices(dofs);
-    fe_values[displacement].get_function_symmetric_gradients(solution, eps_now);
-    fe_values[displacement].get_function_symmetric_gradients(converged_solution, eps_old);
-    cell_matrix = 0;
-    cell_rhs = 0;
-    for (unsigned int q = 0; q < nq; ++q) {
-      const size_t idx = cell->active_cell_index() * nq + q;
-      const ConstitutiveResult r =
-          update_stress(elasticity, dp, plastic, converged_state[idx].stress,
-                        to_mandel(eps_now[q] - eps_old[q]));
-      trial_state[idx] = {r.stress, converged_state[idx].eps_p + r.delta_eps_p};
-      n_apex += r.type == ReturnType::apex;
-      n_plastic += r.type == ReturnType::smooth_cone;
-      const double JxW = fe_values.JxW(q);
-      for (unsigned int i = 0; i < dpc; ++i) B[i] = to_mandel(fe_values[displacement].symmetric_gradient(i, q));
-      for (unsigned int i = 0; i < dpc; ++i) {
-        cell_rhs(i) += (load_factor * (fe_values[displacement].value(i, q) * body_force) -
-                        dot(B[i], r.stress)) * JxW;
-      }
-      if (with_matrix) {
-        for (unsigned int j = 0; j < dpc; ++j) CB[j] = mat_vec(use_elastic ? D : r.tangent, B[j]);
-        for (unsigned int i = 0; i < dpc; ++i)
-          for (unsigned int j = 0; j < dpc; ++j) cell_matrix(i, j) += dot(B[i], CB[j]) * JxW;
-      }
-    }
-    if (with_matrix)
-      constraints.distribute_local_to_global(cell_matrix, cell_rhs, dofs, system_matrix, system_rhs);
-    else
-      constraints.distribute_local_to_global(cell_rhs, dofs, system_rhs);
+    integrate_cell(cell, load_factor, scratch, &cell_matrix, tangent);
+    constraints.distribute_local_to_global(cell_matrix, scratch.cell_rhs, scratch.dofs, system_matrix,
+                                           system_rhs);
   }
   return system_rhs.l2_norm();
 }
 
+// -R(u) = lambda F_ext - F_int(u) alone (condensed), for the line search; returns |R| and, like
+// assemble_newton_system, leaves the trial states of `solution` in the history.
+double StrengthReductionSolver::compute_nonlinear_residual(double load_factor) {
+  TimerOutput::Scope t(computing_timer, "Residual");
+  AssemblyScratch scratch(fe, quadrature);
+
+  system_rhs = 0;
+  n_apex = n_plastic = 0;
+  for (const auto& cell : dof_handler.active_cell_iterators()) {
+    integrate_cell(cell, load_factor, scratch, nullptr, Tangent::consistent);
+    constraints.distribute_local_to_global(scratch.cell_rhs, scratch.dofs, system_rhs);
+  }
+  return system_rhs.l2_norm();
+}
+
+// newton_update = K^-1 (-R) with UMFPACK (K is non-symmetric for non-associated flow), then the
+// constrained entries from the constraints.
+void StrengthReductionSolver::solve_newton_system() {
+  TimerOutput::Scope t(computing_timer, "Solve");
+  SparseDirectUMFPACK direct;
+  newton_update = system_rhs;
+  direct.initialize(system_matrix);
+  direct.solve(newton_update);
+  constraints.distribute(newton_update);
+}
+
+// ---- the nonlinear solve ------------------------------------------------------------------------
+
 // Newton iterations for one load step lambda; true when |R| <= tol lambda |F_ext| within
-// fem.max_iterations linear solves.
+// fem.max_iterations linear solves. Each iteration:
+//   1. solve K du = -R with the consistent tangent;
+//   2. backtracking line search: the first a in 1, 1/2, ..., 1/32 with
+//      |R(u + a du)| < (1 - 1e-4 a) |R(u)|;
+//   3. if none: the consistent-tangent direction does not reduce |R| (elastic/plastic
+//      switching near the limit state); take one full initial-stiffness step instead,
+//      u += D_el^-1 (-R), the iteration Griffiths & Lane's scheme is built on (counted in
+//      result.initial_stiffness_steps);
+//   4. reassemble K and -R at the new iterate.
 bool StrengthReductionSolver::solve_newton(double load_factor, int step, int n_steps) {
   const double target = scene.fem.tolerance * load_factor * external_force_norm;
-  SparseDirectUMFPACK direct;
-  double residual = assemble_system(true, load_factor);
+  double residual = assemble_newton_system(load_factor, Tangent::consistent);
   int it = 0;
   bool converged = residual <= target;
   while (!converged && it < scene.fem.max_iterations && std::isfinite(residual)) {
     ++it;
-    newton_update = system_rhs;
-    direct.initialize(system_matrix);
-    direct.solve(newton_update);
-    constraints.distribute(newton_update);
+    solve_newton_system();
 
-    // Backtracking line search on |R|: the first step length that reduces it.
     const Vector<double> start = solution;
     double step_length = 0.0;
     for (double a = 1.0; a > 1.0 / 64; a *= 0.5) {
       solution = start;
       solution.add(a, newton_update);
-      if (assemble_system(false, load_factor) < (1.0 - 1e-4 * a) * residual) {
+      if (compute_nonlinear_residual(load_factor) < (1.0 - 1e-4 * a) * residual) {
         step_length = a;
         break;
       }
     }
     if (step_length == 0.0) {
-      // The consistent-tangent direction does not reduce |R| (elastic/plastic switching near
-      // the limit state): take one full initial-stiffness step instead, du = D_el^-1 (-R),
-      // the iteration Griffiths & Lane's scheme is built on.
       solution = start;
-      assemble_system(true, load_factor, true);
-      newton_update = system_rhs;
-      direct.initialize(system_matrix);
-      direct.solve(newton_update);
-      constraints.distribute(newton_update);
+      assemble_newton_system(load_factor, Tangent::initial);
+      solve_newton_system();
       solution.add(1.0, newton_update);
-      ++initial_stiffness_steps;
+      ++result.initial_stiffness_steps;
     }
-    residual = assemble_system(true, load_factor);
+    residual = assemble_newton_system(load_factor, Tangent::consistent);
     converged = residual <= target;
     if (std::getenv("SLOPE_FEM_DEBUG"))  // diagnostics: one line per iteration
       std::cout << "    it " << it << " step " << step_length << " |R|/|F| " << residual / (load_factor * external_force_norm)
@@ -321,6 +477,43 @@ bool StrengthReductionSolver::solve_newton(double load_factor, int step, int n_s
   return converged;
 }
 
+// The end of a converged load step: u_n <- u, and at every Gauss point the trial state of the
+// last assembly (at u) becomes the converged one.
+void StrengthReductionSolver::accept_load_step() {
+  converged_solution = solution;
+  for (const auto& cell : triangulation.active_cell_iterators())
+    for (const std::shared_ptr<PointHistory>& point : quadrature_point_history.get_data(cell)) {
+      point->converged_stress = point->stress;
+      point->converged_eps_p = point->eps_p;
+    }
+}
+
+// Trial state <- converged state at every Gauss point.
+void StrengthReductionSolver::reset_trial_state() {
+  for (const auto& cell : triangulation.active_cell_iterators())
+    for (const std::shared_ptr<PointHistory>& point : quadrature_point_history.get_data(cell)) {
+      point->stress = point->converged_stress;
+      point->eps_p = point->converged_eps_p;
+    }
+}
+
+// Gravity in scene.fem.load_steps equal increments, lambda = 1/N, 2/N, ..., 1, each solved by
+// Newton's method from the last converged state; stops at the first load step that does not
+// converge (the SRF has failed). True when all converged.
+bool StrengthReductionSolver::solve_load_steps() {
+  const int n_steps = scene.fem.load_steps;
+  for (int step = 1; step <= n_steps; ++step) {
+    const double lambda = static_cast<double>(step) / n_steps;
+    if (!solve_newton(lambda, step, n_steps)) return false;
+    accept_load_step();
+    ++result.load_steps_done;
+  }
+  return true;
+}
+
+// ---- post-processing ----------------------------------------------------------------------------
+
+// Displacement at the scene's feature point (the slope crest).
 Tensor<1, 2> StrengthReductionSolver::feature_displacement() const {
   const Point<2> p(scene.feature_point[0], scene.feature_point[1]);
   Vector<double> value(2);
@@ -342,30 +535,30 @@ Tensor<1, 2> StrengthReductionSolver::feature_displacement() const {
   return u;
 }
 
-// Relative L2 errors at the Gauss points against sigma_yy = rho g_y (y_top - y),
-// sigma_xx = K0 sigma_yy.
-void StrengthReductionSolver::evaluate_column_errors() {
+// Relative L2 errors of the Gauss-point stresses against the exact gravity column
+// (slope::exact::GravityColumn: sigma_yy = -gamma (y_top - y), sigma_xx = K0 sigma_yy), with
+// the integrals evaluated by the same quadrature:
+//     e_yy = sqrt( sum_q (sigma_yy,q - sigma_yy(y_q))^2 JxW_q / sum_q sigma_yy(y_q)^2 JxW_q ),
+// and e_xx alike. Small strain: y_q is the Gauss point of the undeformed mesh.
+void StrengthReductionSolver::compute_column_errors() {
+  const exact::GravityColumn column(scene);
   FEValues<2> fe_values(fe, quadrature, update_quadrature_points | update_JxW_values);
-  double ymax = -INFINITY;
-  for (const Vec2& p : scene.polygon) ymax = std::max(ymax, p[1]);
-  const double nu = scene.material.poisson_ratio;
-  const double k0 = scene.plane == PlaneMode::strain ? nu / (1.0 - nu) : nu;
   double eyy = 0, nyy = 0, exx = 0, nxx = 0;
   for (const auto& cell : dof_handler.active_cell_iterators()) {
     fe_values.reinit(cell);
+    const std::vector<std::shared_ptr<const PointHistory>> history = std::as_const(quadrature_point_history).get_data(cell);
     for (unsigned int q = 0; q < quadrature.size(); ++q) {
-      const Mandel& s = trial_state[cell->active_cell_index() * quadrature.size() + q].stress;
-      const double syy = scene.material.density * scene.gravity[1] * (ymax - fe_values.quadrature_point(q)[1]);
-      const double sxx = k0 * syy;
+      const Mandel& s = history[q]->stress;
+      const exact::Stress ref = column.stress(fe_values.quadrature_point(q)[1]);
       const double w = fe_values.JxW(q);
-      eyy += w * (s[1] - syy) * (s[1] - syy);
-      nyy += w * syy * syy;
-      exx += w * (s[0] - sxx) * (s[0] - sxx);
-      nxx += w * sxx * sxx;
+      eyy += w * (s[1] - ref.yy) * (s[1] - ref.yy);
+      nyy += w * ref.yy * ref.yy;
+      exx += w * (s[0] - ref.xx) * (s[0] - ref.xx);
+      nxx += w * ref.xx * ref.xx;
     }
   }
   result.column.evaluated = true;
-  result.column.k0 = k0;
+  result.column.k0 = column.k0;
   result.column.sigma_yy_rel_l2 = std::sqrt(eyy / nyy);
   result.column.sigma_xx_rel_l2 = std::sqrt(exx / nxx);
 }
@@ -380,9 +573,9 @@ void StrengthReductionSolver::extract_failure_surface() {
   double peak = 0, xmin = INFINITY, xmax = -INFINITY;
   for (const auto& cell : dof_handler.active_cell_iterators()) {
     fe_values.reinit(cell);
+    const std::vector<std::shared_ptr<const PointHistory>> history = std::as_const(quadrature_point_history).get_data(cell);
     for (unsigned int q = 0; q < quadrature.size(); ++q) {
-      const Sample s{fe_values.quadrature_point(q),
-                     trial_state[cell->active_cell_index() * quadrature.size() + q].eps_p};
+      const Sample s{fe_values.quadrature_point(q), history[q]->eps_p};
       samples.push_back(s);
       peak = std::max(peak, s.e);
       xmin = std::min(xmin, s.x[0]);
@@ -408,7 +601,27 @@ void StrengthReductionSolver::extract_failure_surface() {
     if (ww[b] > 0) result.failure_surface.push_back({wx[b] / ww[b], wy[b] / ww[b]});
 }
 
-void StrengthReductionSolver::output_results() const {
+// The figures of the result that come from the final iterate (converged or not): feature-point
+// displacement, peak equivalent plastic strain and the number of plastic Gauss points, the
+// gravity-column errors (verification scenes) and the failure surface (if asked for).
+void StrengthReductionSolver::postprocess() {
+  TimerOutput::Scope t(computing_timer, "Post-processing");
+  const Tensor<1, 2> u = feature_displacement();
+  result.feature_displacement = {u[0], u[1]};
+  result.feature_displacement_norm = u.norm();
+  for (const auto& cell : triangulation.active_cell_iterators())
+    for (const std::shared_ptr<const PointHistory>& point : std::as_const(quadrature_point_history).get_data(cell)) {
+      result.max_plastic_strain = std::max(result.max_plastic_strain, point->eps_p);
+      result.plastic_points += point->eps_p > 0 ? 1 : 0;
+    }
+  if (scene.verification == VerificationCase::gravity_column) compute_column_errors();
+  if (options.failure_surface) extract_failure_surface();
+}
+
+// options.vtu_path: the displacement (nodal) and cell means of the Gauss-point fields eps_p,
+// the stress components, sqrt(J2) and the yield function f at this SRF.
+void StrengthReductionSolver::output_results() {
+  TimerOutput::Scope t(computing_timer, "Output");
   DataOut<2> data_out;
   data_out.attach_dof_handler(dof_handler);
   const std::vector<std::string> names(2, "displacement");
@@ -416,14 +629,14 @@ void StrengthReductionSolver::output_results() const {
       2, DataComponentInterpretation::component_is_part_of_vector);
   data_out.add_data_vector(solution, names, DataOut<2>::type_dof_data, interpretation);
 
-  // Cell means of the Gauss-point fields.
   const unsigned int nq = quadrature.size();
   const std::vector<std::string> fields{"eps_p", "sigma_xx", "sigma_yy", "sigma_zz", "sigma_xy", "sqrt_J2", "yield_f"};
   std::vector<Vector<double>> data(fields.size(), Vector<double>(triangulation.n_active_cells()));
   for (const auto& cell : triangulation.active_cell_iterators()) {
     const unsigned int c = cell->active_cell_index();
+    const std::vector<std::shared_ptr<const PointHistory>> history = std::as_const(quadrature_point_history).get_data(cell);
     for (unsigned int q = 0; q < nq; ++q) {
-      const PointState& s = trial_state[c * nq + q];
+      const PointHistory& s = *history[q];
       const double v[] = {s.eps_p, s.stress[0], s.stress[1], s.stress[2], s.stress[3] / sqrt2,
                           std::sqrt(j2(s.stress)), yield_function(dp, s.stress)};
       for (size_t f = 0; f < fields.size(); ++f) data[f][c] += v[f] / nq;
@@ -438,37 +651,17 @@ void StrengthReductionSolver::output_results() const {
 
 SolveResult StrengthReductionSolver::run() {
   const auto t0 = std::chrono::steady_clock::now();
-  make_grid();
-  setup_system();
-  // |F_ext|: the condensed body-force vector at full gravity, with zero stress.
-  assemble_system(false, 1.0);
-  external_force_norm = system_rhs.l2_norm();
-  trial_state = converged_state;
-
-  const int n_steps = scene.fem.load_steps;
-  bool ok = true;
-  for (int step = 1; step <= n_steps && ok; ++step) {
-    const double lambda = static_cast<double>(step) / n_steps;
-    ok = solve_newton(lambda, step, n_steps);
-    if (ok) {
-      converged_solution = solution;
-      converged_state = trial_state;
-      ++result.load_steps_done;
-    }
+  {
+    TimerOutput::Scope t(computing_timer, "Setup");
+    make_grid();
+    setup_system();
   }
-  result.converged = ok;
-
-  const Tensor<1, 2> u = feature_displacement();
-  result.feature_displacement = {u[0], u[1]};
-  result.feature_displacement_norm = u.norm();
-  for (const PointState& s : trial_state) {
-    result.max_plastic_strain = std::max(result.max_plastic_strain, s.eps_p);
-    result.plastic_points += s.eps_p > 0 ? 1 : 0;
-  }
-  if (scene.verification == VerificationCase::gravity_column) evaluate_column_errors();
-  if (options.failure_surface) extract_failure_surface();
+  compute_external_force_norm();
+  result.converged = solve_load_steps();
+  postprocess();
   if (!options.vtu_path.empty()) output_results();
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (options.timing) computing_timer.print_summary();
   return result;
 }
 

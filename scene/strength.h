@@ -3,7 +3,7 @@
 // This module owns the Mohr-Coulomb to Drucker-Prager fit, so that the SPH solver and the FEM
 // reference use the same constants for the same scene:
 //   f = sqrt(J2) + alpha_phi I1 - k_c,   g = sqrt(J2) + alpha_psi I1   (tension positive)
-// Fits (DESIGN.md section 3):
+// Fits (docs/drucker_prager.md, section Mohr-Coulomb to Drucker-Prager fits):
 //   eq14 (paper):        alpha_phi = tan(phi) / sqrt(9 + 12 tan^2 phi),
 //                        k_c       = 3 c     / sqrt(9 + 12 tan^2 phi),
 //                        alpha_psi = tan(psi) / sqrt(9 + 12 tan^2 psi)

@@ -2,7 +2,7 @@
 file(GLOB SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(slope_sph STATIC ${SPH_SOURCES})
 target_include_directories(slope_sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(slope_sph PUBLIC slope_scene nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+target_link_libraries(slope_sph PUBLIC slope_scene slope_srm slope_reference nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
                       PRIVATE ${HDF5_C_LIBRARIES})
 target_include_directories(slope_sph PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_options(slope_sph PRIVATE ${SLOPE_WARNINGS})
@@ -10,3 +10,8 @@ target_compile_options(slope_sph PRIVATE ${SLOPE_WARNINGS})
 add_executable(slope-sph app/main.cpp)
 target_link_libraries(slope-sph PRIVATE slope_sph CLI11::CLI11)
 target_compile_options(slope-sph PRIVATE ${SLOPE_WARNINGS})
+
+# Unit tests (GoogleTest), one binary: sph/tests/.
+if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

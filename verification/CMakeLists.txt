@@ -6,18 +6,13 @@ include(GoogleTest)
 set(SLOPE_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 set(SLOPE_RECORDS ${CMAKE_BINARY_DIR}/records)
 
-# Unit tests: every verification/unit/test_*.cpp goes into one binary.
-file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
-add_executable(unit_tests ${UNIT_SOURCES})
-target_link_libraries(unit_tests PRIVATE slope_sph GTest::gtest GTest::gtest_main)
-target_compile_definitions(unit_tests PRIVATE SLOPE_SCENES="${SLOPE_SCENES}")
-target_compile_options(unit_tests PRIVATE ${SLOPE_WARNINGS})
-gtest_discover_tests(unit_tests PROPERTIES LABELS "quick;unit" DISCOVERY_TIMEOUT 60)
+# Unit tests (label unit) live next to the sources they test, one binary per module:
+# sph/tests (sph_unit_tests), scene/tests (scene_unit_tests), strength_reduction/tests.
 
 # Verification cases: each binary prints the figures it measured and writes JSON records.
 function(slope_case name)
   add_executable(${name} cases/${name}.cpp cases/record.cpp)
-  target_link_libraries(${name} PRIVATE slope_sph GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE slope_sph slope_reference GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cases)
   target_compile_definitions(${name} PRIVATE SLOPE_SCENES="${SLOPE_SCENES}"
                              SLOPE_RECORDS="${SLOPE_RECORDS}")
@@ -37,6 +32,7 @@ add_test(NAME slope_collapse_full COMMAND case_slope_collapse --gtest_filter=*Fu
 set_tests_properties(slope_collapse_full PROPERTIES LABELS "full;verification" TIMEOUT 7200)
 
 slope_case(case_fos)
+target_link_libraries(case_fos PRIVATE slope_lem)
 if(TARGET slope-fem)
   target_compile_definitions(case_fos PRIVATE SLOPE_FEM_BIN="$<TARGET_FILE:slope-fem>")
   add_dependencies(case_fos slope-fem)

@@ -5,6 +5,7 @@
 // plan could not bracket the factor of safety, 4 the run diverged.
 #include "fos_analysis.h"
 #include "scene.h"
+#include "scene_rules.h"
 #include "scene_run.h"
 
 #include <CLI/CLI.hpp>
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
   slope::Scene scene;
   try {
     scene = slope::read_scene(scene_path, overrides);
+    if (fos->parsed()) slope::check_strength_reduction_scene(scene, slope::Solver::sph);
   } catch (const slope::SceneError& e) {
     std::fprintf(stderr, "slope-sph: %s\n", e.what());
     return 2;
@@ -67,12 +69,14 @@ int main(int argc, char** argv) {
     const nlohmann::json j = sph::run_factor_of_safety(scene, fo);
     if (!j["bracketed"].get<bool>()) {
       std::fprintf(stderr, "slope-sph: %s: cannot bracket the factor of safety: %s (%zu SRF runs; see %s/fos.json)\n",
-                   scene.file.c_str(), j["message"].get<std::string>().c_str(), j["runs"].size(), out_dir.c_str());
+                   scene.file.c_str(), j["message"].get<std::string>().c_str(), j["srf_runs"].get<size_t>(),
+                   out_dir.c_str());
       return 3;
     }
     std::printf("slope-sph: %s FOS = %.3f, bracket [%.3f, %.3f], %zu SRF runs, %.1f s wall; %s/fos.json\n",
                 scene.name.c_str(), j["fos"].get<double>(), j["bracket"][0].get<double>(),
-                j["bracket"][1].get<double>(), j["runs"].size(), j["wall_time_s"].get<double>(), out_dir.c_str());
+                j["bracket"][1].get<double>(), j["srf_runs"].get<size_t>(), j["wall_time_s"].get<double>(),
+                out_dir.c_str());
     return 0;
   }
   sph::RunOptions opt;

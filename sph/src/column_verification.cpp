@@ -1,5 +1,7 @@
 #include "column_verification.h"
 
+#include "reference_solutions.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -7,20 +9,19 @@
 namespace sph {
 
 ColumnErrors gravity_column_errors(const Particles& p, const slope::Scene& scene, double dx) {
-  const slope::BoundingBox box = slope::bounding_box(scene.polygon);
-  const double base = box.ymin, top = box.ymax;
-  const double nu = scene.material.poisson_ratio;
+  const slope::exact::GravityColumn column(scene);
+  const double base = column.base;
   ColumnErrors e;
-  e.k0 = scene.plane == slope::PlaneMode::strain ? nu / (1.0 - nu) : nu;
-  const double rho_g = scene.material.density * std::hypot(scene.gravity[0], scene.gravity[1]);
+  e.k0 = column.k0;
 
   double num_yy = 0, num_xx = 0, den_yy = 0, den_xx = 0;
   std::array<double, 3> sum{}, sum2{};
   std::array<size_t, 3> cnt{};
   for (size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::real) continue;
-    const double exact = -rho_g * (top - p.y0[i]);
-    const double dyy = p.syy[i] - exact, dxx = p.sxx[i] - e.k0 * exact;
+    const slope::exact::Stress exact_stress = column.stress(p.y0[i]);
+    const double exact = exact_stress.yy;
+    const double dyy = p.syy[i] - exact, dxx = p.sxx[i] - exact_stress.xx;
     num_yy += dyy * dyy;
     den_yy += exact * exact;
     num_xx += dxx * dxx;

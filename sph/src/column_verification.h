@@ -1,9 +1,8 @@
-// Error figures of the gravity column against its exact solution (paper section 3.2).
+// Error figures of the SPH gravity column against its exact solution (paper section 3.2).
 //
-// Exact self-weight stress of a laterally constrained column of height H on a fixed base:
-//   sigma_yy = -rho g (H - Y),   sigma_xx = K0 sigma_yy,
-// K0 = nu / (1 - nu) in plane strain and nu in plane stress, Y the reference (initial) height
-// of the particle: the weight above a material point does not change as the column settles.
+// The exact self-weight stress, sigma_yy = -rho g (H - Y), sigma_xx = K0 sigma_yy, comes from
+// the one home of exact solutions (reference_solutions/reference_solutions.h); Y is the
+// particle's reference (initial) height.
 #pragma once
 
 #include "particles.h"

@@ -5,7 +5,8 @@
 //   I1 = xx + yy + zz,  p = I1 / 3,  s = sigma - p delta,
 //   J2 = 1/2 s:s = 1/2 (s_xx^2 + s_yy^2 + s_zz^2) + s_xy^2     (s_xy counted twice in s:s)
 //   yield function     f = sqrt(J2) + alpha_phi I1 - k_c       (eq. 13)
-//   plastic potential  g = sqrt(J2) + alpha_psi I1             (eq. 15 corrected, DESIGN.md)
+//   plastic potential  g = sqrt(J2) + alpha_psi I1             (eq. 15 corrected:
+//                                                  docs/sph_method.md, section Errata)
 // The constants come from slope::drucker_prager_constants (fit and strength reduction there).
 //
 // update(trial) takes the elastic trial stress of the step (jaumann_elastic_update) and returns

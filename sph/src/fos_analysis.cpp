@@ -1,7 +1,8 @@
 #include "fos_analysis.h"
 
 #include "failure_path.h"
-#include "scene_run.h"
+#include "fos_result.h"
+#include "geostatic_stage.h"
 #include "sph_solver.h"
 #include "srf_search.h"
 
@@ -32,8 +33,8 @@ struct Criterion {
 };
 
 // One SRF run from the geostatic state.
-nlohmann::json run_one_srf(const slope::Scene& scene, const SphSolver::State& geostatic,
-                           double srf, const Criterion& c) {
+slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const SphSolver::State& geostatic, double srf,
+                               const Criterion& c) {
   const auto t0 = clock_type::now();
   SphSolver solver(scene);
   solver.setup();
@@ -87,33 +88,32 @@ nlohmann::json run_one_srf(const slope::Scene& scene, const SphSolver::State& ge
   }
   const size_t i = solver.feature_index();
   const double t_run = solver.time() - t_start;
+  slope::srm::SrfRun run;
+  run.srf = srf;
+  run.failed = verdict == "failed";
+  run.normalised_displacement = history.back()[1];
+  run.displacement = history.back()[1] * c.u_ref;
   // The failure surface of a failed run: the centreline of its largest plastic band (eps_p
   // at least a quarter of the run's largest), on the initial positions, to compare with FEM
   // and limit equilibrium.
-  nlohmann::json surface = nlohmann::json::array();
-  if (verdict == "failed") {
+  if (run.failed) {
     const Particles& p = solver.particles();
     double eps_max = 0.0;
     for (size_t k = 0; k < p.size(); ++k)
       if (p.kind[k] == Kind::real) eps_max = std::max(eps_max, p.eps_p[k]);
     const std::vector<Band> bands =
         FailureTracker(scene, scene.sph.dx, std::max(0.25 * eps_max, 1e-6)).bands(p);
-    if (!bands.empty()) surface = bands.front().initial_centreline;
+    if (!bands.empty()) run.failure_surface = bands.front().initial_centreline;
   }
-  return {{"srf", srf},
-          {"failure_surface", surface},
-          {"verdict", verdict},
-          {"failed", verdict == "failed"},
-          {"reason", reason},
-          {"simulated_time", t_run},
-          {"early_stop", t_run < c.t_max - 1e-12},
-          {"steps", steps},
-          {"wall_time_s", seconds_since(t0)},
-          {"final_displacement", {solver.particles().x[i] - ux0, solver.particles().y[i] - uy0}},
-          {"final_displacement_magnitude", history.back()[1] * c.u_ref},
-          {"final_normalised_displacement", history.back()[1]},
-          {"final_speed", std::hypot(solver.particles().vx[i], solver.particles().vy[i])},
-          {"history", history}};
+  run.details = {{"reason", reason},
+                 {"simulated_time", t_run},
+                 {"early_stop", t_run < c.t_max - 1e-12},
+                 {"steps", steps},
+                 {"final_displacement", {solver.particles().x[i] - ux0, solver.particles().y[i] - uy0}},
+                 {"final_speed", std::hypot(solver.particles().vx[i], solver.particles().vy[i])},
+                 {"history", history}};
+  run.wall_time_s = seconds_since(t0);
+  return run;
 }
 
 }  // namespace
@@ -125,14 +125,10 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   const double gamma = scene.material.density * std::hypot(scene.gravity[0], scene.gravity[1]);
   const double H = scene.height();
 
-  // Geostatic stage, once, at full strength (all cores).
+  // Geostatic stage, once, at full strength (all cores): the same stage as `run`'s.
   SphSolver geo(scene);
   geo.setup();
-  geo.set_strength_reduction(1.0);
-  geo.set_damping(scene.sph.damping >= 0 ? scene.sph.damping : geo.critical_damping());
-  const double t_geo = scene.sph.geostatic_time > 0 ? scene.sph.geostatic_time
-                                                    : 10.0 * 4.0 * H / geo.sound_speed();
-  while (geo.time() < t_geo) geo.step();
+  run_stage(geo, geostatic_stage(scene, geo), opt.quiet);
   const SphSolver::State geostatic = geo.save_state();
   const double geo_wall = seconds_since(t0);
   if (!opt.quiet)
@@ -148,67 +144,11 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   c.t_max = opt.max_over_settle * c.t_settle;
   c.damping = opt.damping_fraction * geo.critical_damping();
 
-  nlohmann::json runs = nlohmann::json::array();
-  std::mutex mutex;
-  auto evaluate = [&](const std::vector<double>& srfs) {
-    std::vector<nlohmann::json> results(srfs.size());
-    std::vector<std::thread> threads;
-    const int inner = std::max(1, workers / static_cast<int>(srfs.size()));
-    for (size_t k = 0; k < srfs.size(); ++k)
-      threads.emplace_back([&, k]() {
-        omp_set_num_threads(inner);
-        results[k] = run_one_srf(scene, geostatic, srfs[k], c);
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!opt.quiet)
-          std::printf("[fos] SRF %.4f: %s after %.3f s simulated (E|du|/(gamma H^2) = %.3g), %.1f s wall\n",
-                      srfs[k], results[k]["verdict"].get<std::string>().c_str(),
-                      results[k]["simulated_time"].get<double>(),
-                      results[k]["final_normalised_displacement"].get<double>(),
-                      results[k]["wall_time_s"].get<double>());
-        std::fflush(stdout);
-      });
-    for (auto& t : threads) t.join();
-    std::vector<bool> failed;
-    for (auto& r : results) {
-      failed.push_back(r["failed"].get<bool>());
-      runs.push_back(std::move(r));
-    }
-    if (!opt.out_dir.empty()) write_json_atomically(opt.out_dir + "/fos.json", {{"runs", runs}, {"status", "running"}});
-    return failed;
-  };
-  const SrfSearchResult s = search_factor_of_safety(scene.strength_reduction, workers, evaluate);
-
-  // Savings: early stopping (simulated time not run, wall estimated at each run's own rate)
-  // and the geostatic state reused by every run after the first.
-  double sim_saved = 0.0, wall_saved = 0.0, run_wall = 0.0;
-  nlohmann::json curve = nlohmann::json::array();
-  for (const auto& r : runs) {
-    const double ts = r["simulated_time"].get<double>(), w = r["wall_time_s"].get<double>();
-    run_wall += w;
-    if (ts > 0 && ts < c.t_max) {
-      sim_saved += c.t_max - ts;
-      wall_saved += w * (c.t_max - ts) / ts;
-    }
-    curve.push_back({r["srf"], r["final_normalised_displacement"], r["final_displacement_magnitude"]});
-  }
-  std::sort(curve.begin(), curve.end());
-  nlohmann::json j;
-  j["scene"] = scene.name;
-  j["solver"] = "sph";
-  j["status"] = s.bracketed ? "bracketed" : "not_bracketed";
-  j["bracketed"] = s.bracketed;
-  if (s.bracketed) {
-    j["fos"] = s.fos;
-    j["bracket"] = {s.stable, s.failed};
-  } else {
-    j["fos"] = nullptr;
-    j["bracket"] = {std::isfinite(s.stable) ? nlohmann::json(s.stable) : nlohmann::json(nullptr),
-                    std::isfinite(s.failed) ? nlohmann::json(s.failed) : nlohmann::json(nullptr)};
-    j["message"] = s.message;
-  }
-  j["plan"] = scene.strength_reduction.plan == slope::SrfPlan::bisect ? "bisect" : "paper";
-  j["tolerance"] = scene.strength_reduction.tolerance;
-  j["criterion"] = {
+  slope::srm::SolverInfo info;
+  info.solver = "sph";
+  info.batch = workers;
+  info.resolution = {{"dx", scene.sph.dx}, {"h", geo.smoothing_length()}, {"particles", geo.real_count()}};
+  info.criterion = {
       {"text", "feature-point displacement since the geostatic state, delta = E|du|/(gamma H^2): "
                "failed when delta > delta_fail; stable when, after t_settle, delta changed by less "
                "than settle_fraction * delta_fail over the last t_settle/2; at t_max still moving "
@@ -220,29 +160,55 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
       {"t_max_s", c.t_max},
       {"damping_per_s", c.damping},
       {"damping_fraction_of_critical", opt.damping_fraction}};
-  j["feature_point"] = {scene.feature_point[0], scene.feature_point[1]};
-  j["particles"] = geo.real_count();
-  j["dx"] = scene.sph.dx;
-  j["geostatic"] = {{"simulated_time", geo.time()}, {"wall_time_s", geo_wall}};
-  j["runs"] = runs;
-  j["srf_runs"] = runs.size();
-  // The failure surface at the smallest failed SRF (cf. slope-fem's).
-  j["failure_surface"] = nlohmann::json::array();
-  double smallest = INFINITY;
-  for (const auto& r : runs)
-    if (r["failed"].get<bool>() && r["srf"].get<double>() < smallest && !r["failure_surface"].empty()) {
-      smallest = r["srf"].get<double>();
-      j["failure_surface"] = r["failure_surface"];
-      j["failure_surface_srf"] = smallest;
+
+  std::mutex mutex;
+  auto run_batch = [&](const std::vector<double>& srfs) {
+    std::vector<slope::srm::SrfRun> results(srfs.size());
+    std::vector<std::thread> threads;
+    const int inner = std::max(1, workers / static_cast<int>(srfs.size()));
+    for (size_t k = 0; k < srfs.size(); ++k)
+      threads.emplace_back([&, k]() {
+        omp_set_num_threads(inner);
+        results[k] = run_one_srf(scene, geostatic, srfs[k], c);
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!opt.quiet)
+          std::printf("[fos] SRF %.4f: %s after %.3f s simulated (E|du|/(gamma H^2) = %.3g), %.1f s wall\n",
+                      srfs[k], results[k].failed ? "failed" : "stable",
+                      results[k].details["simulated_time"].get<double>(), results[k].normalised_displacement,
+                      results[k].wall_time_s);
+        std::fflush(stdout);
+      });
+    for (auto& t : threads) t.join();
+    return results;
+  };
+  auto write_partial = [&](const std::vector<slope::srm::SrfRun>& runs) {
+    if (!opt.out_dir.empty())
+      slope::srm::write_json_atomically(opt.out_dir + "/fos.json", slope::srm::partial_fos_json(scene, info, runs));
+  };
+  const slope::srm::SearchResult s =
+      slope::srm::search_factor_of_safety(scene.strength_reduction, workers, run_batch, write_partial);
+
+  // Savings: early stopping (simulated time not run, wall estimated at each run's own rate)
+  // and the geostatic state reused by every run after the first.
+  double sim_saved = 0.0, wall_saved = 0.0, run_wall = 0.0;
+  for (const auto& r : s.runs) {
+    const double ts = r.details["simulated_time"].get<double>(), w = r.wall_time_s;
+    run_wall += w;
+    if (ts > 0 && ts < c.t_max) {
+      sim_saved += c.t_max - ts;
+      wall_saved += w * (c.t_max - ts) / ts;
     }
-  j["displacement_vs_srf"] = curve;
-  j["parallel_runs"] = workers;
-  j["savings"] = {{"early_stop_simulated_time_s", sim_saved},
-                  {"early_stop_wall_time_s_estimate", wall_saved},
-                  {"geostatic_reuse_wall_time_s", geo_wall * std::max<double>(0, runs.size() - 1)},
-                  {"srf_runs_wall_time_s", run_wall}};
-  j["wall_time_s"] = seconds_since(t0);
-  if (!opt.out_dir.empty()) write_json_atomically(opt.out_dir + "/fos.json", j);
+  }
+  info.details = {{"particles", geo.real_count()},
+                  {"geostatic", {{"simulated_time", geo.time()}, {"wall_time_s", geo_wall}}},
+                  {"parallel_runs", workers},
+                  {"savings",
+                   {{"early_stop_simulated_time_s", sim_saved},
+                    {"early_stop_wall_time_s_estimate", wall_saved},
+                    {"geostatic_reuse_wall_time_s", geo_wall * std::max<double>(0, s.runs.size() - 1)},
+                    {"srf_runs_wall_time_s", run_wall}}}};
+  const nlohmann::json j = slope::srm::fos_json(scene, info, s, seconds_since(t0));
+  if (!opt.out_dir.empty()) slope::srm::write_json_atomically(opt.out_dir + "/fos.json", j);
   return j;
 }
 

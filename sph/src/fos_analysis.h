@@ -1,8 +1,9 @@
 // Factor of safety by strength reduction in SPH (the paper's section 4.2, made exact).
 //
-// Owns the SPH strength-reduction procedure: one geostatic stage at full strength, then one
-// run per SRF, each restarted from that equilibrium state, judged by the feature point
-// (the crest), and the search of srf_search.h over those verdicts. Writes DIR/fos.json.
+// Owns the SPH side of the strength-reduction procedure: one geostatic stage at full strength
+// (geostatic_stage.h), then one run per SRF, each restarted from that equilibrium state and
+// judged by the feature point (the crest). The search over those verdicts and fos.json belong
+// to the shared module strength_reduction/ (srf_search.h, fos_result.h).
 //
 // Judgement of one SRF run, on the feature point's displacement since the geostatic state,
 // normalised as delta = E |du| / (gamma H^2) (Griffiths & Lane's dimensionless displacement):
@@ -34,8 +35,9 @@ struct FosOptions {
   double max_over_settle = 4.0;     // t_max / t_settle
 };
 
-// Runs the procedure; returns fos.json's content. ["bracketed"] false: the plan could not
-// bracket (the caller exits 3).
+// Runs the procedure; returns fos.json's content (schema in docs/fos.md). ["bracketed"] false:
+// the plan could not bracket (the caller exits 3). The scene must pass
+// slope::check_strength_reduction_scene (scene_rules.h).
 nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions& options);
 
 }  // namespace sph

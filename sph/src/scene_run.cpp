@@ -3,7 +3,8 @@
 #include "column_verification.h"
 #include "failure_path.h"
 #include "field_writer.h"
-#include "progress.h"
+#include "fos_result.h"
+#include "geostatic_stage.h"
 #include "sph_solver.h"
 
 #include <algorithm>
@@ -14,15 +15,6 @@
 #include <memory>
 
 namespace sph {
-
-void write_json_atomically(const std::string& path, const nlohmann::json& j) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << j.dump(2) << "\n";
-  }
-  std::rename(tmp.c_str(), path.c_str());
-}
 
 namespace {
 
@@ -44,10 +36,9 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
 
   std::unique_ptr<FieldWriter> writer;
   if (!opt.out_dir.empty() && opt.write_fields)
-    writer = std::make_unique<FieldWriter>(opt.out_dir, opt.with_dummies);
+    writer = std::make_unique<FieldWriter>(opt.out_dir, /*with_dummies=*/true);
 
   const slope::SphSettings& cfg = scene.sph;
-  const double damping = cfg.damping >= 0 ? cfg.damping : solver.critical_damping();
   const double t_geo = cfg.geostatic_time, t_end = cfg.geostatic_time + cfg.end_time;
   double next_output = 0.0;
   double dt_min = INFINITY, dt_max = 0.0;
@@ -77,38 +68,26 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
   StepDiagnostics last;
   try {
     snapshot_if_due(true);
-    // The geostatic stage loads gravity at full strength with damping; the run stage is
-    // undamped at the scene's strength reduction factor.
-    struct Stage {
-      const char* name;
-      double until, zeta, srf;
-    };
-    const double srf = scene.strength_reduction.srf;
-    for (const Stage& stage :
-         {Stage{"geostatic", t_geo, damping, 1.0}, Stage{"run", t_end, 0.0, srf}}) {
-      if (solver.time() >= stage.until - 1e-12) continue;
-      solver.set_damping(stage.zeta);
-      solver.set_strength_reduction(stage.srf);
-      Progress progress(stage.name, solver.time(), stage.until, opt.quiet, cfg.progress_every);
-      while (solver.time() < stage.until - 1e-12) {
-        last = solver.step();
-        particle_steps += static_cast<long>(solver.real_count());
-        dt_min = std::min(dt_min, last.dt);
-        dt_max = std::max(dt_max, last.dt);
-        progress.update(solver.steps(), solver.time(), last.dt, last.vmax);
-        snapshot_if_due(false);
-        if (tracker && solver.time() >= next_check) {
-          const size_t before = tracker->events().size();
-          tracker->check(solver.particles(), solver.time(), solver.feature_index(),
-                         solver.kinetic_energy());
-          if (!opt.quiet && tracker->events().size() > before)
-            for (const auto& [name, t] : tracker->events())
-              if (std::abs(t - solver.time()) < 1e-12)
-                std::printf("[event] t = %.3f s: %s\n", t, name.c_str());
-          next_check += check_interval;
-        }
+    // The geostatic stage loads gravity at full strength with damping (geostatic_stage.h); the
+    // run stage is undamped at the scene's strength reduction factor.
+    const Stage geostatic = geostatic_stage(scene, solver);
+    const Stage run{"run", t_end, 0.0, scene.strength_reduction.srf};
+    auto after_step = [&](const StepDiagnostics& d) {
+      last = d;
+      particle_steps += static_cast<long>(solver.real_count());
+      dt_min = std::min(dt_min, d.dt);
+      dt_max = std::max(dt_max, d.dt);
+      snapshot_if_due(false);
+      if (tracker && solver.time() >= next_check) {
+        const size_t before = tracker->events().size();
+        tracker->check(solver.particles(), solver.time(), solver.feature_index(), solver.kinetic_energy());
+        if (!opt.quiet && tracker->events().size() > before)
+          for (const auto& [name, t] : tracker->events())
+            if (std::abs(t - solver.time()) < 1e-12) std::printf("[event] t = %.3f s: %s\n", t, name.c_str());
+        next_check += check_interval;
       }
-    }
+    };
+    for (const Stage& stage : {geostatic, run}) run_stage(solver, stage, opt.quiet, after_step);
     if (writer && (writer->times().empty() || writer->times().back() < solver.time()))
       snapshot_if_due(true);
   } catch (const Diverged& e) {
@@ -130,7 +109,7 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
                          {"srf", scene.strength_reduction.srf},
                          {"geostatic_srf", 1.0},
                          {"plastic_factor", cfg.plastic_factor},
-                         {"geostatic_damping", damping},
+                         {"geostatic_damping", geostatic_stage(scene, solver).damping},
                          {"sound_speed", solver.sound_speed()}};
   summary["steps"] = solver.steps();
   summary["simulated_time"] = solver.time();
@@ -154,7 +133,7 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
                                {"k0", e.k0},
                                {"final_max_velocity", last.vmax}};
   }
-  if (!opt.out_dir.empty()) write_json_atomically(opt.out_dir + "/summary.json", summary);
+  if (!opt.out_dir.empty()) slope::srm::write_json_atomically(opt.out_dir + "/summary.json", summary);
   return summary;
 }
 

@@ -19,15 +19,11 @@ namespace sph {
 struct RunOptions {
   std::string out_dir;        // must exist; empty: write nothing
   bool write_fields = true;
-  bool with_dummies = true;   // also write the dummy particles' fields
   bool quiet = false;         // no progress lines
 };
 
 // Runs the scene; returns the summary (also written to out_dir/summary.json).
 // summary["status"] is "completed" or "diverged".
 nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& options);
-
-// Writes `j` to `path` atomically (temporary file, then rename).
-void write_json_atomically(const std::string& path, const nlohmann::json& j);
 
 }  // namespace sph

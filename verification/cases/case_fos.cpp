@@ -1,9 +1,13 @@
 // Verification: factors of safety by strength reduction in SPH (the paper's section 4.2).
-//   - Griffiths & Lane (1999) Example 1: SPH FOS within [1.30, 1.45] (published FE 1.4,
-//     Bishop & Morgenstern 1.380; FE results range 1.36-1.42 with the mesh).
-//   - The same slope by SPH and by the FEM reference: FOS differ by no more than 0.1.
-//   - The one-crack slope: SPH FOS bracketed (compared with the paper's 1.1 in docs/fos.md).
+//   - Griffiths & Lane (1999) Example 1: SPH FOS within the published FE band [1.36, 1.42]
+//     widened by 0.06 below (SPH converges from below with refinement: docs/fos.md) and 0.03
+//     above, i.e. [1.30, 1.45].
+//   - The same slope by SPH and by the FEM reference (run here): FOS differ by at most 0.1.
+//   - The one-crack slope: SPH FOS within 10 % of Bishop's simplified method (run here, the
+//     project's LEM) — the spread that separates the methods on this slope (docs/fos.md).
+#include "bishop.h"
 #include "fos_analysis.h"
+#include "published_values.h"
 #include "record.h"
 #include "scene.h"
 
@@ -26,14 +30,25 @@ nlohmann::json sph_fos(const std::string& file, double dx) {
   sph::FosOptions opt;
   opt.quiet = true;
   const nlohmann::json j = sph::run_factor_of_safety(scene, opt);
+  const nlohmann::json& det = j["details"];
   std::printf("SPH %s at dx = %g: FOS %s, bracket %s, %zu SRF runs, %.1f s wall "
               "(geostatic %.1f s; early stopping saved %.1f s of simulated time, ~%.0f s wall)\n",
               file.c_str(), dx, j["fos"].dump().c_str(), j["bracket"].dump().c_str(),
-              j["runs"].size(), j["wall_time_s"].get<double>(),
-              j["geostatic"]["wall_time_s"].get<double>(),
-              j["savings"]["early_stop_simulated_time_s"].get<double>(),
-              j["savings"]["early_stop_wall_time_s_estimate"].get<double>());
+              j["srf_runs"].get<size_t>(), j["wall_time_s"].get<double>(),
+              det["geostatic"]["wall_time_s"].get<double>(),
+              det["savings"]["early_stop_simulated_time_s"].get<double>(),
+              det["savings"]["early_stop_wall_time_s_estimate"].get<double>());
   return j;
+}
+
+// Bishop's simplified FOS of the scene with the critical-circle search (the project's LEM,
+// slope-lem's defaults).
+double bishop_fos(const std::string& file) {
+  const slope::Scene scene = slope::read_scene(scene_path(file));
+  const lem::SearchResult r = lem::search(lem::slope_from_scene(scene), lem::SearchOptions{});
+  EXPECT_TRUE(r.found) << file;
+  std::printf("LEM %s: Bishop simplified FOS %.4f (%d circles)\n", file.c_str(), r.fos, r.evaluations);
+  return r.fos;
 }
 
 std::string resolution(double dx) {
@@ -45,11 +60,14 @@ std::string resolution(double dx) {
 void check_griffiths_lane(double dx) {
   const nlohmann::json j = sph_fos("griffiths_lane_ex1.toml", dx);
   ASSERT_TRUE(j["bracketed"].get<bool>()) << j.value("message", "");
-  EXPECT_LE(j["bracket"][1].get<double>() - j["bracket"][0].get<double>(), 0.01 + 1e-9);
-  EXPECT_TRUE(verification::write_record(
-      {"griffiths_lane_ex1_sph", "fos", j["fos"].get<double>(), "range", 1.30, 1.45,
-       "published: Griffiths & Lane (1999) FE 1.4, Bishop & Morgenstern 1.380", resolution(dx),
-       j["wall_time_s"].get<double>()}));
+  EXPECT_LE(j["bracket"][1].get<double>() - j["bracket"][0].get<double>(), j["plan"]["tolerance"].get<double>() + 1e-9);
+  namespace pub = slope::published;
+  std::ostringstream ref;
+  ref << "published: " << pub::griffiths_lane_fe_fos.source << " " << pub::griffiths_lane_fe_fos.value << "; "
+      << pub::griffiths_lane_bishop_fos.source << " " << pub::griffiths_lane_bishop_fos.value;
+  verification::expect_record({"griffiths_lane_ex1_sph", "fos", j["fos"].get<double>(), "range",
+                               pub::griffiths_lane_fe_low.value - 0.06, pub::griffiths_lane_fe_high.value + 0.03,
+                               ref.str(), resolution(dx), j["wall_time_s"].get<double>()});
 }
 
 }  // namespace
@@ -58,15 +76,16 @@ TEST(FactorOfSafety, GriffithsLaneExample1) { check_griffiths_lane(0.5); }
 
 TEST(FactorOfSafetyFull, GriffithsLaneExample1Fine) { check_griffiths_lane(0.25); }
 
-TEST(FactorOfSafety, OneCrackSlopeIsBracketed) {
+TEST(FactorOfSafety, OneCrackSlopeAgreesWithLimitEquilibrium) {
   const nlohmann::json j = sph_fos("slope_one_crack.toml", 0.08);
   ASSERT_TRUE(j["bracketed"].get<bool>()) << j.value("message", "");
   const double fos = j["fos"].get<double>();
-  // Third opinion: Bishop's simplified method gives 3.42 for this slope (docs/lem.md); SPH
-  // and limit equilibrium should agree to within the 10 % that separates methods here.
-  EXPECT_TRUE(verification::write_record({"slope_one_crack_sph", "fos", fos, "range", 3.42 * 0.9,
-                                          3.42 * 1.1, "LEM: Bishop simplified 3.42 (paper: 1.1)",
-                                          resolution(0.08), j["wall_time_s"].get<double>()}));
+  const double lem = bishop_fos("slope_one_crack.toml");
+  std::ostringstream ref;
+  ref << "LEM: Bishop simplified " << lem << " (run; the paper gives " << slope::published::paper_one_crack_fos.value
+      << ")";
+  verification::expect_record({"slope_one_crack_sph", "fos", fos, "range", lem * 0.9, lem * 1.1, ref.str(),
+                               resolution(0.08), j["wall_time_s"].get<double>()});
 }
 
 #ifdef SLOPE_FEM_BIN
@@ -86,8 +105,9 @@ double fem_fos(const std::string& file, double element_size) {
   std::ifstream(out / "fos.json") >> j;
   std::filesystem::remove_all(out);
   std::filesystem::remove(out.string() + ".log");
-  std::printf("FEM %s at h = %g: FOS %.4f, bracket %s\n", file.c_str(), element_size,
-              j["fos"].get<double>(), j["bracket"].dump().c_str());
+  std::printf("FEM %s at h = %g: FOS %.4f, bracket %s, %zu SRF runs, %.1f s wall\n", file.c_str(), element_size,
+              j["fos"].get<double>(), j["bracket"].dump().c_str(), j["srf_runs"].get<size_t>(),
+              j["wall_time_s"].get<double>());
   return j["fos"].get<double>();
 }
 
@@ -96,10 +116,8 @@ double fem_fos(const std::string& file, double element_size) {
 TEST(FactorOfSafety, SphAgreesWithFemOnGriffithsLane) {
   const double sph = sph_fos("griffiths_lane_ex1.toml", 0.5)["fos"].get<double>();
   const double fem = fem_fos("griffiths_lane_ex1.toml", 1.0);
-  EXPECT_TRUE(verification::write_record({"griffiths_lane_ex1_sph_vs_fem", "abs_fos_difference",
-                                          std::abs(sph - fem), "max", 0, 0.1,
-                                          "the other solver: FEM reference (h = 1 m)",
-                                          resolution(0.5), 0.0}));
+  verification::expect_record({"griffiths_lane_ex1_sph_vs_fem", "abs_fos_difference", std::abs(sph - fem), "max", 0,
+                               0.1, "the other solver: FEM reference (h = 1 m)", resolution(0.5), 0.0});
 }
 
 // Both solvers at the scene's own resolution: SPH dx = 0.04 m, FEM h = 0.05 m. (At h = 0.1 m
@@ -107,9 +125,7 @@ TEST(FactorOfSafety, SphAgreesWithFemOnGriffithsLane) {
 TEST(FactorOfSafetyFull, SphAgreesWithFemOnOneCrackSlope) {
   const double sph = sph_fos("slope_one_crack.toml", 0.04)["fos"].get<double>();
   const double fem = fem_fos("slope_one_crack.toml", 0.0);
-  EXPECT_TRUE(verification::write_record({"slope_one_crack_sph_vs_fem", "abs_fos_difference",
-                                          std::abs(sph - fem), "max", 0, 0.1,
-                                          "the other solver: FEM reference (h = 0.05 m)",
-                                          resolution(0.04), 0.0}));
+  verification::expect_record({"slope_one_crack_sph_vs_fem", "abs_fos_difference", std::abs(sph - fem), "max", 0, 0.1,
+                               "the other solver: FEM reference (h = 0.05 m)", resolution(0.04), 0.0});
 }
 #endif

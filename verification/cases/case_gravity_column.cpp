@@ -52,18 +52,18 @@ void check_treated(const std::string& file, const std::string& case_name) {
   const double wall = s["wall_time_s"].get<double>();
   using verification::Record;
   const std::string exact = "exact: sigma_yy = -rho g (H - y), sigma_xx = K0 sigma_yy";
-  EXPECT_TRUE(verification::write_record(
-      {case_name, "sigma_yy_rel_l2", figure(s, "sigma_yy_rel_l2"), "max", 0, 0.02, exact, resolution(dx), wall}));
-  EXPECT_TRUE(verification::write_record(
-      {case_name, "sigma_xx_rel_l2", figure(s, "sigma_xx_rel_l2"), "max", 0, 0.02, exact, resolution(dx), wall}));
-  EXPECT_TRUE(verification::write_record({case_name, "bottom_rows_max_rel_dev",
+  verification::expect_record(
+      {case_name, "sigma_yy_rel_l2", figure(s, "sigma_yy_rel_l2"), "max", 0, 0.02, exact, resolution(dx), wall});
+  verification::expect_record(
+      {case_name, "sigma_xx_rel_l2", figure(s, "sigma_xx_rel_l2"), "max", 0, 0.02, exact, resolution(dx), wall});
+  verification::expect_record({case_name, "bottom_rows_max_rel_dev",
                                           figure(s, "bottom_rows_max_rel_dev"), "max", 0, 0.05,
-                                          exact, resolution(dx), wall}));
+                                          exact, resolution(dx), wall});
   // Equilibrium: the column stands still (the static settlement is about 15 mm; a residual
   // speed under 1 micrometre per second is rest for any purpose here).
-  EXPECT_TRUE(verification::write_record({case_name, "final_max_velocity",
+  verification::expect_record({case_name, "final_max_velocity",
                                           s["final"]["max_velocity"].get<double>(), "max", 0,
-                                          1e-6, "equilibrium: v = 0", resolution(dx), wall}));
+                                          1e-6, "equilibrium: v = 0", resolution(dx), wall});
   std::printf("bottom_rows_cv = %.3g\n", figure(s, "bottom_rows_cv"));
 }
 
@@ -85,9 +85,9 @@ TEST(GravityColumn, UntreatedBoundaryShowsStressStratification) {
       figure(untreated, "bottom_rows_max_rel_dev") / figure(treated, "bottom_rows_max_rel_dev");
   std::printf("bottom_rows_max_rel_dev: treated %.4f, untreated %.4f\n",
               figure(treated, "bottom_rows_max_rel_dev"), figure(untreated, "bottom_rows_max_rel_dev"));
-  EXPECT_TRUE(verification::write_record({"column_boundary_contrast", "untreated_over_treated",
+  verification::expect_record({"column_boundary_contrast", "untreated_over_treated",
                                           ratio, "min", 3.0, 0, "paper Fig. 4A vs 4B",
-                                          resolution(0.04), untreated["wall_time_s"].get<double>()}));
+                                          resolution(0.04), untreated["wall_time_s"].get<double>()});
 }
 
 TEST(GravityColumn, ErrorFallsWithResolution) {
@@ -106,6 +106,6 @@ TEST(GravityColumnFull, ErrorFallsWithResolution) {
               e8, e4, e2, std::log2(e8 / e4), std::log2(e4 / e2));
   EXPECT_LT(e4, e8);
   EXPECT_LT(e2, e4);
-  EXPECT_TRUE(verification::write_record({"column_resolution", "sigma_yy_rel_l2_dx0.02", e2, "max",
-                                          0, 0.02, "exact", resolution(0.02), 0.0}));
+  verification::expect_record({"column_resolution", "sigma_yy_rel_l2_dx0.02", e2, "max",
+                                          0, 0.02, "exact", resolution(0.02), 0.0});
 }

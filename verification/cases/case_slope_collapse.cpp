@@ -43,8 +43,9 @@ void record_event(const std::string& case_name, const nlohmann::json& s, const s
                   double dx) {
   std::ostringstream res;
   res << "dx = " << dx << " m, SRF = " << s["settings"]["srf"].get<double>();
-  // The event must happen within the simulated time.
-  verification::write_record({case_name, name, event(s, name), "max", 0.0,
+  // The event must happen within the simulated time (an event that never happens is infinite
+  // and fails, in the record and in the test).
+  verification::expect_record({case_name, name, event(s, name), "max", 0.0,
                               s["simulated_time"].get<double>(),
                               "paper Fig. 6/9 sequence (event happens)", res.str(),
                               s["wall_time_s"].get<double>()});
@@ -79,6 +80,19 @@ void check_three_cracks(double dx, const std::string& end_time, const std::strin
   // The paper's order: crack 1 links crack 2, then crack 3 runs to the top, then separation.
   EXPECT_LE(l12, top);
   EXPECT_LE(top, sep);
+}
+
+// The potential energy the slope can release at most, m g H: the weight of its rock (the real
+// particles' mass at this resolution) times the slope's height, J per m of thickness.
+double potential_energy_bound(const std::string& file, const std::string& dx) {
+  const slope::Scene scene = slope::read_scene(scene_path(file), {dx});
+  sph::SphSolver solver(scene);
+  solver.setup();
+  const sph::Particles& p = solver.particles();
+  double mass = 0.0;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == sph::Kind::real) mass += p.mass[i];
+  return mass * std::hypot(scene.gravity[0], scene.gravity[1]) * scene.height();
 }
 
 }  // namespace
@@ -122,16 +136,14 @@ TEST(SlopeCollapseFull, StabilityStressTest) {
       const nlohmann::json s =
           run(file, {"sph.dx = 0.16", "sph.end_time = 60.0", "sph.output_interval = 0.0", variant});
       EXPECT_EQ(s["status"], "completed") << file << " " << variant << ": " << s.value("message", "");
-      // Potential energy bound: total weight times the height of the slope, J per m.
-      const double bound = 1850.0 * 9.81 * 7.0 * 2.0;  // m g H with 7 m^2 of rock, H = 2 m
+      const double bound = potential_energy_bound(file, "sph.dx = 0.16");
       const double peak = s["failure"]["peak_kinetic_energy"].get<double>();
       const double final_e = s["final"]["kinetic_energy"].get<double>();
-      verification::write_record({"stability " + file + " " + variant, "peak_kinetic_energy", peak,
+      verification::expect_record({"stability " + file + " " + variant, "peak_kinetic_energy", peak,
                                   "max", 0, bound, "m g H of the slope", "dx = 0.16 m", s["wall_time_s"].get<double>()});
-      EXPECT_TRUE(verification::write_record({"stability " + file + " " + variant,
+      verification::expect_record({"stability " + file + " " + variant,
                                               "final_over_peak_kinetic_energy", final_e / std::max(peak, 1e-30),
-                                              "max", 0, 0.01, "at rest", "dx = 0.16 m", 0.0}));
-      EXPECT_LE(peak, bound);
+                                              "max", 0, 0.01, "at rest", "dx = 0.16 m", 0.0});
     }
   }
 }

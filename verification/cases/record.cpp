@@ -1,5 +1,6 @@
 #include "record.h"
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -34,6 +35,12 @@ bool write_record(const Record& r) {
                       {"resolution", r.resolution}, {"wall_time_s", r.wall_time_s}};
   std::ofstream(dir / (r.case_name + "__" + r.metric + ".json")) << j.dump(2) << "\n";
   return ok;
+}
+
+void expect_record(const Record& r) {
+  if (!write_record(r))
+    ADD_FAILURE() << r.case_name << " / " << r.metric << " = " << r.value << " is outside its tolerance ("
+                  << r.kind << ", lower " << r.lower << ", upper " << r.upper << "; reference: " << r.reference << ")";
 }
 
 }  // namespace verification

@@ -25,5 +25,8 @@ struct Record {
 
 // Prints the record and writes it; returns passed().
 bool write_record(const Record& r);
+// Writes the record and fails the running GoogleTest test when its verdict is FAIL, so that a
+// record and its test always say the same thing. Every verification case records through it.
+void expect_record(const Record& r);
 
 }  // namespace verification

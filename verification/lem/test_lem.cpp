@@ -262,8 +262,10 @@ TEST(LemBishop, StrengthReductionConsistency) {
   EXPECT_GT(lem::search(c_only, o).fos, 1.05);
 }
 
-// The paper's slope (DESIGN.md section 4): 4 m x 2 m, rho = 1850, c = 20 kPa, phi = 25 deg.
-// DESIGN.md quotes about 3.4 (face (3,2)-(4,0)) and about 3.7 (face (2,2)-(4,1)); 5% band.
+// The paper's slope (docs/collapse.md, section Reconstruction): 4 m x 2 m, rho = 1850,
+// c = 20 kPa, phi = 25 deg. An independent Bishop estimate expects about 3.4 (face (3,2)-(4,0))
+// and about 3.7 (face (2,2)-(4,1)) (docs/verification.md, section Published reference values);
+// 5% band.
 TEST(LemBishop, PaperSlopeBothFaces) {
   const std::string a = write_scene(
       "paper_a", scene_text("paper_a", "[[0.0, 0.0], [4.0, 0.0], [3.0, 2.0], [0.0, 2.0]]", 1850, 2e4, 25, 9.81));
@@ -276,7 +278,8 @@ TEST(LemBishop, PaperSlopeBothFaces) {
   EXPECT_NEAR(ra.fos, 3.4, 0.05 * 3.4);
   // Face (2,2)-(4,1) is 1 m high with the domain's right end (x = 4, y in [0, 1]) below the toe.
   // With a wall there (the default) circles must come up to the toe; if that end is a free face
-  // the slope is effectively 2 m high. DESIGN.md's 3.7 is the free-face case.
+  // the slope is effectively 2 m high. The estimated 3.7 (docs/verification.md) is the free-face
+  // case.
   lem::SearchOptions free;
   free.evaluation.free_right_end = true;
   const lem::SearchResult rf =

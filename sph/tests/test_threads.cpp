@@ -3,6 +3,7 @@
 // reductions are max, which does not depend on the order). Checked on the gravity column,
 // elastic and Drucker-Prager (started from the K0 geostatic stress so that particles yield).
 // The speed-up on 2 cores is measured by benchmarks/bench_step, not asserted here.
+#include "reference_solutions.h"
 #include "scene.h"
 #include "sph_solver.h"
 
@@ -30,16 +31,17 @@ slope::Scene column(bool yielding) {
   return slope::read_scene(std::string(SLOPE_SCENES) + "/gravity_column.toml", ov);
 }
 
-// sigma_yy = -rho g (H - y), sigma_xx = K0 sigma_yy, sigma_zz = nu (sigma_xx + sigma_yy).
+// The exact K0 geostatic stress of the column (reference_solutions.h) on the real particles.
 void set_geostatic_stress(sph::SphSolver& s) {
-  const slope::Scene& sc = s.scene();
-  const double nu = sc.material.poisson_ratio, k0 = nu / (1.0 - nu);
+  const slope::exact::GravityColumn column(s.scene());
   sph::Particles& p = s.particles();
   for (size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != sph::Kind::real) continue;
-    p.syy[i] = -sc.material.density * 9.81 * (sc.height() - p.y0[i]);
-    p.sxx[i] = k0 * p.syy[i];
-    p.szz[i] = nu * (p.sxx[i] + p.syy[i]);
+    const slope::exact::Stress e = column.stress(p.y0[i]);
+    p.sxx[i] = e.xx;
+    p.syy[i] = e.yy;
+    p.szz[i] = e.zz;
+    p.sxy[i] = e.xy;
   }
 }
 

@@ -1,0 +1,145 @@
+// End-to-end checks of the slope-fem command line (GoogleTest): the program is run as a child
+// process on the verification scenes and its exit code, stderr and result files are checked.
+// Every measured figure is printed with its tolerance.
+//
+// - FemGravityColumn: the elastic gravity column (verification/scenes/gravity_column*.toml) on
+//   the scene's own mesh. Exact: sigma_yy = -rho g (H - y), sigma_xx = K0 sigma_yy, K0 =
+//   nu/(1-nu) (plane strain) or nu (plane stress). Quadratic elements reproduce this linear
+//   stress field exactly in theory, so the relative L2 errors at the Gauss points are round-off;
+//   the tolerance 0.5% is the acceptance bound, far above round-off and far below what a wrong K0
+//   (> 40%), a wrong sign or a wrong weight (100%) or a missing roller (sigma_xx would differ by
+//   tens of %) would give.
+// - FemBadInput: a bad scene (a value out of range, an unknown key, a plan that makes no sense,
+//   a domain the mesher cannot handle, a missing file) is rejected before any work: exit code 2,
+//   exactly one line on stderr that names the offending key (or <file>), and no output directory
+//   written. A plan that cannot bracket the FOS exits 3, names the key on stderr and still
+//   writes fos.json with the run it made.
+#include "fem_cli.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace fem_cli;
+
+namespace {
+
+// ---- gravity column -----------------------------------------------------------------------------
+
+void check_gravity_column(const std::string& scene, bool required) {
+  const fs::path path = kScenes / scene;
+  if (!fs::exists(path)) {
+    if (required) FAIL() << path << " is missing";
+    GTEST_SKIP() << path << " is missing (optional)";
+  }
+  const fs::path out = kWork / "column" / fs::path(scene).stem();
+  const RunOutcome r = run_fem({"run", path.string()}, out);
+  std::printf("%s: exit code %d\n", scene.c_str(), r.exit_code);
+  ASSERT_EQ(r.exit_code, 0) << "stderr: " << trimmed(r.err);
+
+  const json s = read_json(out / "summary.json");
+  const json& v = s.at("verification");
+  std::printf("%s: mesh %d cells, h = %g m, %d dofs, K0 = %.6f, %d Newton iterations, %.2f s\n", scene.c_str(),
+              s.at("mesh").at("cells").get<int>(), s.at("mesh").at("element_size").get<double>(),
+              s.at("mesh").at("dofs").get<int>(), v.at("k0").get<double>(), s.at("run").at("iterations").get<int>(),
+              r.wall_s);
+  for (const char* key : {"sigma_yy_rel_l2", "sigma_xx_rel_l2"}) {
+    const double e = v.at(key).get<double>();
+    std::printf("%s: %-16s measured %.3e  tol 5.0e-03\n", scene.c_str(), key, e);
+    EXPECT_LE(e, 5e-3) << key;
+  }
+  const fs::path vtu = out / "solution.vtu";
+  const auto vtu_size = fs::exists(vtu) ? fs::file_size(vtu) : 0;
+  std::printf("%s: solution.vtu %ju bytes\n", scene.c_str(), static_cast<uintmax_t>(vtu_size));
+  EXPECT_GT(vtu_size, 0u) << "solution.vtu written";
+}
+
+TEST(FemGravityColumn, PlaneStrain) { check_gravity_column("gravity_column.toml", true); }
+
+TEST(FemGravityColumn, PlaneStress) { check_gravity_column("gravity_column_plane_stress.toml", false); }
+
+// ---- bad input ----------------------------------------------------------------------------------
+
+struct BadInput {
+  const char* name;     // test name
+  const char* command;  // fos or run
+  const char* scene;    // file in SLOPE_FEM_SCENES, or in SLOPE_FEM_WORK when missing
+  std::vector<std::string> overrides;
+  const char* key;      // what the one line on stderr must name
+};
+
+const std::vector<BadInput> kBadInputs = {
+    {"NegativeYoungsModulus", "run", "gravity_column.toml", {"material.youngs_modulus = -1.0"}, "material.youngs_modulus"},
+    {"ZeroMaxIterations", "fos", "griffiths_lane_ex1.toml", {"fem.max_iterations = 0"}, "fem.max_iterations"},
+    {"UnknownKey", "fos", "griffiths_lane_ex1.toml", {"fem.no_such_key = 1"}, "fem.no_such_key"},
+    {"PlanMaxBelowOne", "fos", "griffiths_lane_ex1.toml", {"strength_reduction.max = 0.5"}, "strength_reduction.max"},
+    {"ElementSizeTooLarge", "run", "griffiths_lane_ex1.toml", {"fem.element_size = 50.0"}, "fem.element_size"},
+    {"PlaneStressPlastic", "fos", "griffiths_lane_ex1.toml", {"loading.plane = 'stress'"}, "loading.plane"},
+    {"MissingSceneFile", "run", nullptr, {}, "<file>"},
+};
+
+// How GoogleTest prints a case (instead of its bytes).
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
+class FemBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(FemBadInput, ExitTwoOneLineNothingWritten) {
+  const BadInput& c = GetParam();
+  const fs::path scene = c.scene ? kScenes / c.scene : kWork / "bad_input" / "no_such_scene.toml";
+  std::vector<std::string> args{c.command, scene.string()};
+  for (const std::string& s : c.overrides) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  const fs::path out = kWork / "bad_input" / c.name;
+  const RunOutcome r = run_fem(args, out);
+  const std::vector<std::string> lines = non_empty_lines(r.err);
+  std::printf("%s %s: exit code %d (expected 2), %zu stderr line(s): %s\n", c.command,
+              c.overrides.empty() ? scene.filename().c_str() : c.overrides.front().c_str(), r.exit_code,
+              lines.size(), trimmed(r.err).c_str());
+  EXPECT_EQ(r.exit_code, 2);
+  ASSERT_EQ(lines.size(), 1u) << "stderr = " << r.err;
+  EXPECT_NE(lines[0].find(c.key), std::string::npos) << "stderr line does not name " << c.key << ": " << lines[0];
+  EXPECT_FALSE(fs::exists(out)) << out << " was written";
+}
+
+INSTANTIATE_TEST_SUITE_P(Scene, FemBadInput, ::testing::ValuesIn(kBadInputs),
+                         [](const ::testing::TestParamInfo<BadInput>& p) { return std::string(p.param.name); });
+
+// A plan that cannot bracket (every SRF from the plan's minimum up fails): exit 3, a message on
+// stderr naming strength_reduction.min, and fos.json holding the one run made.
+TEST(FemBadInputPlan, CannotBracketExitThree) {
+  const fs::path out = kWork / "bad_input" / "no_bracket";
+  const RunOutcome r = run_fem({"fos", (kScenes / "griffiths_lane_ex1.toml").string(), "--set",
+                                "strength_reduction.min = 1.6", "--set", "strength_reduction.max = 2.0"},
+                               out);
+  std::printf("plan min = 1.6: exit code %d (expected 3), stderr: %s\n", r.exit_code, trimmed(r.err).c_str());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("strength_reduction.min"), std::string::npos) << "stderr = " << r.err;
+
+  const fs::path fos_json = out / "fos.json";
+  ASSERT_TRUE(fs::exists(fos_json)) << fos_json << " not written";
+  const json runs = read_json(fos_json).value("runs", json::array());
+  std::printf("plan min = 1.6: fos.json holds %zu run(s) (expected 1, not converged)\n", runs.size());
+  ASSERT_EQ(runs.size(), 1u);
+  // The run record says "converged": false (or, in the shared fos.json schema, "verdict": "failed").
+  const json& run = runs[0];
+  const bool failed = run.contains("converged") ? !run["converged"].get<bool>() : run.value("verdict", "") == "failed";
+  EXPECT_TRUE(failed) << run.dump();
+}
+
+}  // namespace

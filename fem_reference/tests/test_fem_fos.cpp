@@ -1,0 +1,99 @@
+// Factors of safety of the FEM reference against published values (GoogleTest, slope-fem run as
+// a child process; fos.json in the shared schema of docs/fos.md).
+//
+// - FemFactorOfSafety.GriffithsLaneExample1 (quick): the scene's mesh, h = 1 m, close to theirs.
+//   Published: FE 1.4 (stable at 1.35, failed at 1.40), Bishop & Morgenstern 1.380, FE results
+//   1.36-1.42 on common meshes. Tolerance [1.33, 1.42]: that spread widened below by the
+//   bisection tolerance and the coarse-mesh drift (0.03). Wall time printed, not asserted.
+// - FemFactorOfSafetyFull.GriffithsLaneRefinement (full): h = 2, 1, 0.5 m. Every FOS in
+//   [1.33, 1.45] (the 2 m mesh is coarser than any of theirs, so 0.03 above their 1.42 is
+//   allowed) and the FOS does not rise by more than the bisection tolerance from one mesh to the
+//   next finer one (the published FE results drift down with refinement).
+#include "fem_cli.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+using namespace fem_cli;
+
+namespace {
+
+struct FosRun {
+  json result;
+  double wall_s = 0.0;
+};
+
+FosRun fem_fos(const std::string& scene, const std::vector<std::string>& overrides, const std::string& tag) {
+  std::vector<std::string> args{"fos", (kScenes / scene).string()};
+  for (const std::string& o : overrides) {
+    args.push_back("--set");
+    args.push_back(o);
+  }
+  const fs::path out = kWork / "fos" / tag;
+  const RunOutcome r = run_fem(args, out);
+  EXPECT_EQ(r.exit_code, 0) << trimmed(r.err);
+  FosRun f;
+  f.wall_s = r.wall_s;
+  if (r.exit_code != 0 || !fs::exists(out / "fos.json")) return f;
+  f.result = read_json(out / "fos.json");
+  const json& j = f.result;
+  EXPECT_EQ(j.at("schema"), "slope-fos/1");
+  EXPECT_EQ(j.at("solver"), "fem");
+  const json& mesh = j.at("details").at("mesh");
+  std::printf("%s: mesh %d cells, %d dofs, h = %g m\n", tag.c_str(), mesh.at("cells").get<int>(),
+              mesh.at("dofs").get<int>(), mesh.at("element_size").get<double>());
+  for (const json& run : j.at("runs"))
+    std::printf("  SRF %.4f: %s, %d it, |u| = %.4e m, E|u|/(gamma H^2) = %.3f, jump = %d, %.2f s\n",
+                run.at("srf").get<double>(), run.at("verdict").get<std::string>().c_str(),
+                run.at("iterations").get<int>(), run.at("displacement_m").get<double>(),
+                run.at("normalised_displacement").get<double>(), run.at("displacement_jump").get<bool>(),
+                run.at("wall_time_s").get<double>());
+  std::printf("%s: FOS %s, bracket %s, %zu SRF runs, %d Newton iterations, %.1f s wall\n", tag.c_str(),
+              j.at("fos").dump().c_str(), j.at("bracket").dump().c_str(), j.at("srf_runs").get<size_t>(),
+              j.at("details").at("total_newton_iterations").get<int>(), f.wall_s);
+  return f;
+}
+
+}  // namespace
+
+TEST(FemFactorOfSafety, GriffithsLaneExample1) {
+  const FosRun f = fem_fos("griffiths_lane_ex1.toml", {}, "griffiths_lane");
+  ASSERT_FALSE(f.result.is_null());
+  const json& j = f.result;
+  ASSERT_TRUE(j.at("bracketed").get<bool>()) << j.value("message", "");
+  const double fos = j.at("fos").get<double>();
+  const double lo = j.at("bracket")[0].get<double>(), hi = j.at("bracket")[1].get<double>();
+  std::printf("FOS measured %.4f, tolerance [1.33, 1.42]; bracket width %.4f <= %.4f\n", fos, hi - lo,
+              j.at("plan").at("tolerance").get<double>());
+  EXPECT_GE(fos, 1.33);
+  EXPECT_LE(fos, 1.42);
+  EXPECT_LE(hi - lo, j.at("plan").at("tolerance").get<double>() + 1e-12);
+  std::printf("displacement-jump signal: %s\n", j.at("details").at("displacement_signal").dump().c_str());
+  ASSERT_FALSE(j.at("failure_surface").is_null());
+  const size_t points = j.at("failure_surface").at("points").size();
+  std::printf("failure surface: %zu points (>= 5)\n", points);
+  EXPECT_GE(points, 5u);
+}
+
+TEST(FemFactorOfSafetyFull, GriffithsLaneRefinement) {
+  struct Row {
+    double h, fos;
+  };
+  std::vector<Row> rows;
+  for (double h : {2.0, 1.0, 0.5}) {
+    const FosRun f = fem_fos("griffiths_lane_ex1.toml", {"fem.element_size = " + std::to_string(h)},
+                             "refinement_h" + std::to_string(h));
+    ASSERT_FALSE(f.result.is_null());
+    ASSERT_TRUE(f.result.at("bracketed").get<bool>());
+    rows.push_back({h, f.result.at("fos").get<double>()});
+  }
+  std::printf("| h (m) | FOS |\n|---|---|\n");
+  for (const Row& r : rows) std::printf("| %g | %.4f |\n", r.h, r.fos);
+  for (const Row& r : rows) {
+    EXPECT_GE(r.fos, 1.33) << "h = " << r.h;
+    EXPECT_LE(r.fos, 1.45) << "h = " << r.h;
+  }
+  for (size_t k = 1; k < rows.size(); ++k)
+    EXPECT_LE(rows[k].fos, rows[k - 1].fos + 0.01) << "h = " << rows[k].h << " vs " << rows[k - 1].h;
+}

@@ -1,0 +1,39 @@
+// Published reference values the verification suite compares against, with their sources.
+//
+// This header owns every number taken from the literature rather than computed by the project
+// (exact solutions are in reference_solutions.h; the FEM and LEM references are run, not
+// quoted). `slope-exact published` writes them as JSON for the report.
+#pragma once
+
+namespace slope::published {
+
+struct Value {
+  const char* key;       // stable name, used in records and the report
+  double value;
+  const char* source;    // citation
+};
+
+// Griffiths, D.V. & Lane, P.A. (1999), Slope stability analysis by finite elements,
+// Geotechnique 49(3), Example 1 (c' = 20 kPa, phi' = 20 deg, gamma = 20 kN/m^3, H = 10 m, 2:1).
+inline constexpr Value griffiths_lane_fe_fos{"griffiths_lane_ex1_fe_fos", 1.4,
+                                             "Griffiths & Lane (1999) Example 1, FE strength reduction"};
+inline constexpr Value griffiths_lane_bishop_fos{"griffiths_lane_ex1_bishop_fos", 1.380,
+                                                 "Bishop & Morgenstern (1960) chart, as quoted by Griffiths & Lane (1999)"};
+// The FE results of common meshes spread over this band (Griffiths & Lane 1999, discussion).
+inline constexpr Value griffiths_lane_fe_low{"griffiths_lane_ex1_fe_band_low", 1.36,
+                                             "Griffiths & Lane (1999): FE results on common meshes, lower end"};
+inline constexpr Value griffiths_lane_fe_high{"griffiths_lane_ex1_fe_band_high", 1.42,
+                                              "Griffiths & Lane (1999): FE results on common meshes, upper end"};
+// The paper implemented here (SPH simulation of rock-slope collapse): the one-crack slope.
+inline constexpr Value paper_one_crack_fos{"paper_one_crack_fos", 1.1,
+                                           "the paper, section 4.2: FOS of the one-crack slope"};
+inline constexpr Value paper_one_crack_particles{"paper_one_crack_particles", 4368,
+                                                 "the paper, section 4.1: particles of the one-crack slope"};
+inline constexpr Value paper_column_particles{"paper_column_particles", 5000,
+                                              "the paper, section 3.2: 100 x 50 particles of the gravity column"};
+
+inline constexpr Value all[] = {griffiths_lane_fe_fos,  griffiths_lane_bishop_fos, griffiths_lane_fe_low,
+                                griffiths_lane_fe_high, paper_one_crack_fos,       paper_one_crack_particles,
+                                paper_column_particles};
+
+}  // namespace slope::published

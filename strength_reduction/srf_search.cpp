@@ -1,0 +1,85 @@
+// Strength-reduction search (see srf_search.h).
+#include "srf_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace slope::srm {
+
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+SearchResult search_factor_of_safety(const StrengthReduction& plan, int batch, const BatchRunner& run,
+                                     const std::function<void(const std::vector<SrfRun>&)>& on_batch) {
+  SearchResult r;
+  batch = std::max(1, batch);
+  auto run_batch = [&](const std::vector<double>& srfs) {
+    std::vector<SrfRun> done = run(srfs);
+    for (SrfRun& d : done) {
+      if (d.failed) r.failed = std::min(r.failed, d.srf);
+      else r.stable = std::max(r.stable, d.srf);
+      r.runs.push_back(std::move(d));
+    }
+    if (on_batch) on_batch(r.runs);
+  };
+  auto have_bracket = [&]() { return std::isfinite(r.stable) && std::isfinite(r.failed); };
+  const double start = std::clamp(1.0, plan.min, plan.max);
+  const double eps = 1e-9;
+
+  // Stepping: upwards from the start while stable, downwards while failed.
+  double next_up = start, next_down = start - plan.step;
+  bool first = true;
+  while (!have_bracket()) {
+    const bool go_up = first || !std::isfinite(r.failed);
+    std::vector<double> srfs;
+    for (int k = 0; k < batch; ++k) {
+      if (go_up) {
+        if (next_up > plan.max + eps) break;
+        srfs.push_back(std::min(next_up, plan.max));
+        next_up = srfs.back() + plan.step;
+      } else {
+        if (next_down < plan.min - eps) break;
+        srfs.push_back(std::max(next_down, plan.min));
+        next_down = srfs.back() - plan.step;
+      }
+    }
+    first = false;
+    if (srfs.empty()) break;
+    run_batch(srfs);
+    // Failed already at the start: continue downwards from below the smallest failure.
+    if (go_up && std::isfinite(r.failed) && !std::isfinite(r.stable))
+      next_down = std::min(next_down, r.failed - plan.step);
+  }
+  if (!std::isfinite(r.failed)) {
+    r.message = "stable at every SRF tried up to strength_reduction.max = " + fmt(plan.max) +
+                ": the factor of safety is above it";
+    return r;
+  }
+  if (!std::isfinite(r.stable)) {
+    r.message = "failed at every SRF tried down to strength_reduction.min = " + fmt(plan.min) +
+                ": the factor of safety is below it";
+    return r;
+  }
+  if (plan.plan == SrfPlan::bisect) {
+    while (r.failed - r.stable > plan.tolerance + eps) {
+      std::vector<double> srfs;
+      for (int k = 1; k <= batch; ++k) srfs.push_back(r.stable + (r.failed - r.stable) * k / (batch + 1));
+      run_batch(srfs);
+    }
+    r.fos = 0.5 * (r.stable + r.failed);
+  } else {
+    r.fos = r.failed;  // the paper: the SRF at which the failure appears
+  }
+  r.bracketed = true;
+  return r;
+}
+
+}  // namespace slope::srm

@@ -1,0 +1,116 @@
+// Strength-reduction search: on a model slope whose verdict is "failed above a known FOS", the
+// plans find it, bracket it within the tolerance, step where docs/fos.md says they step, and
+// report when they cannot bracket.
+#include "srf_search.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using slope::srm::SrfRun;
+
+slope::srm::BatchRunner threshold(double fos, std::vector<double>* order = nullptr) {
+  return [fos, order](const std::vector<double>& srfs) {
+    std::vector<SrfRun> runs;
+    for (double s : srfs) {
+      if (order) order->push_back(s);
+      SrfRun r;
+      r.srf = s;
+      r.failed = s > fos;
+      runs.push_back(r);
+    }
+    return runs;
+  };
+}
+
+slope::StrengthReduction plan(slope::SrfPlan p, double min, double max, double step = 0.1) {
+  slope::StrengthReduction s;
+  s.plan = p;
+  s.min = min;
+  s.max = max;
+  s.step = step;
+  s.tolerance = 0.02;
+  return s;
+}
+
+}  // namespace
+
+TEST(SrfSearch, BisectionBracketsTheFactorOfSafety) {
+  for (int batch : {1, 2, 3}) {
+    std::vector<double> order;
+    const auto r = slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 0.5, 3.0), batch,
+                                                       threshold(1.373, &order));
+    ASSERT_TRUE(r.bracketed);
+    EXPECT_LE(r.stable, 1.373);
+    EXPECT_GT(r.failed, 1.373);
+    EXPECT_LE(r.failed - r.stable, 0.02 + 1e-12);
+    EXPECT_NEAR(r.fos, 1.373, 0.01);
+    EXPECT_EQ(r.runs.size(), order.size());
+    std::printf("batch %d: FOS %.4f in [%.4f, %.4f] after %zu runs\n", batch, r.fos, r.stable, r.failed,
+                order.size());
+  }
+}
+
+// The stepping starts at clamp(1, min, max) and goes up by `step`: with batch 1 and FOS 1.373
+// the runs are 1.0, 1.1, 1.2, 1.3, 1.4, then the bisection of [1.3, 1.4]: 1.35, 1.375, 1.3625.
+TEST(SrfSearch, BisectionStepsFromOneThenHalves) {
+  std::vector<double> order;
+  const auto r = slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 0.5, 3.0), 1,
+                                                     threshold(1.373, &order));
+  const std::vector<double> expected{1.0, 1.1, 1.2, 1.3, 1.4, 1.35, 1.375, 1.3625};
+  ASSERT_EQ(order.size(), expected.size());
+  for (size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(order[k], expected[k], 1e-12) << "run " << k;
+  EXPECT_NEAR(r.fos, 0.5 * (1.3625 + 1.375), 1e-12);
+}
+
+TEST(SrfSearch, StartIsClampedIntoTheRange) {
+  std::vector<double> order;
+  const auto r = slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 2.0, 6.0, 0.5), 2,
+                                                     threshold(3.3, &order));
+  ASSERT_TRUE(r.bracketed);
+  ASSERT_GE(order.size(), 2u);
+  EXPECT_DOUBLE_EQ(order[0], 2.0);
+  EXPECT_DOUBLE_EQ(order[1], 2.5);
+  EXPECT_LE(r.stable, 3.3);
+  EXPECT_GT(r.failed, 3.3);
+}
+
+TEST(SrfSearch, FactorOfSafetyBelowOne) {
+  const auto r = slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 0.3, 3.0), 2, threshold(0.74));
+  ASSERT_TRUE(r.bracketed);
+  EXPECT_LE(r.stable, 0.74);
+  EXPECT_GT(r.failed, 0.74);
+  const auto p = slope::srm::search_factor_of_safety(plan(slope::SrfPlan::paper, 0.3, 3.0), 1, threshold(0.74));
+  ASSERT_TRUE(p.bracketed);
+  EXPECT_NEAR(p.failed, 0.8, 1e-9);
+  EXPECT_NEAR(p.stable, 0.7, 1e-9);
+  EXPECT_NEAR(p.fos, 0.8, 1e-9);
+}
+
+TEST(SrfSearch, PaperPlanStepsToTheFirstFailure) {
+  const auto r = slope::srm::search_factor_of_safety(plan(slope::SrfPlan::paper, 0.5, 3.0), 1, threshold(1.05));
+  ASSERT_TRUE(r.bracketed);
+  EXPECT_NEAR(r.fos, 1.1, 1e-9);  // the paper's reading: the first SRF that fails
+  EXPECT_NEAR(r.stable, 1.0, 1e-9);
+  ASSERT_EQ(r.runs.size(), 2u);
+}
+
+TEST(SrfSearch, ReportsAPlanThatCannotBracket) {
+  const auto up = slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 0.5, 2.0), 2, threshold(5.0));
+  EXPECT_FALSE(up.bracketed);
+  EXPECT_NE(up.message.find("stable at every SRF"), std::string::npos) << up.message;
+  EXPECT_NEAR(up.stable, 2.0, 1e-9);
+  EXPECT_FALSE(std::isfinite(up.failed));
+  const auto down = slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 0.5, 2.0), 2, threshold(0.1));
+  EXPECT_FALSE(down.bracketed);
+  EXPECT_NE(down.message.find("failed at every SRF"), std::string::npos) << down.message;
+  EXPECT_NEAR(down.failed, 0.5, 1e-9);
+}
+
+TEST(SrfSearch, ReportsEveryBatchAsItEnds) {
+  std::vector<size_t> seen;
+  slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 0.5, 3.0), 2, threshold(1.373),
+                                      [&](const std::vector<SrfRun>& runs) { seen.push_back(runs.size()); });
+  ASSERT_FALSE(seen.empty());
+  for (size_t k = 0; k < seen.size(); ++k) EXPECT_EQ(seen[k], 2 * (k + 1));
+}
