@@ -1,12 +1,15 @@
 """Reading the step folders that reports/run_comparison.sh writes (RESULTS_DIR/<step>/).
 
-Every step folder holds meta.json (step name, kind, command) and, once it finished, .done.
-The loaders return None when an input is missing, so that the report can say "not available".
+Every step folder holds meta.json (step name, kind, command) and, once it finished, .done;
+RESULTS_DIR/exact/ holds the exact solutions of `slope-exact`. The loaders return None (or
+leave a result out) when an input is missing, so that the report can say "not available".
+Published reference values are not here: reports/report/published.py holds them.
 """
 import glob
 import json
 import os
 import re
+import sys
 
 import numpy as np
 
@@ -16,11 +19,8 @@ except ImportError:  # pragma: no cover
     tomllib = None
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-# Published and reference numbers (DESIGN.md section 5, docs/lem.md).
-GL_FE_PUBLISHED = 1.4        # Griffiths & Lane (1999), Example 1, FE
-GL_BISHOP_PUBLISHED = 1.380  # Bishop & Morgenstern chart, quoted by Griffiths & Lane
-PAPER_ONE_CRACK_FOS = 1.1    # the paper, section 4.2
+FOS_SCHEMA = "slope-fos/1"  # fos.json of slope-sph fos and slope-fem fos (strength_reduction/fos_result.h)
+LEFT_OUT = {}  # path: why a result file was left out (said once on stderr)
 
 
 def load_json(path):
@@ -62,9 +62,18 @@ def fem_summary(d):
 
 
 def fos_json(d):
-    """fos.json of slope-fem or slope-sph fos; None while missing or still running."""
-    j = load_json(os.path.join(d, "fos.json"))
-    if j is None or j.get("status") == "running" or not j.get("runs"):
+    """fos.json (schema slope-fos/1) of slope-sph fos or slope-fem fos; None while missing or
+    still running, or when it has another schema (said on stderr)."""
+    path = os.path.join(d, "fos.json")
+    j = load_json(path)
+    if j is None:
+        return None
+    if j.get("schema") != FOS_SCHEMA:
+        if path not in LEFT_OUT:
+            LEFT_OUT[path] = f"schema {j.get('schema')!r}, not {FOS_SCHEMA!r}"
+            print(f"results: {path}: {LEFT_OUT[path]}: left out", file=sys.stderr)
+        return None
+    if j.get("status") == "running" or not j.get("runs"):
         return None
     return j
 
@@ -88,6 +97,15 @@ def meta_sets(d):
             k, v = cmd[i + 1].split("=", 1)
             sets[k.strip()] = v.strip()
     return sets
+
+
+def meta_option(d, option):
+    """The value after `option` (e.g. --threads) in a step's command, as text; None if absent."""
+    cmd = (load_json(os.path.join(d, "meta.json")) or {}).get("command", [])
+    for i, a in enumerate(cmd[:-1]):
+        if a == option:
+            return cmd[i + 1]
+    return None
 
 
 def scene(path, sets=None):
@@ -140,30 +158,62 @@ def fem_cells(vtu_path):
     raise ValueError(f"{vtu_path}: cannot find the patch size")
 
 
-def finished_fem_fos(results, prefix):
-    """[(h, dir, fos.json)] of the FEM FOS steps with the given prefix, by element size."""
+def exact_solution(results, name):
+    """(path, JSON) of RESULTS_DIR/exact/NAME.json (slope-exact's output); JSON None if missing."""
+    path = os.path.join(results, "exact", name + ".json")
+    return path, load_json(path)
+
+
+class FosResult:
+    """One finished factor-of-safety search (fos.json, schema slope-fos/1), either solver."""
+
+    SIZE_KEYS = {"sph": ("dx", "dx"), "fem": ("element_size", "h")}  # resolution key, label
+
+    def __init__(self, d, j):
+        self.dir, self.json = d, j
+        self.solver = j["solver"]
+        self.scene = j.get("scene")
+        self.fos = j.get("fos")                        # None when not bracketed
+        br = j.get("bracket") or [None, None]
+        self.bracket = (br[0], br[1])                  # (largest stable, smallest failed), None if missing
+        self.bracketed = bool(j.get("bracketed")) and self.fos is not None
+        self.message = j.get("message", "")
+        self.runs = sorted(j["runs"], key=lambda r: r["srf"])
+        self.srf_runs = int(j.get("srf_runs", len(self.runs)))
+        self.wall_time_s = float(j.get("wall_time_s", sum(r.get("wall_time_s", 0.0) for r in self.runs)))
+        self.criterion = j.get("criterion") or {}
+        self.resolution = j.get("resolution") or {}
+        self.details = j.get("details") or {}
+        self.plan = j.get("plan") or {}
+        key, self.size_label = self.SIZE_KEYS.get(self.solver, ("dx", "dx"))
+        size = self.resolution.get(key)
+        self.size = float(size) if size is not None else number_suffix(d, "_" + self.size_label)
+        fs = j.get("failure_surface")
+        self.failure_surface = None                    # (srf, points (n, 2)) at the smallest failed SRF
+        if isinstance(fs, dict) and fs.get("points"):
+            self.failure_surface = (float(fs["srf"]), np.asarray(fs["points"], dtype=float).reshape(-1, 2))
+
+    @property
+    def resolution_text(self):
+        return f"{self.size_label} = {self.size:g} m"
+
+    @property
+    def model_size(self):
+        """Particles (SPH) or cells (FEM) of the model, as text; None if not stated."""
+        if self.solver == "sph":
+            n = self.resolution.get("particles", self.details.get("particles"))
+            return f"{n} particles" if n is not None else None
+        mesh = self.details.get("mesh") or self.resolution
+        return f"{mesh['cells']} cells" if "cells" in mesh else None
+
+
+def fos_results(results, prefix):
+    """[FosResult] of the finished FOS steps whose names start with prefix, coarsest first."""
     out = []
     for d in step_dirs(results, prefix):
         j = fos_json(d)
-        h = number_suffix(d, "_h")
-        if j is not None and h is not None:
-            out.append((h, d, j))
-    return sorted(out, key=lambda t: -t[0])
-
-
-def finished_sph_fos(results, prefix):
-    out = []
-    for d in step_dirs(results, prefix):
-        j = fos_json(d)
-        dx = number_suffix(d, "_dx")
-        if j is not None and dx is not None:
-            out.append((dx, d, j))
-    return sorted(out, key=lambda t: -t[0])
-
-
-def fos_wall(j):
-    if "total_wall_time_s" in j:
-        return float(j["total_wall_time_s"])
-    if "wall_time_s" in j:
-        return float(j["wall_time_s"])
-    return float(sum(r.get("wall_time_s", 0.0) for r in j.get("runs", [])))
+        if j is not None:
+            r = FosResult(d, j)
+            if r.size is not None:
+                out.append(r)
+    return sorted(out, key=lambda r: -r.size)

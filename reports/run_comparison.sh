@@ -7,13 +7,15 @@
 #     --threads N  OpenMP threads of slope-sph (default 1: the machines are shared)
 #     --no-bench   do not run the quick micro-benchmarks (the report then shows the latest
 #                  benchmark JSON it finds under RESULTS_DIR/bench, or "not available")
-#     --build DIR  the CMake build holding bin/slope-sph, slope-fem, slope-lem (default: build)
+#     --build DIR  the CMake build holding bin/slope-sph, slope-fem, slope-lem, slope-exact
+#                  (default: build)
 #
 # A step that finished has RESULTS_DIR/<step>/.done and is skipped on a rerun, so a rerun is
 # cheap; delete a step's folder to redo it. A step that fails is logged (RESULTS_DIR/<step>/log)
-# and the others go on; the exit status is 1 when any step failed. `slope-sph fos` steps run only
-# when the slope-sph binary has that subcommand. The full set takes about 8-10 minutes on a
-# shared 2-core machine. Then: /usr/bin/python3 reports/make_report.py RESULTS_DIR OUT_DIR
+# and the others go on; the exit status is 1 when any step failed. The exact solutions and
+# published values (RESULTS_DIR/exact/, from slope-exact) and the records are rewritten on
+# every run. The full set takes about 8-10 minutes on a shared 2-core machine.
+# Then: /usr/bin/python3 reports/make_report.py RESULTS_DIR OUT_DIR
 set -uo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 results=""; quick=0; threads=1; bench=1; build="$src/build"
@@ -23,24 +25,23 @@ while [ $# -gt 0 ]; do
     --threads) threads=$2; shift ;;
     --no-bench) bench=0 ;;
     --build) build=$(cd "$2" && pwd); shift ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     -*) echo "run_comparison: unknown option $1" >&2; exit 2 ;;
     *) results=$1 ;;
   esac
   shift
 done
-[ -n "$results" ] || { sed -n '2,17p' "$0"; exit 2; }
+[ -n "$results" ] || { sed -n '2,18p' "$0"; exit 2; }
 mkdir -p "$results" || exit 2
 results=$(cd "$results" && pwd)
 sph="$build/bin/slope-sph"; fem="$build/bin/slope-fem"; lem="$build/bin/slope-lem"
-for b in "$sph" "$fem" "$lem"; do
+exact="$build/bin/slope-exact"
+for b in "$sph" "$fem" "$lem" "$exact"; do
   [ -x "$b" ] || { echo "run_comparison: $b missing: build first (./test.sh or scripts/build.sh)" >&2; exit 2; }
 done
 scenes="$src/verification/scenes"
 cd "$src" || exit 2   # summary.json records the scene path relative to the repository
 failed=()
-sph_has_fos=0
-"$sph" fos --help > /dev/null 2>&1 && sph_has_fos=1
 
 # step NAME KIND -- COMMAND...: runs COMMAND with its output in RESULTS_DIR/NAME/ (the token
 # @OUT in COMMAND is replaced by that folder) unless NAME/.done exists. KIND is recorded in
@@ -81,6 +82,15 @@ else
   gl_h=(2.0 1.0 0.5); one_h=0.1; gl_sph_dx=(1.0 0.7 0.5); one_sph_dx=0.08
 fi
 
+# 0. Exact solutions and published values, from their one home (reference_solutions/, through
+#    slope-exact): the gravity column the report draws the SPH and FEM stresses against, and
+#    the published factors of safety it quotes.
+mkdir -p "$results/exact"
+if ! { "$exact" column "$scenes/gravity_column.toml" --out "$results/exact/gravity_column.json" &&
+       "$exact" published --out "$results/exact/published.json"; } > "$results/exact/log" 2>&1; then
+  echo "run_comparison: slope-exact FAILED, see $results/exact/log" >&2; failed+=(exact)
+fi
+
 # 1. Gravity column: SPH treated at every dx, untreated at the finest; FEM at every h.
 for dx in "${col_dx[@]}"; do
   step "column_sph_treated_dx$dx" column_sph -- "${S[@]}" "$scenes/gravity_column.toml" --out @OUT \
@@ -93,7 +103,7 @@ for h in "${fem_h[@]}"; do
     --set "fem.element_size = $h"
 done
 
-# 2. Collapses (SRF 3.8 from the scenes), about six snapshots.
+# 2. Collapses (at the scenes' strength_reduction.srf), about six snapshots.
 for s in one_crack three_cracks; do
   step "${s}_sph_dx$slope_dx" collapse_sph -- "${S[@]}" "$scenes/slope_$s.toml" --out @OUT \
     --set "sph.dx = $slope_dx" --set "sph.end_time = $slope_end" \
@@ -101,7 +111,7 @@ for s in one_crack three_cracks; do
 done
 
 # 3. Factors of safety: LEM, FEM (G&L at every h; one crack with the settings of
-#    docs/fem_reference.md), SPH when slope-sph has `fos`.
+#    docs/fem_reference.md), SPH (G&L at every dx, one crack at one dx).
 step gl_lem lem -- "$lem" "$scenes/griffiths_lane_ex1.toml" --out @OUT/lem.json
 step one_crack_lem lem -- "$lem" "$scenes/slope_one_crack.toml" --out @OUT/lem.json
 for h in "${gl_h[@]}"; do
@@ -110,20 +120,13 @@ for h in "${gl_h[@]}"; do
 done
 step "one_crack_fem_fos_h$one_h" fos_fem -- "$fem" fos "$scenes/slope_one_crack.toml" --out @OUT \
   --set "fem.element_size = $one_h" --set "fem.max_iterations = 100" --set "fem.load_steps = 4"
-if [ $sph_has_fos -eq 1 ]; then
-  F=("$sph" fos)
-  "$sph" fos --help 2>&1 | grep -q -- --threads && F+=(--threads "$threads")
-  "$sph" fos --help 2>&1 | grep -q -- --parallel && F+=(--parallel "$threads")
-  "$sph" fos --help 2>&1 | grep -q -- --quiet && F+=(--quiet)
-  for dx in "${gl_sph_dx[@]}"; do
-    step "gl_sph_fos_dx$dx" fos_sph -- "${F[@]}" "$scenes/griffiths_lane_ex1.toml" --out @OUT \
-      --set "sph.dx = $dx"
-  done
-  step "one_crack_sph_fos_dx$one_sph_dx" fos_sph -- "${F[@]}" "$scenes/slope_one_crack.toml" \
-    --out @OUT --set "sph.dx = $one_sph_dx"
-else
-  echo "run_comparison: slope-sph has no 'fos' subcommand yet: SPH factors of safety skipped"
-fi
+F=("$sph" fos --parallel "$threads" --quiet)
+for dx in "${gl_sph_dx[@]}"; do
+  step "gl_sph_fos_dx$dx" fos_sph -- "${F[@]}" "$scenes/griffiths_lane_ex1.toml" --out @OUT \
+    --set "sph.dx = $dx"
+done
+step "one_crack_sph_fos_dx$one_sph_dx" fos_sph -- "${F[@]}" "$scenes/slope_one_crack.toml" \
+  --out @OUT --set "sph.dx = $one_sph_dx"
 
 # 4. Micro-benchmarks (quick set, about 30 s; in --quick mode two tiny neighbour-search
 #    benchmarks, run directly so that nothing is rebuilt).

@@ -4,7 +4,7 @@
 # 1. reports/run_comparison.sh WORK_DIR/results --quick (about 30-60 s on 2 shared cores);
 # 2. make_report.py into WORK_DIR/report: it fails on any figure drawn without data;
 # 3. figures.json: every figure "ok" (drawn, with data). Allowed "not_available": benchmarks
-#    when the build has no bench_neighbours, the SPH FOS figure when slope-sph has no `fos`;
+#    when the build has no bench_neighbours;
 # 4. index.html references every drawn PNG, and each PNG is non-trivial;
 # 5. reports/check_report.sh (headless chromium, screenshot not blank); skipped with a notice
 #    when chromium is not installed.
@@ -18,7 +18,6 @@ rm -rf "$work"; mkdir -p "$work"
 /usr/bin/python3 "$src/reports/make_report.py" "$work/results" "$work/report"
 allowed=()
 [ -x "$build/bin/bench_neighbours" ] || allowed+=(benchmarks)
-"$build/bin/slope-sph" fos --help > /dev/null 2>&1 || allowed+=(srf_histories)
 /usr/bin/python3 - "$work/report" "${allowed[@]}" <<'PY'
 import json, os, sys
 out, allowed = sys.argv[1], set(sys.argv[2:])

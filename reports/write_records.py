@@ -13,6 +13,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import results as R  # noqa: E402
+from report import published as P  # noqa: E402
 
 
 def passed(value, kind, lower, upper):
@@ -43,7 +44,10 @@ def main(results):
         for f in os.listdir(out):
             os.remove(os.path.join(out, f))
 
-    # Gravity column, finest SPH (treated) and FEM; boundary-treatment contrast.
+    # Gravity column, finest SPH (treated) and FEM; boundary-treatment contrast. The reference
+    # names the exact solution as slope-exact states it (RESULTS_DIR/exact/gravity_column.json).
+    _, exact = R.exact_solution(results, "gravity_column")
+    exact_ref = "exact (slope-exact column): " + (exact["formula"].split(",")[0] if exact else "sigma_yy")
     sph = [(R.number_suffix(d, "_dx"), R.sph_summary(d)) for d in
            R.step_dirs(results, "column_sph_treated_dx")]
     sph = sorted([t for t in sph if t[1] and t[0]], key=lambda t: t[0])
@@ -51,7 +55,7 @@ def main(results):
         dx, s = sph[0]
         v = s["verification"]
         write(out, "report_column_sph", "sigma_yy_rel_l2", v["sigma_yy_rel_l2"], "max", 0, 0.02,
-              "exact: sigma_yy = -rho g (H - y)", f"dx = {dx:g} m", s["wall_time_s"])
+              exact_ref, f"dx = {dx:g} m", s["wall_time_s"])
         unt = R.step_dirs(results, f"column_sph_untreated_dx{dx:g}")
         su = R.sph_summary(unt[0]) if unt else None
         if su:
@@ -65,46 +69,45 @@ def main(results):
     if fem:
         h, s = fem[0]
         write(out, "report_column_fem", "sigma_yy_rel_l2", s["verification"]["sigma_yy_rel_l2"],
-              "max", 0, 0.005, "exact: sigma_yy = -rho g (H - y)", f"h = {h:g} m",
+              "max", 0, 0.005, exact_ref, f"h = {h:g} m",
               s["run"]["wall_time_s"])
 
     # Griffiths & Lane Example 1: FEM at each h, LEM; SPH against FEM when available.
-    gl_fem = R.finished_fem_fos(results, "gl_fem_fos_h")
-    for h, d, j in gl_fem:
-        if j.get("fos") is None:
+    chart = P.load(results).get(P.GL_CHART)  # None without RESULTS_DIR/exact/published.json
+    gl_fem = R.fos_results(results, "gl_fem_fos_h")
+    for r in gl_fem:
+        if r.fos is None or chart is None:
             continue
-        write(out, f"report_gl_fem_h{h:g}", "fos_rel_dev_from_chart",
-              abs(j["fos"] / R.GL_BISHOP_PUBLISHED - 1), "max", 0, 0.05,
-              f"published: Bishop & Morgenstern {R.GL_BISHOP_PUBLISHED} (G&L 1999); FOS {j['fos']:.4f}",
-              f"h = {h:g} m", R.fos_wall(j))
+        write(out, f"report_gl_fem_h{r.size:g}", "fos_rel_dev_from_chart", abs(r.fos / chart.value - 1),
+              "max", 0, 0.05, f"published: {chart.source}: {chart.text}; FOS {r.fos:.4f}",
+              r.resolution_text, r.wall_time_s)
     lem_dirs = R.step_dirs(results, "gl_lem")
     lem = R.lem_json(lem_dirs[0]) if lem_dirs else None
-    if lem:
-        write(out, "report_gl_lem", "fos_rel_dev_from_chart", abs(lem["fos"] / R.GL_BISHOP_PUBLISHED - 1),
-              "max", 0, 0.03, f"published: Bishop & Morgenstern {R.GL_BISHOP_PUBLISHED}; FOS {lem['fos']:.4f}",
+    if lem and chart is not None:
+        write(out, "report_gl_lem", "fos_rel_dev_from_chart", abs(lem["fos"] / chart.value - 1),
+              "max", 0, 0.03, f"published: {chart.source}: {chart.text}; FOS {lem['fos']:.4f}",
               f"{R.n_slices(lem)} slices", 0)
-    gl_sph = R.finished_sph_fos(results, "gl_sph_fos_dx")
-    if gl_sph and gl_fem and gl_fem[-1][2].get("fos"):
-        ref = gl_fem[-1][2]["fos"]
-        for dx, d, j in gl_sph:
-            if j.get("fos") is None:
+    gl_sph = R.fos_results(results, "gl_sph_fos_dx")
+    if gl_sph and gl_fem and gl_fem[-1].fos is not None:
+        ref = gl_fem[-1]
+        for r in gl_sph:
+            if r.fos is None:
                 continue
-            write(out, f"report_gl_sph_dx{dx:g}", "fos_rel_dev_from_fem", abs(j["fos"] / ref - 1),
-                  "max", 0, 0.10, f"other solver: FEM FOS {ref:.4f} (h = {gl_fem[-1][0]:g} m); SPH {j['fos']:.4f}",
-                  f"dx = {dx:g} m", R.fos_wall(j))
+            write(out, f"report_gl_sph_dx{r.size:g}", "fos_rel_dev_from_fem", abs(r.fos / ref.fos - 1),
+                  "max", 0, 0.10, f"other solver: FEM FOS {ref.fos:.4f} ({ref.resolution_text}); SPH {r.fos:.4f}",
+                  r.resolution_text, r.wall_time_s)
 
     # One-crack slope: FEM and SPH against the LEM.
     one_lem_dirs = R.step_dirs(results, "one_crack_lem")
     one_lem = R.lem_json(one_lem_dirs[0]) if one_lem_dirs else None
-    for prefix, label, key in (("one_crack_fem_fos_h", "fem", "h"), ("one_crack_sph_fos_dx", "sph", "dx")):
-        runs = (R.finished_fem_fos if label == "fem" else R.finished_sph_fos)(results, prefix)
-        for size, d, j in runs:
-            if one_lem is None or j.get("fos") is None:
+    for prefix in ("one_crack_fem_fos_h", "one_crack_sph_fos_dx"):
+        for r in R.fos_results(results, prefix):
+            if one_lem is None or r.fos is None:
                 continue
-            write(out, f"report_one_crack_{label}_{key}{size:g}", "fos_rel_dev_from_lem",
-                  abs(j["fos"] / one_lem["fos"] - 1), "max", 0, 0.10,
-                  f"other method: Bishop LEM {one_lem['fos']:.3f}; {label.upper()} {j['fos']:.3f}",
-                  f"{key} = {size:g} m", R.fos_wall(j))
+            write(out, f"report_one_crack_{r.solver}_{r.size_label}{r.size:g}", "fos_rel_dev_from_lem",
+                  abs(r.fos / one_lem["fos"] - 1), "max", 0, 0.10,
+                  f"other method: Bishop LEM {one_lem['fos']:.3f}; {r.solver.upper()} {r.fos:.3f}",
+                  r.resolution_text, r.wall_time_s)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,17 @@
+"""The section table: the report's sections in page order. Each entry names the section's id
+(its HTML anchor), its title and the function that builds it, build(ctx, sec) (core.Section).
+Add a section by writing a module with a build function and listing it here."""
+from collections import namedtuple
+
+from . import accuracy_cost, benchmarks, collapse, column, fos, records
+
+SectionSpec = namedtuple("SectionSpec", "id title build")
+
+SECTIONS = (
+    SectionSpec("column", "Gravity column", column.build),
+    SectionSpec("collapse", "Collapse of the cracked slopes", collapse.build),
+    SectionSpec("fos", "Factor of safety", fos.build),
+    SectionSpec("accuracy_cost", "Accuracy against cost", accuracy_cost.build),
+    SectionSpec("records", "Verification records", records.build),
+    SectionSpec("benchmarks", "Benchmarks", benchmarks.build),
+)
