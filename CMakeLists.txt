@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SLOPE_BUILD_FEM "Build the deal.II FEM reference (fem_reference/)" ON)
 option(SLOPE_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(SLOPE_WITH_MPI "Use MPI where found (slope-sph fos over MPI ranks); without it the programs are serial" ON)
 
 set(SLOPE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 
@@ -20,6 +21,13 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(HDF5 REQUIRED COMPONENTS C)
+set(SLOPE_HAVE_MPI OFF)
+if(SLOPE_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(SLOPE_HAVE_MPI ON)
+  endif()
+endif()
 
 enable_testing()
 

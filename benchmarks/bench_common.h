@@ -9,8 +9,8 @@
 
 #include "cell_list.h"
 #include "particles.h"
-#include "reference_solutions.h"
 #include "scene.h"
+#include "column_verification.h"
 #include "sph_solver.h"
 
 #include <benchmark/benchmark.h>
@@ -102,18 +102,7 @@ inline slope::Scene column_scene(double dx, bool yielding) {
 // plane strain) on the real particles, so that a few steps see a loaded column (with c = 1 kPa,
 // phi = 20 deg about 3/4 of it is beyond yield) instead of the stress-free start. Dummies and
 // ghosts get theirs in the next step.
-inline void set_geostatic_stress(sph::SphSolver& s) {
-  const slope::exact::GravityColumn column(s.scene());
-  sph::Particles& p = s.particles();
-  for (size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != sph::Kind::real) continue;
-    const slope::exact::Stress e = column.stress(p.y0[i]);
-    p.sxx[i] = e.xx;
-    p.syy[i] = e.yy;
-    p.szz[i] = e.zz;
-    p.sxy[i] = e.xy;
-  }
-}
+inline void set_geostatic_stress(sph::SphSolver& s) { sph::set_exact_column_stress(s.particles(), s.scene()); }
 
 // Removes `flag` from argv; true if it was there.
 inline bool take_flag(int& argc, char** argv, const char* flag) {

@@ -31,24 +31,36 @@ gtest_discover_tests(test_fem_return_mapping PROPERTIES LABELS quick DISCOVERY_T
 set(SLOPE_FEM_SCENES ${PROJECT_SOURCE_DIR}/verification/scenes)
 set(SLOPE_FEM_WORK ${CMAKE_BINARY_DIR}/fem_test_output)
 
-# The slope-fem command line run as a child process: gravity column, bad input.
-add_executable(test_fem_cli tests/test_fem_cli.cpp)
-target_link_libraries(test_fem_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
-target_compile_options(test_fem_cli PRIVATE ${SLOPE_WARNINGS})
-target_compile_definitions(test_fem_cli PRIVATE SLOPE_FEM_EXE="$<TARGET_FILE:slope-fem>"
-                           SLOPE_FEM_SCENES="${SLOPE_FEM_SCENES}" SLOPE_FEM_WORK="${SLOPE_FEM_WORK}")
-add_dependencies(test_fem_cli slope-fem)
+# Tests that run the slope-fem command line as a child process (tests/fem_cli.h).
+function(slope_fem_cli_test name)
+  add_executable(${name} tests/${name}.cpp)
+  target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${SLOPE_WARNINGS})
+  target_compile_definitions(${name} PRIVATE SLOPE_FEM_EXE="$<TARGET_FILE:slope-fem>"
+                             SLOPE_FEM_SCENES="${SLOPE_FEM_SCENES}" SLOPE_FEM_WORK="${SLOPE_FEM_WORK}")
+  add_dependencies(${name} slope-fem)
+endfunction()
+
+# Gravity column, bad input.
+slope_fem_cli_test(test_fem_cli)
 gtest_discover_tests(test_fem_cli NO_PRETTY_VALUES PROPERTIES LABELS quick TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
 # Factors of safety against published values: Griffiths & Lane Example 1 (quick), its mesh
 # refinement (full).
-add_executable(test_fem_fos tests/test_fem_fos.cpp)
-target_link_libraries(test_fem_fos PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
-target_compile_options(test_fem_fos PRIVATE ${SLOPE_WARNINGS})
-target_compile_definitions(test_fem_fos PRIVATE SLOPE_FEM_EXE="$<TARGET_FILE:slope-fem>"
-                           SLOPE_FEM_SCENES="${SLOPE_FEM_SCENES}" SLOPE_FEM_WORK="${SLOPE_FEM_WORK}")
-add_dependencies(test_fem_fos slope-fem)
+slope_fem_cli_test(test_fem_fos)
 add_test(NAME fem_griffiths_lane_fos COMMAND test_fem_fos --gtest_filter=FemFactorOfSafety.*)
 set_tests_properties(fem_griffiths_lane_fos PROPERTIES LABELS quick TIMEOUT 300)
 add_test(NAME fem_griffiths_lane_refinement COMMAND test_fem_fos --gtest_filter=FemFactorOfSafetyFull.*)
 set_tests_properties(fem_griffiths_lane_refinement PROPERTIES LABELS full TIMEOUT 3600)
+
+# The distributed mesh (mpirun -n 2) against the serial program: Example 1 (quick), the one-crack
+# slope at h = 0.1 m (full). MPIEXEC_EXECUTABLE from FindMPI; without it the tests are not added.
+find_package(MPI COMPONENTS C)
+if(MPIEXEC_EXECUTABLE)
+  slope_fem_cli_test(test_fem_mpi)
+  target_compile_definitions(test_fem_mpi PRIVATE SLOPE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_test(NAME fem_mpi_griffiths_lane COMMAND test_fem_mpi --gtest_filter=FemMpi.*)
+  set_tests_properties(fem_mpi_griffiths_lane PROPERTIES LABELS quick TIMEOUT 600)
+  add_test(NAME fem_mpi_one_crack COMMAND test_fem_mpi --gtest_filter=FemMpiFull.*)
+  set_tests_properties(fem_mpi_one_crack PROPERTIES LABELS full TIMEOUT 3600)
+endif()

@@ -9,6 +9,7 @@
 #include "scene.h"
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -51,10 +52,37 @@ struct SolveResult {
   unsigned int n_cells = 0;
   unsigned int n_dofs = 0;
   double element_size = 0.0;
+  // How it ran: MPI ranks (1: the serial program), the linear solver, the solution file written
+  // (options.vtu_path; on N > 1 ranks the .pvtu record beside it, with one .vtu per rank).
+  unsigned int mpi_ranks = 1;
+  std::string linear_solver;
+  std::string vtu_file;
 };
 
 // Solves the scene under its own weight with strength c/srf, tan(phi)/srf, applying gravity in
 // scene.fem.load_steps increments with Newton's method from the unstressed state.
+//
+// With one MPI rank (a plain `slope-fem` run) it is the serial program (deal.II Triangulation,
+// UMFPACK); under `mpirun -n N`, N > 1, every rank must call it with the same arguments: the
+// mesh is distributed (parallel::distributed::Triangulation, PETSc, MUMPS) and every rank gets
+// the same SolveResult.
 SolveResult solve_at_srf(const Scene& scene, double srf, const SolveOptions& options);
+
+// MPI (with PETSc and p4est) for the lifetime of the program: deal.II's
+// Utilities::MPI::MPI_InitFinalize, kept behind this plain interface so that main.cc does not
+// include deal.II. A plain run is a one-rank MPI job (Open MPI singleton initialisation).
+class MpiSession {
+public:
+  MpiSession(int& argc, char**& argv);
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  static unsigned int rank();  // in MPI_COMM_WORLD
+  static unsigned int size();
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl;
+};
 
 }  // namespace slope::fem

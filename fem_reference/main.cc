@@ -3,7 +3,9 @@
 //   slope-fem fos SCENE --out DIR [--set key=value ...]   factor of safety by strength reduction
 //   slope-fem run SCENE --out DIR [--set key=value ...]   one solve at strength_reduction.srf
 //
-// This file owns the command line, the exit codes (0 ok, 1 internal error, 2 bad scene,
+// This file owns the command line, the exit codes (0 ok, 1 internal error or a run that did not
+// converge, 2 bad input: a bad scene, a command-line usage error or an output directory that
+// cannot be created, one line FILE: KEY: message and nothing written (docs/input_validation.md);
 // 3 plan cannot bracket) and the result files (fos.json, summary.json, failure_surface.csv);
 // it does not include deal.II.
 #include "fem_solver.h"
@@ -44,7 +46,28 @@ void validate_for_fem(const Scene& s) {
                        "the FEM reference supports free_slip on horizontal or vertical walls only");
   }
   if (!s.has_feature_point) throw SceneError(s.file, "geometry.feature_point", "missing (the FEM reference needs it)");
+  // Cell count estimated from the element size, refused above fem.max_cells before meshing.
+  const double h = fem::element_size(s);
+  if (h > 0) {
+    const auto box = bounding_box(s.polygon);
+    const double cells = (box.xmax - box.xmin) * (box.ymax - box.ymin) / (h * h);
+    if (cells > s.fem.max_cells) {
+      std::ostringstream m;
+      m << "would mesh about " << cells << " cells at element size " << h << " m"
+        << (s.fem.element_size > 0 ? "" : " (taken from sph.dx)") << ", more than fem.max_cells = " << s.fem.max_cells
+        << " (raise fem.max_cells to run it anyway)";
+      throw SceneError(s.file, "fem.element_size", m.str());
+    }
+  }
   fem::build_quad_mesh(s);  // throws when the polygon cannot be meshed
+}
+
+// `text` on one line (newlines become spaces).
+std::string one_line(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
 }
 
 std::string srf_tag(double srf) {
@@ -136,7 +159,10 @@ int command_fos(const Scene& s, const fs::path& dir, bool timing) {
     std::cout << "SRF " << srf_tag(srf) << ": " << (r.converged ? "stable (converged)" : "FAILED (no convergence)")
               << ", " << r.iterations << " Newton iterations, |u_feature| = " << r.feature_displacement_norm
               << " m, " << std::setprecision(3) << r.wall_time << " s" << std::setprecision(6) << std::endl;
-    if (first_scene_info.is_null()) first_scene_info = scene_info(s, r);
+    if (first_scene_info.is_null()) {
+      first_scene_info = scene_info(s, r);
+      first_scene_info["parallel"] = {{"mpi_ranks", r.mpi_ranks}, {"linear_solver", r.linear_solver}};
+    }
     iterations += r.iterations;
     srm::SrfRun run;
     run.srf = srf;
@@ -147,7 +173,7 @@ int command_fos(const Scene& s, const fs::path& dir, bool timing) {
     if (run.failed) run.failure_surface = r.failure_surface;
     run.details = run_record(r);
     run.details["initial_stiffness_steps"] = r.initial_stiffness_steps;
-    run.details["vtu"] = "solution_" + srf_tag(srf) + ".vtu";
+    run.details["vtu"] = fs::path(r.vtu_file).filename().string();  // .pvtu on N > 1 ranks
     return run;
   };
   srm::SolverInfo info;
@@ -161,8 +187,9 @@ int command_fos(const Scene& s, const fs::path& dir, bool timing) {
       {"max_iterations", s.fem.max_iterations},
       {"tolerance", s.fem.tolerance},
       {"load_steps", s.fem.load_steps}};
+  const bool root = fem::MpiSession::rank() == 0;
   auto write_partial = [&](const std::vector<srm::SrfRun>& runs) {
-    srm::write_json_atomically((dir / "fos.json").string(), srm::partial_fos_json(s, info, runs));
+    if (root) srm::write_json_atomically((dir / "fos.json").string(), srm::partial_fos_json(s, info, runs));
   };
   srm::SearchResult out = srm::search_factor_of_safety(
       s.strength_reduction, 1, [&](const std::vector<double>& srfs) {
@@ -180,15 +207,16 @@ int command_fos(const Scene& s, const fs::path& dir, bool timing) {
                   {"drucker_prager_srf1", first_scene_info["drucker_prager_srf1"]},
                   {"element", first_scene_info["mesh"]["element"]},
                   {"total_newton_iterations", iterations},
+                  {"parallel", first_scene_info["parallel"]},
                   {"displacement_signal", signal}};
   json j = srm::fos_json(s, info, out, total);
-  if (!j["failure_surface"].is_null()) {
+  if (!j["failure_surface"].is_null() && root) {
     std::ofstream csv(dir / "failure_surface.csv");
     csv << "x,y\n";
     for (const auto& p : j["failure_surface"]["points"]) csv << p[0].get<double>() << "," << p[1].get<double>() << "\n";
     j["failure_surface"]["csv"] = "failure_surface.csv";
   }
-  srm::write_json_atomically((dir / "fos.json").string(), j);
+  if (root) srm::write_json_atomically((dir / "fos.json").string(), j);
   if (!out.bracketed) {
     std::cerr << s.file << ": strength_reduction: cannot bracket the FOS: " << out.message << "\n";
     return 3;
@@ -213,14 +241,16 @@ int command_run(const Scene& s, const fs::path& dir, bool timing) {
   j["run"]["normalised_displacement"] =
       s.material.youngs_modulus * r.feature_displacement_norm / (unit_weight(s) * s.height() * s.height());
   j["run"]["wall_time_s"] = r.wall_time;
-  j["run"]["vtu"] = "solution.vtu";
+  j["run"]["vtu"] = fs::path(r.vtu_file).filename().string();
+  j["run"]["mpi_ranks"] = r.mpi_ranks;
+  j["run"]["linear_solver"] = r.linear_solver;
   if (r.column.evaluated)
     j["verification"] = {{"case", "gravity_column"},
                          {"sigma_yy_rel_l2", r.column.sigma_yy_rel_l2},
                          {"sigma_xx_rel_l2", r.column.sigma_xx_rel_l2},
                          {"k0", r.column.k0},
                          {"evaluated_at", "Gauss points, weighted by JxW"}};
-  srm::write_json_atomically((dir / "summary.json").string(), j);
+  if (fem::MpiSession::rank() == 0) srm::write_json_atomically((dir / "summary.json").string(), j);
   std::cout << "SRF " << srf_tag(srf) << ": " << (r.converged ? "converged" : "NOT converged") << " in "
             << r.iterations << " Newton iterations, |u_feature| = " << r.feature_displacement_norm << " m\n";
   if (r.column.evaluated)
@@ -231,7 +261,21 @@ int command_run(const Scene& s, const fs::path& dir, bool timing) {
 
 }  // namespace
 
+// Discards what is written to it: std::cout and std::cerr of ranks other than 0 under mpirun.
+struct NullBuffer : std::streambuf {
+  int overflow(int c) override { return c; }
+};
+
 int main(int argc, char** argv) {
+  // MPI (deal.II's MPI_InitFinalize, fem_solver.h) when started by mpirun/mpiexec. Every rank runs
+  // the same program; only rank 0 prints and writes fos.json / summary.json / failure_surface.csv
+  // (the solver writes one .vtu per rank). A plain run is the serial program, without MPI.
+  fem::MpiSession mpi(argc, argv);
+  if (fem::MpiSession::rank() != 0) {
+    static NullBuffer* const null_buffer = new NullBuffer;  // never destroyed: the streams flush at exit
+    std::cout.rdbuf(null_buffer);
+    std::cerr.rdbuf(null_buffer);
+  }
   CLI::App app{"slope-fem: deal.II elastoplastic FEM strength-reduction reference"};
   app.require_subcommand(1);
   std::string scene_path, out_dir;
@@ -246,7 +290,13 @@ int main(int argc, char** argv) {
     sub->add_option("--set", overrides, "override a scene key, e.g. --set 'fem.element_size = 0.5'");
     sub->add_flag("--verbose", verbose, "print the solver's timing sections (deal.II TimerOutput) per solve");
   }
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "slope-fem: <usage>: " << one_line(e.what()) << " (see slope-fem --help)\n";
+    return 2;
+  }
   const bool fos = app.got_subcommand("fos");
 
   Scene scene;
@@ -254,18 +304,19 @@ int main(int argc, char** argv) {
     scene = read_scene(scene_path, overrides);
     validate_for_fem(scene);
     if (fos) check_strength_reduction_scene(scene, Solver::fem);
+    prepare_output_directory(out_dir);
   } catch (const SceneError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << one_line(e.what()) << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    // Anything else thrown while checking the input (the mesher) is bad input too.
+    std::cerr << scene_path << ": geometry.polygon: " << one_line(e.what()) << "\n";
     return 2;
   }
   try {
-    fs::create_directories(out_dir);
     return fos ? command_fos(scene, out_dir, verbose) : command_run(scene, out_dir, verbose);
   } catch (const std::exception& e) {
-    std::string what = e.what();
-    for (char& c : what)
-      if (c == '\n') c = ' ';
-    std::cerr << "slope-fem: error: " << what << "\n";
+    std::cerr << "slope-fem: error: " << one_line(e.what()) << "\n";
     return 1;
   }
 }

@@ -7,7 +7,13 @@
 // choice of SRFs to solve at belongs to the strength-reduction driver, not to this file.
 //
 // The program follows the shape of deal.II's tutorial step-42 (elastoplastic contact), less its
-// contact and adaptivity, and serial:
+// contact and adaptivity. It runs serially (one process: Triangulation, SparseMatrix, UMFPACK)
+// or, under `mpirun -n N` with N > 1, on a distributed mesh in the pattern of step-40
+// (parallel::distributed::Triangulation, PETSc matrices and vectors, MUMPS). One class template,
+// StrengthReductionSolver<Algebra>, serves both; the few places that differ (set-up of the
+// matrix and vectors, the linear solve, the feature-point evaluation, the output) branch on
+// Algebra::distributed, and every reduction goes through MPI collectives, which are the
+// identity on one rank, so the serial numbers are those of the serial program:
 //
 //   run()
 //     make_grid()                         mesh.h's quadrilaterals, boundary ids of the walls
@@ -17,12 +23,12 @@
 //     solve_load_steps()                  for lambda = 1/N, ..., 1:
 //       solve_newton(lambda)                Newton's method with a line search:
 //         assemble_newton_system()            tangent K and residual -R
-//         solve_newton_system()               K du = -R (UMFPACK)
+//         solve_newton_system()               K du = -R (UMFPACK; MUMPS on N > 1 ranks)
 //         compute_nonlinear_residual()        -R only, for the line search
 //       accept_load_step()                  the trial state becomes the converged one
 //     postprocess()                       feature displacement, plastic points,
 //                                         compute_column_errors(), extract_failure_surface()
-//     output_results()                    solution.vtu
+//     output_results()                    solution.vtu (N > 1: .pvtu + one .vtu per rank)
 //
 // The problem (small strain, quasi-static, tension positive). Find the displacement u with
 // u = 0 on fixed walls and u . n = 0 on free-slip walls such that for all admissible v
@@ -63,23 +69,33 @@
 #include "reference_solutions.h"
 #include "strength.h"
 
+#include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/function.h>
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/quadrature_point_data.h>
 #include <deal.II/base/timer.h>
+#include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
+#include <deal.II/grid/filtered_iterator.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/petsc_solver.h>
+#include <deal.II/lac/petsc_sparse_matrix.h>
+#include <deal.II/lac/petsc_vector.h>
+#include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
@@ -87,11 +103,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <type_traits>
 #include <utility>
 
 namespace slope::fem {
@@ -140,6 +158,52 @@ enum class Tangent {
   initial,     // the elastic D: the initial-stiffness iteration of Griffiths & Lane
 };
 
+// The linear algebra and triangulation of the two ways the program runs.
+// One MPI rank: today's serial program (deal.II Triangulation, SparseMatrix, Vector, UMFPACK).
+struct SerialAlgebra {
+  static constexpr bool distributed = false;
+  using Tria = Triangulation<2>;
+  using MatrixType = SparseMatrix<double>;
+  using VectorType = Vector<double>;
+};
+// N > 1 ranks (step-40): every cell of the structured mesh is a coarse cell, i.e. one p4est tree
+// (no refinement), partitioned by p4est; PETSc MPI matrices and vectors; MUMPS.
+struct DistributedAlgebra {
+  static constexpr bool distributed = true;
+  using Tria = parallel::distributed::Triangulation<2>;
+  using MatrixType = PETScWrappers::MPI::SparseMatrix;
+  using VectorType = PETScWrappers::MPI::Vector;
+};
+
+template <class Tria>
+Tria make_triangulation(const MPI_Comm& communicator) {
+  if constexpr (std::is_same_v<Tria, Triangulation<2>>) {
+    (void)communicator;
+    return Tria();
+  } else {
+    return Tria(communicator);
+  }
+}
+
+// MPI reductions and the rank/size of a communicator that are the identity (rank 0 of 1) when MPI
+// was not initialised (a plain run, see MpiSession): deal.II 9.4's Utilities::MPI::this_mpi_process
+// and n_mpi_processes call MPI unconditionally.
+unsigned int mpi_size(const MPI_Comm& c) { return Utilities::MPI::job_supports_mpi() ? Utilities::MPI::n_mpi_processes(c) : 1; }
+unsigned int mpi_rank(const MPI_Comm& c) { return Utilities::MPI::job_supports_mpi() ? Utilities::MPI::this_mpi_process(c) : 0; }
+template <class T>
+T mpi_sum(const T& v, const MPI_Comm& c) { return Utilities::MPI::job_supports_mpi() ? Utilities::MPI::sum(v, c) : v; }
+template <class T>
+T mpi_max(const T& v, const MPI_Comm& c) { return Utilities::MPI::job_supports_mpi() ? Utilities::MPI::max(v, c) : v; }
+template <class T>
+T mpi_min(const T& v, const MPI_Comm& c) { return Utilities::MPI::job_supports_mpi() ? Utilities::MPI::min(v, c) : v; }
+
+// In-place MPI_Allreduce of doubles (the identity on one rank).
+void all_reduce(std::vector<double>& values, MPI_Op op, const MPI_Comm& communicator) {
+  if (values.empty() || !Utilities::MPI::job_supports_mpi()) return;  // plain run: no MPI
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, op, communicator);
+}
+
+template <class Algebra>
 class StrengthReductionSolver {
 public:
   StrengthReductionSolver(const Scene& scene, double srf, const SolveOptions& options);
@@ -173,22 +237,29 @@ private:
 
   const Scene& scene;
   const double srf;
+  const MPI_Comm mpi_communicator;
+  const unsigned int n_ranks, this_rank;
+  ConditionalOStream pcout;  // std::cout on rank 0
   const SolveOptions options;
   const Elasticity elasticity;
   DruckerPrager dp;
   const bool plastic;
   Tensor<1, 2> body_force;  // rho g, N/m^3
 
-  Triangulation<2> triangulation;
+  typename Algebra::Tria triangulation;
   const FESystem<2> fe;
   DoFHandler<2> dof_handler;
   const QGauss<2> quadrature;
   AffineConstraints<double> constraints;
-  SparsityPattern sparsity_pattern;
-  SparseMatrix<double> system_matrix;
-  // solution: the current iterate u; converged_solution: u_n of the last converged load step;
-  // system_rhs: -R of the last assembly (condensed); newton_update: du.
-  Vector<double> solution, converged_solution, newton_update, system_rhs;
+  IndexSet locally_owned_dofs, locally_relevant_dofs;  // all dofs on one rank
+  SparsityPattern sparsity_pattern;                     // serial only
+  typename Algebra::MatrixType system_matrix;
+  // solution: the current iterate u; converged_solution: u_n of the last converged load step
+  // (both with ghost entries on N ranks, read on the cells); owned_solution: u, locally owned
+  // entries, where u is updated (solution is always a copy of it); line_search_start: u before
+  // the line search; system_rhs: -R of the last assembly (condensed); newton_update: du.
+  typename Algebra::VectorType solution, converged_solution;
+  typename Algebra::VectorType owned_solution, line_search_start, newton_update, system_rhs;
   CellDataStorage<Triangulation<2>::cell_iterator, PointHistory> quadrature_point_history;
 
   double external_force_norm = 0.0;  // |F_ext| at full gravity (after condensation)
@@ -197,20 +268,26 @@ private:
   SolveResult result;
 };
 
-StrengthReductionSolver::StrengthReductionSolver(const Scene& scene_, double srf_,
-                                                 const SolveOptions& options_)
+template <class Algebra>
+StrengthReductionSolver<Algebra>::StrengthReductionSolver(const Scene& scene_, double srf_,
+                                                          const SolveOptions& options_)
     : scene(scene_),
       srf(srf_),
+      mpi_communicator(MPI_COMM_WORLD),
+      n_ranks(mpi_size(mpi_communicator)),
+      this_rank(mpi_rank(mpi_communicator)),
+      pcout(std::cout, this_rank == 0),
       options(options_),
       elasticity(Elasticity::from_young_poisson(scene_.material.youngs_modulus,
                                                 scene_.material.poisson_ratio,
                                                 scene_.plane == PlaneMode::stress)),
       plastic(scene_.material.model == MaterialModel::drucker_prager),
+      triangulation(make_triangulation<typename Algebra::Tria>(mpi_communicator)),
       fe(FE_Q<2>(scene_.fem.degree), 2),
       dof_handler(triangulation),
       quadrature(scene_.fem.integration == FemIntegration::full ? scene_.fem.degree + 1 : scene_.fem.degree),
       // Sections are always timed; the summary is printed by run() only when options.timing.
-      computing_timer(std::cout, TimerOutput::never, TimerOutput::wall_times) {
+      computing_timer(pcout, TimerOutput::never, TimerOutput::wall_times) {
   const DruckerPragerConstants k = drucker_prager_constants(scene.material, srf);
   dp = {k.alpha_phi, k.k_c, k.alpha_psi};
   for (int d = 0; d < 2; ++d) body_force[d] = scene.material.density * scene.gravity[d];
@@ -221,7 +298,8 @@ StrengthReductionSolver::StrengthReductionSolver(const Scene& scene_, double srf
 
 // The structured mesh of mesh.h as a deal.II triangulation; boundary id 1 + w on the faces of
 // wall w, 0 (traction free) elsewhere, crack faces included.
-void StrengthReductionSolver::make_grid() {
+template <class Algebra>
+void StrengthReductionSolver<Algebra>::make_grid() {
   const QuadMesh mesh = build_quad_mesh(scene);
   std::vector<Point<2>> vertices;
   for (const Vec2& v : mesh.vertices) vertices.emplace_back(v[0], v[1]);
@@ -248,31 +326,47 @@ void StrengthReductionSolver::make_grid() {
   }
   result.element_size = mesh.element_size;
   if (options.verbose)
-    std::cout << "mesh: " << triangulation.n_active_cells() << " cells (" << mesh.columns << " x "
+    pcout << "mesh: " << triangulation.n_global_active_cells() << " cells (" << mesh.columns << " x "
               << mesh.rows << " grid, h = " << mesh.element_size << " m, " << mesh.removed_cells
               << " cut out for cracks, " << mesh.aligned_cracks << " crack(s) aligned)\n";
 }
 
 // Degrees of freedom, constraints, the sparsity pattern of the condensed matrix, the vectors and
 // the quadrature-point history.
-void StrengthReductionSolver::setup_system() {
+template <class Algebra>
+void StrengthReductionSolver<Algebra>::setup_system() {
   dof_handler.distribute_dofs(fe);
+  locally_owned_dofs = dof_handler.locally_owned_dofs();
+  DoFTools::extract_locally_relevant_dofs(dof_handler, locally_relevant_dofs);
   make_constraints();
 
-  DynamicSparsityPattern dsp(dof_handler.n_dofs());
-  DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false);
-  sparsity_pattern.copy_from(dsp);
-  system_matrix.reinit(sparsity_pattern);
-  solution.reinit(dof_handler.n_dofs());
-  converged_solution.reinit(dof_handler.n_dofs());
-  newton_update.reinit(dof_handler.n_dofs());
-  system_rhs.reinit(dof_handler.n_dofs());
+  if constexpr (!Algebra::distributed) {
+    DynamicSparsityPattern dsp(dof_handler.n_dofs());
+    DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false);
+    sparsity_pattern.copy_from(dsp);
+    system_matrix.reinit(sparsity_pattern);
+    for (auto* v : {&solution, &converged_solution, &owned_solution, &line_search_start, &newton_update, &system_rhs})
+      v->reinit(dof_handler.n_dofs());
+  } else {
+    // step-40: the rows of the locally owned dofs, their entries from the locally owned cells
+    // of every rank.
+    DynamicSparsityPattern dsp(locally_relevant_dofs);
+    DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false);
+    SparsityTools::distribute_sparsity_pattern(dsp, locally_owned_dofs, mpi_communicator, locally_relevant_dofs);
+    system_matrix.reinit(locally_owned_dofs, locally_owned_dofs, dsp, mpi_communicator);
+    for (auto* v : {&solution, &converged_solution})
+      v->reinit(locally_owned_dofs, locally_relevant_dofs, mpi_communicator);
+    for (auto* v : {&owned_solution, &line_search_start, &newton_update, &system_rhs})
+      v->reinit(locally_owned_dofs, mpi_communicator);
+  }
   setup_quadrature_point_history();
-  result.n_cells = triangulation.n_active_cells();
+  result.n_cells = triangulation.n_global_active_cells();
   result.n_dofs = dof_handler.n_dofs();
+  unsigned int n_constrained = 0;  // constrained dofs (each counted by its owner)
+  for (const types::global_dof_index i : locally_owned_dofs) n_constrained += constraints.is_constrained(i) ? 1 : 0;
+  n_constrained = mpi_sum(n_constrained, mpi_communicator);
   if (options.verbose)
-    std::cout << "dofs: " << dof_handler.n_dofs() << " (" << constraints.n_constraints()
-              << " constrained)\n";
+    pcout << "dofs: " << dof_handler.n_dofs() << " (" << n_constrained << " constrained)\n";
 }
 
 // All constraints are homogeneous and do not change during the solve, so the Newton update
@@ -282,11 +376,14 @@ void StrengthReductionSolver::setup_system() {
 //   base shape functions 0-3 sit at the vertices, 4-7 on the lines, 8 at the centre;
 // - fixed walls: u = 0;
 // - free-slip walls (horizontal or vertical only): u . n = 0, i.e. the normal component zero.
-void StrengthReductionSolver::make_constraints() {
+template <class Algebra>
+void StrengthReductionSolver<Algebra>::make_constraints() {
   constraints.clear();
+  if constexpr (Algebra::distributed) constraints.reinit(locally_relevant_dofs);
   if (scene.fem.degree == 2) {
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
     for (const auto& cell : dof_handler.active_cell_iterators()) {
+      if (cell->is_artificial()) continue;  // N ranks: locally owned and ghost cells
       cell->get_dof_indices(dofs);
       for (unsigned int comp = 0; comp < 2; ++comp) {
         types::global_dof_index centre = numbers::invalid_dof_index;
@@ -315,16 +412,19 @@ void StrengthReductionSolver::make_constraints() {
   constraints.close();
 }
 
-// One PointHistory per Gauss point of every active cell, unstressed.
-void StrengthReductionSolver::setup_quadrature_point_history() {
-  quadrature_point_history.initialize(triangulation.begin_active(), triangulation.end(),
-                                      quadrature.size());
+// One PointHistory per Gauss point of every locally owned cell (every cell on one rank),
+// unstressed.
+template <class Algebra>
+void StrengthReductionSolver<Algebra>::setup_quadrature_point_history() {
+  for (const auto& cell : triangulation.active_cell_iterators())
+    if (cell->is_locally_owned()) quadrature_point_history.initialize(cell, quadrature.size());
 }
 
 // |F_ext|: the condensed body-force vector at full gravity, i.e. -R at lambda = 1 with u = 0
 // and zero stress. The residual evaluation writes trial states (all elastic and zero here),
 // which are reset to the converged (unstressed) ones.
-void StrengthReductionSolver::compute_external_force_norm() {
+template <class Algebra>
+void StrengthReductionSolver<Algebra>::compute_external_force_norm() {
   compute_nonlinear_residual(1.0);
   external_force_norm = system_rhs.l2_norm();
   reset_trial_state();
@@ -338,7 +438,8 @@ void StrengthReductionSolver::compute_external_force_norm() {
 // result is stored as the point's trial state, and with the Mandel vectors B_i = eps(phi_i)
 //     (-R)_i += (lambda phi_i . rho g - B_i . sigma_{n+1}) JxW_q,
 //     K_ij   += B_i . (C B_j) JxW_q        (C replaced by D for Tangent::initial).
-void StrengthReductionSolver::integrate_cell(const DoFHandler<2>::active_cell_iterator& cell,
+template <class Algebra>
+void StrengthReductionSolver<Algebra>::integrate_cell(const DoFHandler<2>::active_cell_iterator& cell,
                                              double load_factor, AssemblyScratch& scratch,
                                              FullMatrix<double>* cell_matrix, Tangent tangent) {
   const unsigned int dpc = fe.n_dofs_per_cell(), nq = quadrature.size();
@@ -381,7 +482,8 @@ void StrengthReductionSolver::integrate_cell(const DoFHandler<2>::active_cell_it
 // The linear system of one Newton iteration, K du = -R, condensed with the constraints; K from
 // the consistent tangent (or the elastic one, see Tangent). Returns |R| (condensed) and leaves
 // the trial states of the current iterate in the quadrature-point history.
-double StrengthReductionSolver::assemble_newton_system(double load_factor, Tangent tangent) {
+template <class Algebra>
+double StrengthReductionSolver<Algebra>::assemble_newton_system(double load_factor, Tangent tangent) {
   TimerOutput::Scope t(computing_timer, "Assembly");
   AssemblyScratch scratch(fe, quadrature);
   FullMatrix<double> cell_matrix(fe.n_dofs_per_cell(), fe.n_dofs_per_cell());
@@ -390,36 +492,50 @@ double StrengthReductionSolver::assemble_newton_system(double load_factor, Tange
   system_rhs = 0;
   n_apex = n_plastic = 0;
   for (const auto& cell : dof_handler.active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
     integrate_cell(cell, load_factor, scratch, &cell_matrix, tangent);
     constraints.distribute_local_to_global(cell_matrix, scratch.cell_rhs, scratch.dofs, system_matrix,
                                            system_rhs);
   }
+  system_matrix.compress(VectorOperation::add);
+  system_rhs.compress(VectorOperation::add);
   return system_rhs.l2_norm();
 }
 
 // -R(u) = lambda F_ext - F_int(u) alone (condensed), for the line search; returns |R| and, like
 // assemble_newton_system, leaves the trial states of `solution` in the history.
-double StrengthReductionSolver::compute_nonlinear_residual(double load_factor) {
+template <class Algebra>
+double StrengthReductionSolver<Algebra>::compute_nonlinear_residual(double load_factor) {
   TimerOutput::Scope t(computing_timer, "Residual");
   AssemblyScratch scratch(fe, quadrature);
 
   system_rhs = 0;
   n_apex = n_plastic = 0;
   for (const auto& cell : dof_handler.active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
     integrate_cell(cell, load_factor, scratch, nullptr, Tangent::consistent);
     constraints.distribute_local_to_global(scratch.cell_rhs, scratch.dofs, system_rhs);
   }
+  system_rhs.compress(VectorOperation::add);
   return system_rhs.l2_norm();
 }
 
-// newton_update = K^-1 (-R) with UMFPACK (K is non-symmetric for non-associated flow), then the
+// newton_update = K^-1 (-R) with a sparse direct solver (K is non-symmetric for non-associated
+// flow): UMFPACK on one rank, MUMPS (through PETSc, LU, all ranks) on N ranks; then the
 // constrained entries from the constraints.
-void StrengthReductionSolver::solve_newton_system() {
+template <class Algebra>
+void StrengthReductionSolver<Algebra>::solve_newton_system() {
   TimerOutput::Scope t(computing_timer, "Solve");
-  SparseDirectUMFPACK direct;
-  newton_update = system_rhs;
-  direct.initialize(system_matrix);
-  direct.solve(newton_update);
+  if constexpr (!Algebra::distributed) {
+    SparseDirectUMFPACK direct;
+    newton_update = system_rhs;
+    direct.initialize(system_matrix);
+    direct.solve(newton_update);
+  } else {
+    SolverControl control;
+    PETScWrappers::SparseDirectMUMPS direct(control, mpi_communicator);
+    direct.solve(system_matrix, newton_update, system_rhs);
+  }
   constraints.distribute(newton_update);
 }
 
@@ -435,7 +551,8 @@ void StrengthReductionSolver::solve_newton_system() {
 //      u += D_el^-1 (-R), the iteration Griffiths & Lane's scheme is built on (counted in
 //      result.initial_stiffness_steps);
 //   4. reassemble K and -R at the new iterate.
-bool StrengthReductionSolver::solve_newton(double load_factor, int step, int n_steps) {
+template <class Algebra>
+bool StrengthReductionSolver<Algebra>::solve_newton(double load_factor, int step, int n_steps) {
   const double target = scene.fem.tolerance * load_factor * external_force_norm;
   double residual = assemble_newton_system(load_factor, Tangent::consistent);
   int it = 0;
@@ -444,33 +561,39 @@ bool StrengthReductionSolver::solve_newton(double load_factor, int step, int n_s
     ++it;
     solve_newton_system();
 
-    const Vector<double> start = solution;
+    line_search_start = owned_solution;
     double step_length = 0.0;
     for (double a = 1.0; a > 1.0 / 64; a *= 0.5) {
-      solution = start;
-      solution.add(a, newton_update);
+      owned_solution = line_search_start;
+      owned_solution.add(a, newton_update);
+      solution = owned_solution;
       if (compute_nonlinear_residual(load_factor) < (1.0 - 1e-4 * a) * residual) {
         step_length = a;
         break;
       }
     }
     if (step_length == 0.0) {
-      solution = start;
+      owned_solution = line_search_start;
+      solution = owned_solution;
       assemble_newton_system(load_factor, Tangent::initial);
       solve_newton_system();
-      solution.add(1.0, newton_update);
+      owned_solution.add(1.0, newton_update);
+      solution = owned_solution;
       ++result.initial_stiffness_steps;
     }
     residual = assemble_newton_system(load_factor, Tangent::consistent);
     converged = residual <= target;
-    if (std::getenv("SLOPE_FEM_DEBUG"))  // diagnostics: one line per iteration
-      std::cout << "    it " << it << " step " << step_length << " |R|/|F| " << residual / (load_factor * external_force_norm)
+    if (std::getenv("SLOPE_FEM_DEBUG")) {  // diagnostics: one line per iteration
+      n_apex = mpi_sum(n_apex, mpi_communicator);
+      n_plastic = mpi_sum(n_plastic, mpi_communicator);
+      pcout << "    it " << it << " step " << step_length << " |R|/|F| " << residual / (load_factor * external_force_norm)
                 << " apex " << n_apex << " plastic " << n_plastic << "\n";
+    }
   }
   result.iterations += it;
   result.final_residual = residual / (load_factor * external_force_norm);
   if (options.verbose)
-    std::cout << "  SRF " << std::fixed << std::setprecision(4) << srf << " load step " << step << "/"
+    pcout << "  SRF " << std::fixed << std::setprecision(4) << srf << " load step " << step << "/"
               << n_steps << ": " << (converged ? "converged" : "NOT converged") << " in " << it
               << " iterations, |R|/|F| = " << std::scientific << std::setprecision(2)
               << result.final_residual << std::defaultfloat << std::endl;
@@ -479,28 +602,35 @@ bool StrengthReductionSolver::solve_newton(double load_factor, int step, int n_s
 
 // The end of a converged load step: u_n <- u, and at every Gauss point the trial state of the
 // last assembly (at u) becomes the converged one.
-void StrengthReductionSolver::accept_load_step() {
-  converged_solution = solution;
-  for (const auto& cell : triangulation.active_cell_iterators())
+template <class Algebra>
+void StrengthReductionSolver<Algebra>::accept_load_step() {
+  converged_solution = owned_solution;
+  for (const auto& cell : triangulation.active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
     for (const std::shared_ptr<PointHistory>& point : quadrature_point_history.get_data(cell)) {
       point->converged_stress = point->stress;
       point->converged_eps_p = point->eps_p;
     }
+  }
 }
 
 // Trial state <- converged state at every Gauss point.
-void StrengthReductionSolver::reset_trial_state() {
-  for (const auto& cell : triangulation.active_cell_iterators())
+template <class Algebra>
+void StrengthReductionSolver<Algebra>::reset_trial_state() {
+  for (const auto& cell : triangulation.active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
     for (const std::shared_ptr<PointHistory>& point : quadrature_point_history.get_data(cell)) {
       point->stress = point->converged_stress;
       point->eps_p = point->converged_eps_p;
     }
+  }
 }
 
 // Gravity in scene.fem.load_steps equal increments, lambda = 1/N, 2/N, ..., 1, each solved by
 // Newton's method from the last converged state; stops at the first load step that does not
 // converge (the SRF has failed). True when all converged.
-bool StrengthReductionSolver::solve_load_steps() {
+template <class Algebra>
+bool StrengthReductionSolver<Algebra>::solve_load_steps() {
   const int n_steps = scene.fem.load_steps;
   for (int step = 1; step <= n_steps; ++step) {
     const double lambda = static_cast<double>(step) / n_steps;
@@ -513,10 +643,50 @@ bool StrengthReductionSolver::solve_load_steps() {
 
 // ---- post-processing ----------------------------------------------------------------------------
 
-// Displacement at the scene's feature point (the slope crest).
-Tensor<1, 2> StrengthReductionSolver::feature_displacement() const {
+// Displacement at the scene's feature point (the slope crest). N ranks: the value from the
+// lowest rank whose locally owned cells contain the point (or, outside the mesh, that has the
+// nearest vertex), summed with zeros from the others so that every rank has it.
+template <class Algebra>
+Tensor<1, 2> StrengthReductionSolver<Algebra>::feature_displacement() const {
   const Point<2> p(scene.feature_point[0], scene.feature_point[1]);
   Vector<double> value(2);
+  if constexpr (Algebra::distributed) {
+    const MappingQ1<2> mapping;
+    bool found = false;
+    for (const auto& cell : dof_handler.active_cell_iterators()) {
+      if (!cell->is_locally_owned()) continue;
+      try {
+        const Point<2> unit = mapping.transform_real_to_unit_cell(cell, p);
+        if (!GeometryInfo<2>::is_inside_unit_cell(unit, 1e-10)) continue;
+        FEValues<2> fe_values(mapping, fe, Quadrature<2>(GeometryInfo<2>::project_to_unit_cell(unit)), update_values);
+        fe_values.reinit(cell);
+        std::vector<Vector<double>> values(1, Vector<double>(2));
+        fe_values.get_function_values(solution, values);
+        value = values[0];
+        found = true;
+        break;
+      } catch (...) {
+        continue;  // the mapping cannot invert at p: p is not in this cell
+      }
+    }
+    double best = found ? 0.0 : INFINITY;
+    if (!found)  // not inside the mesh (e.g. in a crack slot): the nearest vertex
+      for (const auto& cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (unsigned int v = 0; v < 4; ++v)
+            if (cell->vertex(v).distance(p) < best) {
+              best = cell->vertex(v).distance(p);
+              for (unsigned int c = 0; c < 2; ++c) value[c] = solution[cell->vertex_dof_index(v, c)];
+            }
+    const double global_best = mpi_min(best, mpi_communicator);
+    const unsigned int source = mpi_min(best == global_best ? this_rank : n_ranks, mpi_communicator);
+    std::vector<double> u{this_rank == source ? value[0] : 0.0, this_rank == source ? value[1] : 0.0};
+    all_reduce(u, MPI_SUM, mpi_communicator);
+    Tensor<1, 2> result_u;
+    result_u[0] = u[0];
+    result_u[1] = u[1];
+    return result_u;
+  }
   try {
     VectorTools::point_value(dof_handler, solution, p, value);
   } catch (...) {
@@ -540,11 +710,13 @@ Tensor<1, 2> StrengthReductionSolver::feature_displacement() const {
 // the integrals evaluated by the same quadrature:
 //     e_yy = sqrt( sum_q (sigma_yy,q - sigma_yy(y_q))^2 JxW_q / sum_q sigma_yy(y_q)^2 JxW_q ),
 // and e_xx alike. Small strain: y_q is the Gauss point of the undeformed mesh.
-void StrengthReductionSolver::compute_column_errors() {
+template <class Algebra>
+void StrengthReductionSolver<Algebra>::compute_column_errors() {
   const exact::GravityColumn column(scene);
   FEValues<2> fe_values(fe, quadrature, update_quadrature_points | update_JxW_values);
   double eyy = 0, nyy = 0, exx = 0, nxx = 0;
   for (const auto& cell : dof_handler.active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
     fe_values.reinit(cell);
     const std::vector<std::shared_ptr<const PointHistory>> history = std::as_const(quadrature_point_history).get_data(cell);
     for (unsigned int q = 0; q < quadrature.size(); ++q) {
@@ -557,6 +729,9 @@ void StrengthReductionSolver::compute_column_errors() {
       nxx += w * ref.xx * ref.xx;
     }
   }
+  std::vector<double> sums{eyy, nyy, exx, nxx};
+  all_reduce(sums, MPI_SUM, mpi_communicator);
+  eyy = sums[0], nyy = sums[1], exx = sums[2], nxx = sums[3];
   result.column.evaluated = true;
   result.column.k0 = column.k0;
   result.column.sigma_yy_rel_l2 = std::sqrt(eyy / nyy);
@@ -566,12 +741,14 @@ void StrengthReductionSolver::compute_column_errors() {
 // Centre line of the plastic-strain band: Gauss points binned by x (bins of one element size);
 // in each bin whose peak exceeds 10% of the global peak, the eps_p-weighted mean position of
 // the points above half the bin's peak.
-void StrengthReductionSolver::extract_failure_surface() {
+template <class Algebra>
+void StrengthReductionSolver<Algebra>::extract_failure_surface() {
   FEValues<2> fe_values(fe, quadrature, update_quadrature_points);
   struct Sample { Point<2> x; double e; };
   std::vector<Sample> samples;
   double peak = 0, xmin = INFINITY, xmax = -INFINITY;
   for (const auto& cell : dof_handler.active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
     fe_values.reinit(cell);
     const std::vector<std::shared_ptr<const PointHistory>> history = std::as_const(quadrature_point_history).get_data(cell);
     for (unsigned int q = 0; q < quadrature.size(); ++q) {
@@ -582,6 +759,10 @@ void StrengthReductionSolver::extract_failure_surface() {
       xmax = std::max(xmax, s.x[0]);
     }
   }
+  // N ranks: each has the samples of its own cells; the bins are reduced over the ranks.
+  peak = mpi_max(peak, mpi_communicator);
+  xmin = mpi_min(xmin, mpi_communicator);
+  xmax = mpi_max(xmax, mpi_communicator);
   result.failure_surface.clear();
   if (!(peak > 0)) return;
   const double h = result.element_size;
@@ -589,6 +770,7 @@ void StrengthReductionSolver::extract_failure_surface() {
   std::vector<double> bin_peak(nbins, 0.0);
   auto bin_of = [&](double x) { return std::min(nbins - 1, static_cast<int>((x - xmin) / h)); };
   for (const Sample& s : samples) bin_peak[bin_of(s.x[0])] = std::max(bin_peak[bin_of(s.x[0])], s.e);
+  all_reduce(bin_peak, MPI_MAX, mpi_communicator);
   std::vector<double> wx(nbins, 0), wy(nbins, 0), ww(nbins, 0);
   for (const Sample& s : samples) {
     const int b = bin_of(s.x[0]);
@@ -597,6 +779,9 @@ void StrengthReductionSolver::extract_failure_surface() {
     wy[b] += s.e * s.x[1];
     ww[b] += s.e;
   }
+  all_reduce(wx, MPI_SUM, mpi_communicator);
+  all_reduce(wy, MPI_SUM, mpi_communicator);
+  all_reduce(ww, MPI_SUM, mpi_communicator);
   for (int b = 0; b < nbins; ++b)
     if (ww[b] > 0) result.failure_surface.push_back({wx[b] / ww[b], wy[b] / ww[b]});
 }
@@ -604,23 +789,32 @@ void StrengthReductionSolver::extract_failure_surface() {
 // The figures of the result that come from the final iterate (converged or not): feature-point
 // displacement, peak equivalent plastic strain and the number of plastic Gauss points, the
 // gravity-column errors (verification scenes) and the failure surface (if asked for).
-void StrengthReductionSolver::postprocess() {
+template <class Algebra>
+void StrengthReductionSolver<Algebra>::postprocess() {
   TimerOutput::Scope t(computing_timer, "Post-processing");
   const Tensor<1, 2> u = feature_displacement();
   result.feature_displacement = {u[0], u[1]};
   result.feature_displacement_norm = u.norm();
-  for (const auto& cell : triangulation.active_cell_iterators())
+  for (const auto& cell : triangulation.active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
     for (const std::shared_ptr<const PointHistory>& point : std::as_const(quadrature_point_history).get_data(cell)) {
       result.max_plastic_strain = std::max(result.max_plastic_strain, point->eps_p);
       result.plastic_points += point->eps_p > 0 ? 1 : 0;
     }
+  }
+  result.max_plastic_strain = mpi_max(result.max_plastic_strain, mpi_communicator);
+  result.plastic_points = mpi_sum(result.plastic_points, mpi_communicator);
   if (scene.verification == VerificationCase::gravity_column) compute_column_errors();
   if (options.failure_surface) extract_failure_surface();
 }
 
 // options.vtu_path: the displacement (nodal) and cell means of the Gauss-point fields eps_p,
-// the stress components, sqrt(J2) and the yield function f at this SRF.
-void StrengthReductionSolver::output_results() {
+// the stress components, sqrt(J2) and the yield function f at this SRF. N ranks: each rank
+// writes its own cells to STEM.RANK.vtu (with a "subdomain" field) and rank 0 writes the record
+// STEM.pvtu naming them (what DataOut::write_vtu_with_pvtu_record does, without the counter
+// in the names that it would add).
+template <class Algebra>
+void StrengthReductionSolver<Algebra>::output_results() {
   TimerOutput::Scope t(computing_timer, "Output");
   DataOut<2> data_out;
   data_out.attach_dof_handler(dof_handler);
@@ -633,6 +827,7 @@ void StrengthReductionSolver::output_results() {
   const std::vector<std::string> fields{"eps_p", "sigma_xx", "sigma_yy", "sigma_zz", "sigma_xy", "sqrt_J2", "yield_f"};
   std::vector<Vector<double>> data(fields.size(), Vector<double>(triangulation.n_active_cells()));
   for (const auto& cell : triangulation.active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
     const unsigned int c = cell->active_cell_index();
     const std::vector<std::shared_ptr<const PointHistory>> history = std::as_const(quadrature_point_history).get_data(cell);
     for (unsigned int q = 0; q < nq; ++q) {
@@ -644,12 +839,37 @@ void StrengthReductionSolver::output_results() {
   }
   for (size_t f = 0; f < fields.size(); ++f)
     data_out.add_data_vector(data[f], fields[f], DataOut<2>::type_cell_data);
-  data_out.build_patches(scene.fem.degree);
-  std::ofstream out(options.vtu_path);
-  data_out.write_vtu(out);
+  if constexpr (!Algebra::distributed) {
+    data_out.build_patches(scene.fem.degree);
+    std::ofstream out(options.vtu_path);
+    data_out.write_vtu(out);
+    result.vtu_file = options.vtu_path;
+  } else {
+    Vector<float> subdomain(triangulation.n_active_cells());
+    for (unsigned int i = 0; i < subdomain.size(); ++i) subdomain(i) = static_cast<float>(triangulation.locally_owned_subdomain());
+    data_out.add_data_vector(subdomain, "subdomain", DataOut<2>::type_cell_data);
+    data_out.set_cell_selection([](const typename Triangulation<2>::cell_iterator& cell) {
+      return cell->is_active() && cell->is_locally_owned();
+    });
+    data_out.build_patches(scene.fem.degree);
+    const std::filesystem::path path(options.vtu_path);
+    const std::string stem = path.stem().string();
+    auto piece = [&](unsigned int rank) { return stem + "." + std::to_string(rank) + ".vtu"; };
+    std::ofstream out(path.parent_path() / piece(this_rank));
+    data_out.write_vtu(out);
+    const std::filesystem::path record = path.parent_path() / (stem + ".pvtu");
+    if (this_rank == 0) {
+      std::vector<std::string> pieces;
+      for (unsigned int r = 0; r < n_ranks; ++r) pieces.push_back(piece(r));
+      std::ofstream pvtu(record);
+      data_out.write_pvtu_record(pvtu, pieces);
+    }
+    result.vtu_file = record.string();
+  }
 }
 
-SolveResult StrengthReductionSolver::run() {
+template <class Algebra>
+SolveResult StrengthReductionSolver<Algebra>::run() {
   const auto t0 = std::chrono::steady_clock::now();
   {
     TimerOutput::Scope t(computing_timer, "Setup");
@@ -660,6 +880,8 @@ SolveResult StrengthReductionSolver::run() {
   result.converged = solve_load_steps();
   postprocess();
   if (!options.vtu_path.empty()) output_results();
+  result.mpi_ranks = n_ranks;
+  result.linear_solver = Algebra::distributed ? "MUMPS (PETSc, distributed)" : "UMFPACK";
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (options.timing) computing_timer.print_summary();
   return result;
@@ -668,8 +890,31 @@ SolveResult StrengthReductionSolver::run() {
 }  // namespace
 
 SolveResult solve_at_srf(const Scene& scene, double srf, const SolveOptions& options) {
-  StrengthReductionSolver solver(scene, srf, options);
+  if (mpi_size(MPI_COMM_WORLD) == 1) {
+    StrengthReductionSolver<SerialAlgebra> solver(scene, srf, options);
+    return solver.run();
+  }
+  StrengthReductionSolver<DistributedAlgebra> solver(scene, srf, options);
   return solver.run();
 }
+
+struct MpiSession::Impl {
+  Impl(int& argc, char**& argv) : init(argc, argv) {}
+  Utilities::MPI::MPI_InitFinalize init;
+};
+
+// MPI is initialised only when an MPI launcher started the process (Open MPI's mpirun/mpiexec set
+// OMPI_COMM_WORLD_SIZE, MPICH's Hydra PMI_SIZE, PMIx launchers PMIX_RANK), or when
+// SLOPE_FEM_MPI=1 forces it. A plain `slope-fem` run then stays the serial program without MPI:
+// Open MPI's singleton initialisation (it spawns an orted helper) and PETSc's would add about
+// 0.5-1 s to every start. deal.II's Utilities::MPI functions answer rank 0 of 1 without MPI.
+MpiSession::MpiSession(int& argc, char**& argv) {
+  const char* forced = std::getenv("SLOPE_FEM_MPI");
+  const bool launched = std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
+  if (launched || (forced && std::string(forced) == "1")) impl = std::make_unique<Impl>(argc, argv);
+}
+MpiSession::~MpiSession() = default;
+unsigned int MpiSession::rank() { return mpi_rank(MPI_COMM_WORLD); }
+unsigned int MpiSession::size() { return mpi_size(MPI_COMM_WORLD); }
 
 }  // namespace slope::fem

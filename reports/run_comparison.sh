@@ -2,6 +2,7 @@
 # Runs what the comparison report needs and writes each step into RESULTS_DIR/<step>/.
 #
 #   reports/run_comparison.sh RESULTS_DIR [--quick] [--threads N] [--no-bench] [--build DIR]
+#                             [--jobs N] [--launch PREFIX] [--fos-launch PREFIX]
 #
 #     --quick      tiny resolutions (the ctest fixture, well under a minute)
 #     --threads N  OpenMP threads of slope-sph (default 1: the machines are shared)
@@ -9,6 +10,11 @@
 #                  benchmark JSON it finds under RESULTS_DIR/bench, or "not available")
 #     --build DIR  the CMake build holding bin/slope-sph, slope-fem, slope-lem, slope-exact
 #                  (default: build)
+#     --jobs N     up to N independent steps at once (default 1); the benchmarks run alone
+#                  after them
+#     --launch P   prefix of every single-process step, e.g. "srun --exclusive -n 1 -c 2"
+#     --fos-launch P  prefix of the factor-of-safety steps, whose SRF runs spread over MPI
+#                  ranks, e.g. "mpirun -n 4" or "srun --exclusive -n 4 -c 2" (docs/campaigns.md)
 #
 # A step that finished has RESULTS_DIR/<step>/.done and is skipped on a rerun, so a rerun is
 # cheap; delete a step's folder to redo it. A step that fails is logged (RESULTS_DIR/<step>/log)
@@ -18,20 +24,24 @@
 # Then: /usr/bin/python3 reports/make_report.py RESULTS_DIR OUT_DIR
 set -uo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
-results=""; quick=0; threads=1; bench=1; build="$src/build"
+results=""; quick=0; threads=1; bench=1; build="$src/build"; jobs=1; launch=""; fos_launch=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
     --threads) threads=$2; shift ;;
     --no-bench) bench=0 ;;
     --build) build=$(cd "$2" && pwd); shift ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    --jobs) jobs=$2; shift ;;
+    --launch) launch=$2; shift ;;
+    --fos-launch) fos_launch=$2; shift ;;
+    -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
     -*) echo "run_comparison: unknown option $1" >&2; exit 2 ;;
     *) results=$1 ;;
   esac
   shift
 done
-[ -n "$results" ] || { sed -n '2,18p' "$0"; exit 2; }
+[ -n "$results" ] || { sed -n '2,25p' "$0"; exit 2; }
+[[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "run_comparison: --jobs: expected a positive integer, got '$jobs'" >&2; exit 2; }
 mkdir -p "$results" || exit 2
 results=$(cd "$results" && pwd)
 sph="$build/bin/slope-sph"; fem="$build/bin/slope-fem"; lem="$build/bin/slope-lem"
@@ -45,13 +55,19 @@ failed=()
 
 # step NAME KIND -- COMMAND...: runs COMMAND with its output in RESULTS_DIR/NAME/ (the token
 # @OUT in COMMAND is replaced by that folder) unless NAME/.done exists. KIND is recorded in
-# NAME/meta.json together with the command, for the report.
+# NAME/meta.json together with the command, for the report. With --jobs N up to N steps run
+# at once (in the background; `finish_steps` waits for them); a step prefixed by --launch or,
+# for factor-of-safety steps, --fos-launch runs under that launcher. A failed step leaves
+# NAME/.failed.
 step() {
   local name=$1 kind=$2; shift 3
   local dir="$results/$name"
   if [ -f "$dir/.done" ]; then echo "run_comparison: $name: done before, skipped"; return 0; fi
   rm -rf "$dir"; mkdir -p "$dir"
-  local args=() a
+  local args=() a prefix=$launch
+  case "$kind" in fos_sph|fos_fem) prefix=$fos_launch ;; bench) prefix="" ;; esac
+  # shellcheck disable=SC2206
+  [ -n "$prefix" ] && args=($prefix)
   for a in "$@"; do args+=("${a//@OUT/$dir}"); done
   printf '{"step": "%s", "kind": "%s", "command": [' "$name" "$kind" > "$dir/meta.json"
   local first=1
@@ -61,16 +77,36 @@ step() {
     printf '"%s"' "${a//$src\//}" >> "$dir/meta.json"
   done
   printf ']}\n' >> "$dir/meta.json"
+  if [ "$jobs" -gt 1 ] && [ "$kind" != bench ]; then
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+    run_step "$name" "$dir" "${args[@]}" &
+  else
+    run_step "$name" "$dir" "${args[@]}"
+  fi
+}
+
+run_step() {
+  local name=$1 dir=$2; shift 2
   echo "run_comparison: $name ..."
   local t0=$SECONDS
-  if "${args[@]}" > "$dir/log" 2>&1; then
+  if "$@" > "$dir/log" 2>&1; then
     touch "$dir/.done"; echo "run_comparison: $name done in $((SECONDS - t0)) s"
   else
     local rc=$?
     # slope-fem fos exits 3 when the plan cannot bracket; its fos.json still holds the runs.
     echo "run_comparison: $name FAILED (exit $rc), see $dir/log" >&2; tail -5 "$dir/log" >&2
-    failed+=("$name")
+    echo "$rc" > "$dir/.failed"
   fi
+}
+
+# Waits for the steps running in the background and collects the failed ones.
+finish_steps() {
+  wait
+  local f
+  for f in "$results"/*/.failed; do
+    [ -e "$f" ] || continue
+    f=${f%/.failed}; failed+=("${f##*/}"); rm -f "$f"
+  done
 }
 
 S=("$sph" run --threads "$threads" --quiet)
@@ -120,13 +156,17 @@ for h in "${gl_h[@]}"; do
 done
 step "one_crack_fem_fos_h$one_h" fos_fem -- "$fem" fos "$scenes/slope_one_crack.toml" --out @OUT \
   --set "fem.element_size = $one_h" --set "fem.max_iterations = 100" --set "fem.load_steps = 4"
-F=("$sph" fos --parallel "$threads" --quiet)
+# Under --fos-launch the SRF runs go one per core of all ranks (slope-sph's default batch);
+# otherwise --threads of them at a time.
+if [ -n "$fos_launch" ]; then F=("$sph" fos --quiet); else F=("$sph" fos --parallel "$threads" --quiet); fi
 for dx in "${gl_sph_dx[@]}"; do
   step "gl_sph_fos_dx$dx" fos_sph -- "${F[@]}" "$scenes/griffiths_lane_ex1.toml" --out @OUT \
     --set "sph.dx = $dx"
 done
 step "one_crack_sph_fos_dx$one_sph_dx" fos_sph -- "${F[@]}" "$scenes/slope_one_crack.toml" \
   --out @OUT --set "sph.dx = $one_sph_dx"
+
+finish_steps
 
 # 4. Micro-benchmarks (quick set, about 30 s; in --quick mode two tiny neighbour-search
 #    benchmarks, run directly so that nothing is rebuilt).
@@ -143,6 +183,8 @@ if [ $bench -eq 1 ]; then
     step bench bench -- "$src/benchmarks/run_benchmarks.sh" @OUT --quick --build "$build"
   fi
 fi
+
+finish_steps
 
 # 5. Verification records: those the ctest cases wrote (a copy, refreshed every run), and the
 #    report's own comparison records computed from the results above.

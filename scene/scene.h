@@ -33,6 +33,8 @@ enum class MaterialModel { elastic, drucker_prager };
 enum class MohrCoulombFit { eq14, plane_strain_psi0 };
 enum class WallType { fixed, free_slip };
 enum class KernelType { cubic_spline, wendland_c2 };
+// Kernel-gradient correction of the SPH passes: none, or Bonet & Lok (1999) (docs/sph_method.md).
+enum class KernelCorrection { none, bonet_lok };
 enum class BoundaryTreatment { treated, untreated };
 enum class SrfPlan { bisect, paper };
 enum class VerificationCase { none, gravity_column };
@@ -71,6 +73,7 @@ struct SphSettings {
   double dx = 0.0;                 // m, initial particle spacing
   double h_over_dx = 1.2;          // smoothing length h = h_over_dx * dx
   KernelType kernel = KernelType::cubic_spline;
+  KernelCorrection kernel_correction = KernelCorrection::none;
   double cfl = 0.3;                // dt = cfl * h / (c_p + max |v|)
   double viscosity_alpha = 0.1;    // Monaghan artificial viscosity, linear term
   double viscosity_beta = 0.0;     // quadratic term
@@ -84,6 +87,7 @@ struct SphSettings {
   double damping = -1.0;           // 1/s, mass-proportional damping in the geostatic stage; <0: auto
   double output_interval = 0.0;    // s between field snapshots; 0: first and last only
   int progress_every = 0;          // steps between progress lines; 0: about every 2 s of wall time
+  double max_particles = 2e7;      // ceiling on the particle count estimated from dx (docs/input_validation.md)
 };
 
 struct FemSettings {
@@ -94,6 +98,7 @@ struct FemSettings {
   int load_steps = 5;
   double jump_factor = 10.0;  // SRM second failure signal: |u_feature| > jump_factor |u_feature(SRF_0)|
   FemIntegration integration = FemIntegration::full;  // Gauss points per direction: degree+1 (full), degree (reduced)
+  double max_cells = 1e6;     // ceiling on the cell count estimated from the element size
 };
 
 struct StrengthReduction {
@@ -147,6 +152,7 @@ bool point_in_material(const Scene& scene, const Vec2& p);
 const char* to_string(PlaneMode m);
 const char* to_string(MaterialModel m);
 const char* to_string(KernelType k);
+const char* to_string(KernelCorrection k);
 const char* to_string(BoundaryTreatment b);
 const char* to_string(MohrCoulombFit f);
 

@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -51,15 +53,23 @@ public:
       if (required) fail(k, "missing (required)");
       return fallback;
     }
-    if (auto v = n->value_exact<double>()) return *v;
-    if (auto v = n->value_exact<int64_t>()) return static_cast<double>(*v);
-    fail(k, "expected a number");
+    double v = 0.0;
+    if (auto d = n->value_exact<double>()) v = *d;
+    else if (auto i = n->value_exact<int64_t>()) v = static_cast<double>(*i);
+    else fail(k, "expected a number");
+    if (!std::isfinite(v)) fail(k, "must be a finite number (got " + format_number(v) + ")");
+    return v;
   }
-  int integer(const std::string& k, int fallback) {
+  // An integer in [lo, hi]: read as 64 bits and range-checked before narrowing to int.
+  int integer(const std::string& k, int fallback, int64_t lo, int64_t hi) {
     const toml::node* n = node(k);
     if (!n) return fallback;
-    if (auto v = n->value_exact<int64_t>()) return static_cast<int>(*v);
-    fail(k, "expected an integer");
+    auto v = n->value_exact<int64_t>();
+    if (!v) fail(k, "expected an integer");
+    if (*v < lo || *v > hi)
+      fail(k, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " +
+                  std::to_string(*v) + ")");
+    return static_cast<int>(*v);
   }
   bool boolean(const std::string& k, bool fallback) {
     const toml::node* n = node(k);
@@ -98,7 +108,8 @@ public:
     }
     return to_point(n, k);
   }
-  Vec2 to_point(const toml::node* n, const std::string& k) const {
+  // `what` names the point in messages ("vertex 3"); empty for a single point.
+  Vec2 to_point(const toml::node* n, const std::string& k, const std::string& what = "") const {
     const toml::array* a = n->as_array();
     if (!a || a->size() != 2) fail(k, "expected a point [x, y]");
     Vec2 p{};
@@ -108,6 +119,9 @@ public:
       else if (auto w = e.value_exact<int64_t>()) p[d] = static_cast<double>(*w);
       else fail(k, "expected a point [x, y] of numbers");
     }
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
+      fail(k, (what.empty() ? std::string("point") : what) + " (" + format_number(p[0]) + ", " +
+                  format_number(p[1]) + ") is not finite");
     return p;
   }
   std::vector<Vec2> points(const std::string& k, bool required) {
@@ -119,7 +133,7 @@ public:
     const toml::array* a = n->as_array();
     if (!a) fail(k, "expected an array of points [[x, y], ...]");
     std::vector<Vec2> pts;
-    for (const toml::node& e : *a) pts.push_back(to_point(&e, k));
+    for (const toml::node& e : *a) pts.push_back(to_point(&e, k, "vertex " + std::to_string(pts.size())));
     return pts;
   }
 
@@ -150,6 +164,13 @@ void merge_tables(toml::table& dst, const toml::table& src) {
   }
 }
 
+// Upper limits beyond which a run cannot be made (docs/input_validation.md).
+constexpr double kMaxSimulatedTime = 1e4;  // s, sph.end_time and sph.geostatic_time each
+constexpr double kMaxSnapshots = 1e5;      // (end_time + geostatic_time) / output_interval
+constexpr double kMaxSrf = 1e3;            // strength_reduction.srf and .max
+constexpr double kMaxGravity = 1e7;        // m/s^2, each component of loading.gravity
+constexpr uintmax_t kMaxSceneFileBytes = 16u << 20;
+
 double signed_area(const std::vector<Vec2>& poly) {
   double a = 0.0;
   for (size_t i = 0; i < poly.size(); ++i) {
@@ -167,11 +188,67 @@ double distance_to_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
   return d;
 }
 
+// Sign of the turn a -> b -> c: +1 left, -1 right, 0 collinear (within `eps`, an area).
+int orientation(const Vec2& a, const Vec2& b, const Vec2& c, double eps) {
+  const double o = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  return o > eps ? 1 : (o < -eps ? -1 : 0);
+}
+
+// Whether c, collinear with a-b, lies within the segment's bounding box.
+bool on_segment(const Vec2& a, const Vec2& b, const Vec2& c, double tol) {
+  return c[0] >= std::min(a[0], b[0]) - tol && c[0] <= std::max(a[0], b[0]) + tol &&
+         c[1] >= std::min(a[1], b[1]) - tol && c[1] <= std::max(a[1], b[1]) + tol;
+}
+
+// Whether the closed segments p1-p2 and q1-q2 share a point (touching counts).
+bool segments_meet(const Vec2& p1, const Vec2& p2, const Vec2& q1, const Vec2& q2, double eps, double tol) {
+  const int o1 = orientation(p1, p2, q1, eps), o2 = orientation(p1, p2, q2, eps);
+  const int o3 = orientation(q1, q2, p1, eps), o4 = orientation(q1, q2, p2, eps);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return (o1 == 0 && on_segment(p1, p2, q1, tol)) || (o2 == 0 && on_segment(p1, p2, q2, tol)) ||
+         (o3 == 0 && on_segment(q1, q2, p1, tol)) || (o4 == 0 && on_segment(q1, q2, p2, tol));
+}
+
+constexpr size_t kMaxPolygonVertices = 10000;
+
+// geometry.polygon must be a simple polygon: finite vertices (checked when read), no vertex
+// repeated, no two edges meeting except neighbours at their shared vertex, positive area.
+void check_simple_polygon(TableReader& r, const std::vector<Vec2>& poly) {
+  const size_t n = poly.size();
+  if (n < 3) r.fail("polygon", "needs at least 3 vertices (got " + std::to_string(n) + ")");
+  if (n > kMaxPolygonVertices)
+    r.fail("polygon", "has " + std::to_string(n) + " vertices, more than " + std::to_string(kMaxPolygonVertices));
+  const BoundingBox b = bounding_box(poly);
+  const double extent = std::max(b.xmax - b.xmin, b.ymax - b.ymin);
+  const double tol = 1e-9 * extent, eps = 1e-12 * extent * extent;
+  auto vertex = [&](size_t i) {
+    return "vertex " + std::to_string(i) + " (" + format_number(poly[i][0]) + ", " + format_number(poly[i][1]) + ")";
+  };
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      if (std::abs(poly[i][0] - poly[j][0]) <= tol && std::abs(poly[i][1] - poly[j][1]) <= tol)
+        r.fail("polygon", vertex(j) + " repeats vertex " + std::to_string(i) +
+                              " (list each vertex once; the polygon closes itself)");
+  if (!(std::abs(signed_area(poly)) > 1e-12 * extent * extent)) r.fail("polygon", "has zero area");
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 &a = poly[i], &b2 = poly[(i + 1) % n], &c = poly[(i + 2) % n];
+    // Neighbouring edges may only share their vertex: no fold back along the same line.
+    if (orientation(a, b2, c, eps) == 0 &&
+        (c[0] - b2[0]) * (b2[0] - a[0]) + (c[1] - b2[1]) * (b2[1] - a[1]) < 0)
+      r.fail("polygon", "self-intersects: the edge from " + vertex((i + 1) % n) + " folds back along the edge before it");
+    for (size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // neighbours through the closing edge
+      if (segments_meet(a, b2, poly[j], poly[(j + 1) % n], eps, tol))
+        r.fail("polygon", "self-intersects: edge " + std::to_string(i) + " (from " + vertex(i) + ") meets edge " +
+                              std::to_string(j) + " (from " + vertex(j) + "); it must be a simple polygon");
+    }
+  }
+}
+
 void read_geometry(TableReader& r, Scene& s) {
   s.polygon = r.points("polygon", true);
-  if (s.polygon.size() < 3) r.fail("polygon", "needs at least 3 vertices");
+  check_simple_polygon(r, s.polygon);
   const double area = signed_area(s.polygon);
-  if (std::abs(area) < 1e-12) r.fail("polygon", "has zero area");
   if (area < 0) std::reverse(s.polygon.begin(), s.polygon.end());  // keep it counter-clockwise
   if (r.has("feature_point")) {
     s.feature_point = r.point("feature_point", {});
@@ -194,12 +271,14 @@ void read_material(TableReader& r, Material& m) {
   m.fit = r.choice<MohrCoulombFit>("mc_fit", MohrCoulombFit::eq14,
                                    {{"eq14", MohrCoulombFit::eq14},
                                     {"plane_strain_psi0", MohrCoulombFit::plane_strain_psi0}});
-  if (!(m.density > 0)) r.fail("density", "must be > 0 (got " + format_number(m.density) + ")");
-  if (!(m.youngs_modulus > 0))
-    r.fail("youngs_modulus", "must be > 0 (got " + format_number(m.youngs_modulus) + ")");
+  if (!(m.density > 0 && m.density <= 1e5))
+    r.fail("density", "must be in (0, 1e5] kg/m^3 (got " + format_number(m.density) + ")");
+  if (!(m.youngs_modulus > 0 && m.youngs_modulus <= 1e13))
+    r.fail("youngs_modulus", "must be in (0, 1e13] Pa (got " + format_number(m.youngs_modulus) + ")");
   if (!(m.poisson_ratio >= 0 && m.poisson_ratio < 0.5))
     r.fail("poisson_ratio", "must be in [0, 0.5) (got " + format_number(m.poisson_ratio) + ")");
-  if (!(m.cohesion >= 0)) r.fail("cohesion", "must be >= 0 (got " + format_number(m.cohesion) + ")");
+  if (!(m.cohesion >= 0 && m.cohesion <= 1e12))
+    r.fail("cohesion", "must be in [0, 1e12] Pa (got " + format_number(m.cohesion) + ")");
   if (!(m.friction_angle >= 0 && m.friction_angle < 90))
     r.fail("friction_angle", "must be in [0, 90) degrees (got " + format_number(m.friction_angle) + ")");
   if (!(m.dilatancy_angle >= 0 && m.dilatancy_angle <= m.friction_angle))
@@ -216,6 +295,9 @@ void read_sph(TableReader& r, SphSettings& s) {
   s.kernel = r.choice<KernelType>("kernel", s.kernel,
                                   {{"cubic_spline", KernelType::cubic_spline},
                                    {"wendland_c2", KernelType::wendland_c2}});
+  s.kernel_correction = r.choice<KernelCorrection>("kernel_correction", s.kernel_correction,
+                                                   {{"none", KernelCorrection::none},
+                                                    {"bonet_lok", KernelCorrection::bonet_lok}});
   s.cfl = r.number("cfl", s.cfl);
   s.viscosity_alpha = r.number("viscosity_alpha", s.viscosity_alpha);
   s.viscosity_beta = r.number("viscosity_beta", s.viscosity_beta);
@@ -231,7 +313,8 @@ void read_sph(TableReader& r, SphSettings& s) {
   s.geostatic_time = r.number("geostatic_time", s.geostatic_time);
   s.damping = r.number("damping", s.damping);
   s.output_interval = r.number("output_interval", s.output_interval);
-  s.progress_every = r.integer("progress_every", s.progress_every);
+  s.progress_every = r.integer("progress_every", s.progress_every, 0, INT32_MAX);
+  s.max_particles = r.number("max_particles", s.max_particles);
   if (!(s.dx > 0)) r.fail("dx", "must be > 0 (got " + format_number(s.dx) + ")");
   if (!(s.h_over_dx >= 1.0 && s.h_over_dx <= 3.0))
     r.fail("h_over_dx", "must be in [1, 3] (got " + format_number(s.h_over_dx) + ")");
@@ -240,28 +323,34 @@ void read_sph(TableReader& r, SphSettings& s) {
   if (!(s.viscosity_beta >= 0)) r.fail("viscosity_beta", "must be >= 0");
   if (!(s.artificial_stress >= 0 && s.artificial_stress < 1)) r.fail("artificial_stress", "must be in [0, 1)");
   if (!(s.ghost_range >= 1.0 && s.ghost_range <= 3.0)) r.fail("ghost_range", "must be in [1, 3] (in h)");
-  if (!(s.end_time >= 0)) r.fail("end_time", "must be >= 0");
-  if (!(s.geostatic_time >= 0)) r.fail("geostatic_time", "must be >= 0");
+  if (!(s.end_time >= 0 && s.end_time <= kMaxSimulatedTime))
+    r.fail("end_time", "must be in [0, 1e4] s (got " + format_number(s.end_time) + ")");
+  if (!(s.geostatic_time >= 0 && s.geostatic_time <= kMaxSimulatedTime))
+    r.fail("geostatic_time", "must be in [0, 1e4] s (got " + format_number(s.geostatic_time) + ")");
   if (!(s.end_time + s.geostatic_time > 0)) r.fail("end_time", "the run has zero duration");
   if (!(s.output_interval >= 0)) r.fail("output_interval", "must be >= 0");
-  if (s.progress_every < 0) r.fail("progress_every", "must be >= 0");
+  if (s.output_interval > 0 && (s.end_time + s.geostatic_time) / s.output_interval > kMaxSnapshots)
+    r.fail("output_interval", "would write more than 1e5 snapshots (got " + format_number(s.output_interval) +
+                                  " s for a run of " + format_number(s.end_time + s.geostatic_time) + " s)");
+  if (!(s.max_particles >= 1 && s.max_particles <= 1e10))
+    r.fail("max_particles", "must be in [1, 1e10] (got " + format_number(s.max_particles) + ")");
   r.finish();
 }
 
 void read_fem(TableReader& r, FemSettings& f) {
   f.element_size = r.number("element_size", f.element_size);
-  f.degree = r.integer("degree", f.degree);
-  f.max_iterations = r.integer("max_iterations", f.max_iterations);
+  f.degree = r.integer("degree", f.degree, 1, 2);
+  f.max_iterations = r.integer("max_iterations", f.max_iterations, 1, 1000000);
   f.tolerance = r.number("tolerance", f.tolerance);
-  f.load_steps = r.integer("load_steps", f.load_steps);
+  f.load_steps = r.integer("load_steps", f.load_steps, 1, 100000);
+  f.max_cells = r.number("max_cells", f.max_cells);
   f.jump_factor = r.number("jump_factor", f.jump_factor);
   f.integration = r.choice<FemIntegration>("integration", f.integration,
                                            {{"full", FemIntegration::full}, {"reduced", FemIntegration::reduced}});
   if (!(f.element_size >= 0)) r.fail("element_size", "must be >= 0");
-  if (f.degree < 1 || f.degree > 2) r.fail("degree", "must be 1 or 2");
-  if (f.max_iterations < 1) r.fail("max_iterations", "must be >= 1");
   if (!(f.tolerance > 0 && f.tolerance < 1)) r.fail("tolerance", "must be in (0, 1)");
-  if (f.load_steps < 1) r.fail("load_steps", "must be >= 1");
+  if (!(f.max_cells >= 1 && f.max_cells <= 1e9))
+    r.fail("max_cells", "must be in [1, 1e9] (got " + format_number(f.max_cells) + ")");
   if (!(f.jump_factor > 1)) r.fail("jump_factor", "must be > 1 (got " + format_number(f.jump_factor) + ")");
   if (f.integration == FemIntegration::reduced && f.degree < 2)
     r.fail("integration", "reduced integration needs degree = 2 (one Gauss point would leave hourglass modes)");
@@ -275,9 +364,10 @@ void read_strength_reduction(TableReader& r, StrengthReduction& s) {
   s.max = r.number("max", s.max);
   s.step = r.number("step", s.step);
   s.tolerance = r.number("tolerance", s.tolerance);
-  if (!(s.srf > 0)) r.fail("srf", "must be > 0 (got " + format_number(s.srf) + ")");
+  if (!(s.srf > 0 && s.srf <= kMaxSrf)) r.fail("srf", "must be in (0, 1000] (got " + format_number(s.srf) + ")");
   if (!(s.min > 0)) r.fail("min", "must be > 0");
   if (!(s.max > s.min)) r.fail("max", "must be > min (cannot bracket an empty range)");
+  if (!(s.max <= kMaxSrf)) r.fail("max", "must be <= 1000 (got " + format_number(s.max) + ")");
   if (!(s.step > 0 && s.step <= s.max - s.min)) r.fail("step", "must be in (0, max - min]");
   if (!(s.tolerance > 0 && s.tolerance < s.max - s.min)) r.fail("tolerance", "must be in (0, max - min)");
   r.finish();
@@ -320,6 +410,33 @@ void validate_geometry(const std::string& file, Scene& s) {
   if (s.has_feature_point && !point_in_polygon(s.polygon, s.feature_point) &&
       distance_to_polygon(s.polygon, s.feature_point) > s.sph.dx)
     throw SceneError(file, "geometry.feature_point", "lies outside the domain");
+
+  // SPH particle count: about area / dx^2 real particles, on a lattice that spans the polygon's
+  // bounding box (sph/src/particle_generator.cpp); refused above sph.max_particles.
+  const double dx = s.sph.dx;
+  const double estimate = std::abs(signed_area(s.polygon)) / (dx * dx);
+  if (estimate > s.sph.max_particles)
+    throw SceneError(file, "sph.dx",
+                     "would generate about " + format_number(estimate) + " particles at dx = " + format_number(dx) +
+                         " m, more than sph.max_particles = " + format_number(s.sph.max_particles) +
+                         " (raise sph.max_particles to run it anyway)");
+  const double lattice = std::ceil((xmax - xmin) / dx + 1) * std::ceil((ymax - ymin) / dx + 1);
+  if (lattice > 10.0 * s.sph.max_particles)
+    throw SceneError(file, "sph.dx",
+                     "the particle lattice over the bounding box of geometry.polygon has " + format_number(lattice) +
+                         " points at dx = " + format_number(dx) + " m, more than 10 * sph.max_particles");
+  // At least one lattice point (the generator's: cell centres from the box's corner) must lie in
+  // the material, or SPH has no particle: a sliver thinner than dx, or cracks covering it all.
+  const long ni = std::lround((xmax - xmin) / dx), nj = std::lround((ymax - ymin) / dx);
+  bool any = false;
+  for (long j = 0; j < nj && !any; ++j)
+    for (long i = 0; i < ni && !any; ++i)
+      any = point_in_material(s, {xmin + (i + 0.5) * dx, ymin + (j + 0.5) * dx});
+  if (!any)
+    throw SceneError(file, "sph.dx",
+                     "no particle at dx = " + format_number(dx) +
+                         " m lies in the material (geometry.polygon less the cracks): the domain is thinner "
+                         "than dx or covered by cracks");
 }
 
 }  // namespace
@@ -352,7 +469,18 @@ double Scene::height() const {
 
 Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
   toml::table root;
-  if (!std::ifstream(path).good()) throw SceneError(path, "<file>", "cannot be opened for reading");
+  {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (!fs::exists(st)) throw SceneError(path, "<file>", "does not exist (cannot be opened for reading)");
+    if (fs::is_directory(st)) throw SceneError(path, "<file>", "is a directory, not a scene file");
+    if (!fs::is_regular_file(st)) throw SceneError(path, "<file>", "is not a regular file");
+    const auto size = fs::file_size(path, ec);
+    if (!ec && size > kMaxSceneFileBytes)
+      throw SceneError(path, "<file>", "is larger than 16 MiB (" + std::to_string(size) + " bytes), not a scene file");
+    if (!std::ifstream(path).good()) throw SceneError(path, "<file>", "cannot be opened for reading");
+  }
   try {
     root = toml::parse_file(path);
   } catch (const toml::parse_error& e) {
@@ -395,6 +523,9 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
   {
     TableReader r(path, "loading", section("loading"));
     s.gravity = r.point("gravity", s.gravity);
+    if (!(std::abs(s.gravity[0]) <= kMaxGravity && std::abs(s.gravity[1]) <= kMaxGravity))
+      r.fail("gravity", "components must be within +/-1e7 m/s^2 (got [" + format_number(s.gravity[0]) + ", " +
+                            format_number(s.gravity[1]) + "])");
     s.plane = r.choice<PlaneMode>("plane", s.plane,
                                   {{"strain", PlaneMode::strain}, {"stress", PlaneMode::stress}});
     r.finish();
@@ -504,6 +635,9 @@ const char* to_string(MaterialModel m) {
 }
 const char* to_string(KernelType k) {
   return k == KernelType::cubic_spline ? "cubic_spline" : "wendland_c2";
+}
+const char* to_string(KernelCorrection k) {
+  return k == KernelCorrection::none ? "none" : "bonet_lok";
 }
 const char* to_string(BoundaryTreatment b) {
   return b == BoundaryTreatment::treated ? "treated" : "untreated";

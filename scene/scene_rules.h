@@ -20,4 +20,13 @@ enum class Solver { sph, fem };
 // Checks that `scene` can be judged by strength reduction with `solver`.
 void check_strength_reduction_scene(const Scene& scene, Solver solver);
 
+// Output paths, checked after the input was accepted and before anything is computed. Errors
+// are SceneError(PATH, "--out", message), reported like a bad scene (exit 2).
+// Creates the output directory `dir` (with its parents) after checking that it, or its nearest
+// existing parent, is a writable directory: nothing is created when it cannot be.
+void prepare_output_directory(const std::string& dir);
+// Checks that the file `path` can be written (its folder exists and is writable, and `path` is
+// not a directory) without creating it.
+void check_output_file(const std::string& path);
+
 }  // namespace slope

@@ -7,6 +7,15 @@ target_link_libraries(slope_sph PUBLIC slope_scene slope_srm slope_reference nlo
 target_include_directories(slope_sph PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_options(slope_sph PRIVATE ${SLOPE_WARNINGS})
 
+# MPI (optional, top-level SLOPE_WITH_MPI): slope-sph fos spreads its SRF runs over the ranks.
+if(SLOPE_HAVE_MPI)
+  target_compile_definitions(slope_sph PRIVATE SLOPE_HAVE_MPI)
+  target_link_libraries(slope_sph PRIVATE MPI::MPI_CXX)
+  message(STATUS "slope-sph: MPI ${MPI_CXX_VERSION} (factor-of-safety searches over MPI ranks)")
+else()
+  message(STATUS "slope-sph: without MPI (serial programs only)")
+endif()
+
 add_executable(slope-sph app/main.cpp)
 target_link_libraries(slope-sph PRIVATE slope_sph CLI11::CLI11)
 target_compile_options(slope-sph PRIVATE ${SLOPE_WARNINGS})

@@ -57,6 +57,28 @@ nlohmann::json run_json(const SrfRun& run) {
   return j;
 }
 
+nlohmann::json encode_run(const SrfRun& run) {
+  return {{"srf", run.srf},
+          {"failed", run.failed},
+          {"normalised_displacement", run.normalised_displacement},
+          {"displacement", run.displacement},
+          {"wall_time_s", run.wall_time_s},
+          {"failure_surface", points_json(run.failure_surface)},
+          {"details", run.details}};
+}
+
+SrfRun decode_run(const nlohmann::json& j) {
+  SrfRun r;
+  r.srf = j.at("srf").get<double>();
+  r.failed = j.at("failed").get<bool>();
+  r.normalised_displacement = j.at("normalised_displacement").get<double>();
+  r.displacement = j.at("displacement").get<double>();
+  r.wall_time_s = j.at("wall_time_s").get<double>();
+  for (const auto& p : j.at("failure_surface")) r.failure_surface.push_back({p[0].get<double>(), p[1].get<double>()});
+  r.details = j.at("details");
+  return r;
+}
+
 nlohmann::json partial_fos_json(const Scene& scene, const SolverInfo& solver, const std::vector<SrfRun>& runs) {
   nlohmann::json j = header(scene, solver);
   j["status"] = "running";

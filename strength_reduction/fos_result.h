@@ -36,6 +36,11 @@ nlohmann::json partial_fos_json(const Scene& scene, const SolverInfo& solver,
 // The record of one run (as it appears in fos.json's "runs").
 nlohmann::json run_json(const SrfRun& run);
 
+// A run, losslessly, for handing it between processes (MPI ranks): encode then decode gives
+// the same SrfRun (doubles round-trip exactly through JSON's shortest representation).
+nlohmann::json encode_run(const SrfRun& run);
+SrfRun decode_run(const nlohmann::json& j);
+
 // Writes `j` to `path` atomically; throws std::runtime_error naming the path on failure.
 void write_json_atomically(const std::string& path, const nlohmann::json& j);
 

@@ -49,6 +49,37 @@ add_test(NAME cli_bad_input
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/cli_bad_input.cmake)
 set_tests_properties(cli_bad_input PROPERTIES LABELS "quick;cli")
 
+# The factor-of-safety search over 2 MPI ranks gives the single-process fos.json (Griffiths &
+# Lane at dx = 1 m, about 15 s).
+if(SLOPE_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  add_test(NAME fos_mpi_two_ranks
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/mpi_fos_equal.py ${MPIEXEC_EXECUTABLE}
+                   $<TARGET_FILE:slope-sph> ${SLOPE_SCENES}/griffiths_lane_ex1.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/fos_mpi_two_ranks --set "sph.dx = 1.0")
+  set_tests_properties(fos_mpi_two_ranks PROPERTIES LABELS "quick;mpi" TIMEOUT 300)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lem/CMakeLists.txt)
   add_subdirectory(lem)
 endif()
+
+# (After the lem folder, which defines slope-lem.)
+# The bad-input contract of slope-sph, slope-fem and slope-lem (docs/input_validation.md): about
+# a hundred generated cases, each a ctest named bad_input.All/BadInput.*; exit 2, one stderr
+# line FILE: KEY: message, output path untouched, under 5 s.
+add_executable(test_bad_input cases/test_bad_input.cpp)
+target_link_libraries(test_bad_input PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_options(test_bad_input PRIVATE ${SLOPE_WARNINGS})
+target_compile_definitions(test_bad_input PRIVATE SLOPE_SCENES="${SLOPE_SCENES}"
+                           SLOPE_BAD_INPUT_WORK="${CMAKE_CURRENT_BINARY_DIR}/bad_input"
+                           SLOPE_SPH_EXE="$<TARGET_FILE:slope-sph>")
+add_dependencies(test_bad_input slope-sph)
+if(TARGET slope-fem)
+  target_compile_definitions(test_bad_input PRIVATE SLOPE_FEM_EXE="$<TARGET_FILE:slope-fem>")
+  add_dependencies(test_bad_input slope-fem)
+endif()
+target_compile_definitions(test_bad_input PRIVATE SLOPE_LEM_EXE="$<TARGET_FILE:slope-lem>")
+add_dependencies(test_bad_input slope-lem)
+# LABELS twice: gtest_discover_tests passes "quick;cli" on as two words (CMake issue 17812).
+gtest_discover_tests(test_bad_input TEST_PREFIX "bad_input." NO_PRETTY_VALUES PROPERTIES LABELS quick LABELS cli TIMEOUT 60
+                     DISCOVERY_TIMEOUT 60)

@@ -50,12 +50,16 @@ struct RunOutcome {
 };
 
 // Runs `slope-fem ARGS --out OUT_DIR` (OUT_DIR removed first); stdout and stderr are captured in
-// files next to OUT_DIR (not inside it: a rejected input must leave OUT_DIR absent).
-inline RunOutcome run_fem(const std::vector<std::string>& args, const fs::path& out_dir) {
+// files next to OUT_DIR (not inside it: a rejected input must leave OUT_DIR absent). `launcher`
+// goes before slope-fem (e.g. mpirun -n 2).
+inline RunOutcome run_fem(const std::vector<std::string>& args, const fs::path& out_dir,
+                          const std::vector<std::string>& launcher = {}) {
   fs::remove_all(out_dir);
   fs::create_directories(out_dir.parent_path());
   const fs::path out_log = out_dir.string() + ".stdout", err_log = out_dir.string() + ".stderr";
-  std::string cmd = shell_quote(kExe.string());
+  std::string cmd;
+  for (const std::string& l : launcher) cmd += shell_quote(l) + " ";
+  cmd += shell_quote(kExe.string());
   for (const std::string& a : args) cmd += " " + shell_quote(a);
   cmd += " --out " + shell_quote(out_dir.string()) + " > " + shell_quote(out_log.string()) + " 2> " +
          shell_quote(err_log.string());
@@ -80,6 +84,27 @@ inline std::vector<std::string> non_empty_lines(const std::string& text) {
 inline std::string trimmed(const std::string& s) {
   const size_t a = s.find_first_not_of(" \t\r\n"), b = s.find_last_not_of(" \t\r\n");
   return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+// `slope-fem fos SCENE --set OVERRIDE ... --out WORK/SUBDIR` (under `launcher`, e.g. mpirun):
+// fos.json (null when the run failed; the exit code is checked by the caller's EXPECT) and the
+// wall time.
+struct FosRun {
+  RunOutcome outcome;
+  json result;
+};
+
+inline FosRun run_fem_fos(const std::string& scene, const std::vector<std::string>& overrides, const fs::path& out,
+                          const std::vector<std::string>& launcher = {}) {
+  std::vector<std::string> args{"fos", (kScenes / scene).string()};
+  for (const std::string& o : overrides) {
+    args.push_back("--set");
+    args.push_back(o);
+  }
+  FosRun f;
+  f.outcome = run_fem(args, out, launcher);
+  if (f.outcome.exit_code == 0 && fs::exists(out / "fos.json")) f.result = read_json(out / "fos.json");
+  return f;
 }
 
 }  // namespace fem_cli

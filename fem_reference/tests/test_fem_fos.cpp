@@ -19,24 +19,12 @@ using namespace fem_cli;
 
 namespace {
 
-struct FosRun {
-  json result;
-  double wall_s = 0.0;
-};
-
 FosRun fem_fos(const std::string& scene, const std::vector<std::string>& overrides, const std::string& tag) {
-  std::vector<std::string> args{"fos", (kScenes / scene).string()};
-  for (const std::string& o : overrides) {
-    args.push_back("--set");
-    args.push_back(o);
-  }
   const fs::path out = kWork / "fos" / tag;
-  const RunOutcome r = run_fem(args, out);
+  const FosRun f = run_fem_fos(scene, overrides, out, std::vector<std::string>{});
+  const RunOutcome& r = f.outcome;
   EXPECT_EQ(r.exit_code, 0) << trimmed(r.err);
-  FosRun f;
-  f.wall_s = r.wall_s;
-  if (r.exit_code != 0 || !fs::exists(out / "fos.json")) return f;
-  f.result = read_json(out / "fos.json");
+  if (f.result.is_null()) return f;
   const json& j = f.result;
   EXPECT_EQ(j.at("schema"), "slope-fos/1");
   EXPECT_EQ(j.at("solver"), "fem");
@@ -51,7 +39,7 @@ FosRun fem_fos(const std::string& scene, const std::vector<std::string>& overrid
                 run.at("wall_time_s").get<double>());
   std::printf("%s: FOS %s, bracket %s, %zu SRF runs, %d Newton iterations, %.1f s wall\n", tag.c_str(),
               j.at("fos").dump().c_str(), j.at("bracket").dump().c_str(), j.at("srf_runs").get<size_t>(),
-              j.at("details").at("total_newton_iterations").get<int>(), f.wall_s);
+              j.at("details").at("total_newton_iterations").get<int>(), f.outcome.wall_s);
   return f;
 }
 

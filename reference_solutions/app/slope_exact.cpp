@@ -51,7 +51,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::string what = e.what();  // one line (docs/input_validation.md)
+    for (char& ch : what)
+      if (ch == '\n') ch = ' ';
+    std::fprintf(stderr, "slope-exact: <usage>: %s (see slope-exact --help)\n", what.c_str());
+    return 2;
   }
   if (published->parsed()) {
     nlohmann::json values = nlohmann::json::object();
@@ -63,7 +68,7 @@ int main(int argc, char** argv) {
   try {
     scene = slope::read_scene(scene_path, overrides);
   } catch (const slope::SceneError& e) {
-    std::fprintf(stderr, "slope-exact: %s\n", e.what());
+    std::fprintf(stderr, "%s\n", e.what());  // FILE: KEY: message
     return 2;
   }
   const slope::exact::GravityColumn c(scene);

@@ -1,20 +1,56 @@
 // slope-sph: command-line front end of the SPH solver.
 //   slope-sph run SCENE --out DIR [--set key=value ...] [--threads N] [--quiet]
 //   slope-sph fos SCENE --out DIR [--set key=value ...] [--parallel N] [--quiet]
-// Exit codes: 0 done, 2 bad input (one line naming file and key), 3 the strength-reduction
-// plan could not bracket the factor of safety, 4 the run diverged.
+// Exit codes: 0 done, 2 bad input (one line FILE: KEY: message; also a command-line usage error
+// or an output directory that cannot be created; nothing written), 3 the strength-reduction
+// plan could not bracket the factor of safety, 4 the run diverged, 1 an internal error.
+// The contract is shared with slope-fem and slope-lem: docs/input_validation.md.
 #include "fos_analysis.h"
+#include "mpi_context.h"
 #include "scene.h"
 #include "scene_rules.h"
 #include "scene_run.h"
+#include "sph_solver.h"
 
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
+
+namespace {
+
+// `text` on one line (newlines become spaces).
+std::string one_line(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+int run_main(int argc, char** argv);
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  sph::mpi::init(&argc, &argv);  // only when started by an MPI launcher (mpi_context.h)
+  try {
+    const int rc = run_main(argc, argv);
+    sph::mpi::finalize();
+    return rc;
+  } catch (const sph::Diverged& e) {
+    std::fprintf(stderr, "slope-sph: %s\n", one_line(e.what()).c_str());
+    return 4;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "slope-sph: internal error: %s\n", one_line(e.what()).c_str());
+    return 1;
+  }
+}
+
+namespace {
+
+int run_main(int argc, char** argv) {
   CLI::App app{"slope-sph: SPH simulation of rock-slope collapse (Drucker-Prager, plastic factor)"};
   app.require_subcommand(1);
 
@@ -42,7 +78,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "slope-sph: <usage>: %s (see slope-sph --help)\n", one_line(e.what()).c_str());
+    return 2;
   }
   if (threads > 0) omp_set_num_threads(threads);
 
@@ -50,15 +88,9 @@ int main(int argc, char** argv) {
   try {
     scene = slope::read_scene(scene_path, overrides);
     if (fos->parsed()) slope::check_strength_reduction_scene(scene, slope::Solver::sph);
+    slope::prepare_output_directory(out_dir);
   } catch (const slope::SceneError& e) {
-    std::fprintf(stderr, "slope-sph: %s\n", e.what());
-    return 2;
-  }
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "slope-sph: %s: cannot create output directory: %s\n", out_dir.c_str(),
-                 ec.message().c_str());
+    std::fprintf(stderr, "%s\n", one_line(e.what()).c_str());
     return 2;
   }
   if (fos->parsed()) {
@@ -67,6 +99,7 @@ int main(int argc, char** argv) {
     fo.parallel_runs = parallel;
     fo.quiet = quiet;
     const nlohmann::json j = sph::run_factor_of_safety(scene, fo);
+    if (sph::mpi::rank() != 0) return j["bracketed"].get<bool>() ? 0 : 3;  // rank 0 reports
     if (!j["bracketed"].get<bool>()) {
       std::fprintf(stderr, "slope-sph: %s: cannot bracket the factor of safety: %s (%zu SRF runs; see %s/fos.json)\n",
                    scene.file.c_str(), j["message"].get<std::string>().c_str(), j["srf_runs"].get<size_t>(),
@@ -94,3 +127,5 @@ int main(int argc, char** argv) {
   }
   return summary["status"] == "completed" ? 0 : 4;
 }
+
+}  // namespace

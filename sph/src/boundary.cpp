@@ -83,6 +83,15 @@ void FreeSlipGhosts::refresh(Particles& p) const {
     p.sxy[g] = axx * mxy + axy * myy;
     p.syy[g] = ayx * mxy + ayy * myy;
     p.szz[g] = p.szz[i];
+    // Kernel-gradient correction C' = M C M (the mirrored support has M_G = M M_i M); C is not
+    // symmetric. Zero (unset) without the correction.
+    const double cxx = p.cxx[i], cxy = p.cxy[i], cyx = p.cyx[i], cyy = p.cyy[i];
+    const double bxx = mxx * cxx + mxy * cyx, bxy = mxx * cxy + mxy * cyy;
+    const double byx = mxy * cxx + myy * cyx, byy = mxy * cxy + myy * cyy;
+    p.cxx[g] = bxx * mxx + bxy * mxy;
+    p.cxy[g] = bxx * mxy + bxy * myy;
+    p.cyx[g] = byx * mxx + byy * mxy;
+    p.cyy[g] = byx * mxy + byy * myy;
     p.rho[g] = p.rho[i];
     p.mass[g] = p.mass[i];
     p.state[g] = p.state[i];

@@ -62,7 +62,8 @@ public:
   // Removes the previous ghosts and appends a mirror of every real or dummy particle within
   // range of a free-slip wall.
   void generate(Particles& p) const;
-  // Copies the mirrored state (velocity, stress, density, plastic state) from the sources.
+  // Copies the mirrored state (velocity, stress, density, plastic state, kernel-gradient
+  // correction) from the sources.
   void refresh(Particles& p) const;
 
 private:

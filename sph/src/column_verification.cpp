@@ -46,4 +46,16 @@ ColumnErrors gravity_column_errors(const Particles& p, const slope::Scene& scene
   return e;
 }
 
+void set_exact_column_stress(Particles& p, const slope::Scene& scene) {
+  const slope::exact::GravityColumn column(scene);
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::real) continue;
+    const slope::exact::Stress e = column.stress(p.y0[i]);
+    p.sxx[i] = e.xx;
+    p.syy[i] = e.yy;
+    p.szz[i] = e.zz;
+    p.sxy[i] = e.xy;
+  }
+}
+
 }  // namespace sph

@@ -21,4 +21,9 @@ struct ColumnErrors {
 
 ColumnErrors gravity_column_errors(const Particles& p, const slope::Scene& scene, double dx);
 
+// Sets the exact column stress (the K0 geostatic state) on the real particles, at their
+// reference heights: a loaded start for tests and benchmarks. Dummies and ghosts get theirs in
+// the next step.
+void set_exact_column_stress(Particles& p, const slope::Scene& scene);
+
 }  // namespace sph

@@ -77,9 +77,6 @@ public:
 
   double alpha_phi() const { return alpha_phi_; }
   double k_c() const { return k_c_; }
-  double alpha_psi() const { return alpha_psi_; }
-  double shear_modulus() const { return G_; }
-  double bulk_modulus() const { return K_; }
   slope::PlaneMode plane() const { return plane_; }
 
   double yield(const Stress& s) const { return yield_function(s, alpha_phi_, k_c_); }

@@ -3,8 +3,10 @@
 #include "failure_path.h"
 #include "fos_result.h"
 #include "geostatic_stage.h"
+#include "mpi_context.h"
 #include "sph_solver.h"
 #include "srf_search.h"
+#include "state_io.h"
 
 #include <omp.h>
 
@@ -12,7 +14,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
 #include <thread>
 
 namespace sph {
@@ -120,18 +121,37 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const SphSolver::State
 
 nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions& opt) {
   const auto t0 = clock_type::now();
-  const int workers = opt.parallel_runs > 0 ? opt.parallel_runs
-                                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // SRF runs at a time: --parallel, else one per core of all ranks (each rank's cores: the
+  // machine's cores over the ranks on the machine).
+  const int ranks = mpi::size(), me = mpi::rank();
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int rank_threads = std::max(1, cores / mpi::local_size());
+  const int workers = opt.parallel_runs > 0 ? opt.parallel_runs : (ranks > 1 ? ranks * rank_threads : cores);
   const double gamma = scene.material.density * std::hypot(scene.gravity[0], scene.gravity[1]);
   const double H = scene.height();
 
-  // Geostatic stage, once, at full strength (all cores): the same stage as `run`'s.
+  // Geostatic stage, once, at full strength (all cores): the same stage as `run`'s. Under MPI
+  // rank 0 runs it and hands its state to the other ranks, bit for bit.
+  const bool root = mpi::rank() == 0;
+  const bool quiet = opt.quiet || !root;
   SphSolver geo(scene);
   geo.setup();
-  run_stage(geo, geostatic_stage(scene, geo), opt.quiet);
-  const SphSolver::State geostatic = geo.save_state();
+  SphSolver::State geostatic;
+  if (root) {
+    run_stage(geo, geostatic_stage(scene, geo), quiet);
+    geostatic = geo.save_state();
+  }
+  if (mpi::size() > 1) {
+    std::vector<char> bytes;
+    if (root) bytes = pack_state(geostatic);
+    mpi::broadcast(bytes);
+    if (!root) {
+      geostatic = unpack_state(bytes);
+      geo.restore_state(geostatic);
+    }
+  }
   const double geo_wall = seconds_since(t0);
-  if (!opt.quiet)
+  if (!quiet)
     std::printf("[fos] geostatic stage: %.3f s simulated in %.1f s wall (%zu real particles)\n",
                 geo.time(), geo_wall, geo.real_count());
 
@@ -161,28 +181,39 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
       {"damping_per_s", c.damping},
       {"damping_fraction_of_critical", opt.damping_fraction}};
 
-  std::mutex mutex;
+  // A batch: SRF k runs on rank k mod (ranks), each rank's runs side by side in threads that
+  // share its cores; the verdicts are then gathered on every rank, so every rank follows the
+  // same search. A run's result does not depend on the threads it had, so the search and its
+  // fos.json are the same for any number of ranks.
   auto run_batch = [&](const std::vector<double>& srfs) {
+    std::vector<size_t> mine;
+    for (size_t k = me; k < srfs.size(); k += ranks) mine.push_back(k);
     std::vector<slope::srm::SrfRun> results(srfs.size());
     std::vector<std::thread> threads;
-    const int inner = std::max(1, workers / static_cast<int>(srfs.size()));
-    for (size_t k = 0; k < srfs.size(); ++k)
+    const int inner = ranks > 1 ? std::max(1, rank_threads / std::max<int>(1, mine.size()))
+                                : std::max(1, workers / static_cast<int>(srfs.size()));
+    for (size_t k : mine)
       threads.emplace_back([&, k]() {
         omp_set_num_threads(inner);
         results[k] = run_one_srf(scene, geostatic, srfs[k], c);
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!opt.quiet)
-          std::printf("[fos] SRF %.4f: %s after %.3f s simulated (E|du|/(gamma H^2) = %.3g), %.1f s wall\n",
-                      srfs[k], results[k].failed ? "failed" : "stable",
-                      results[k].details["simulated_time"].get<double>(), results[k].normalised_displacement,
-                      results[k].wall_time_s);
-        std::fflush(stdout);
       });
     for (auto& t : threads) t.join();
+    if (ranks > 1) {
+      nlohmann::json local = nlohmann::json::array();
+      for (size_t k : mine) local.push_back({k, slope::srm::encode_run(results[k])});
+      for (const std::string& part : mpi::all_gather(local.dump()))
+        for (const auto& e : nlohmann::json::parse(part)) results[e[0].get<size_t>()] = slope::srm::decode_run(e[1]);
+    }
+    if (!quiet)
+      for (const auto& r : results)
+        std::printf("[fos] SRF %.4f: %s after %.3f s simulated (E|du|/(gamma H^2) = %.3g), %.1f s wall\n", r.srf,
+                    r.failed ? "failed" : "stable", r.details["simulated_time"].get<double>(),
+                    r.normalised_displacement, r.wall_time_s);
+    std::fflush(stdout);
     return results;
   };
   auto write_partial = [&](const std::vector<slope::srm::SrfRun>& runs) {
-    if (!opt.out_dir.empty())
+    if (root && !opt.out_dir.empty())
       slope::srm::write_json_atomically(opt.out_dir + "/fos.json", slope::srm::partial_fos_json(scene, info, runs));
   };
   const slope::srm::SearchResult s =
@@ -202,13 +233,14 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   info.details = {{"particles", geo.real_count()},
                   {"geostatic", {{"simulated_time", geo.time()}, {"wall_time_s", geo_wall}}},
                   {"parallel_runs", workers},
+                  {"mpi_ranks", ranks},
                   {"savings",
                    {{"early_stop_simulated_time_s", sim_saved},
                     {"early_stop_wall_time_s_estimate", wall_saved},
                     {"geostatic_reuse_wall_time_s", geo_wall * std::max<double>(0, s.runs.size() - 1)},
                     {"srf_runs_wall_time_s", run_wall}}}};
   const nlohmann::json j = slope::srm::fos_json(scene, info, s, seconds_since(t0));
-  if (!opt.out_dir.empty()) slope::srm::write_json_atomically(opt.out_dir + "/fos.json", j);
+  if (root && !opt.out_dir.empty()) slope::srm::write_json_atomically(opt.out_dir + "/fos.json", j);
   return j;
 }
 

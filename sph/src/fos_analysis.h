@@ -26,7 +26,7 @@ namespace sph {
 
 struct FosOptions {
   std::string out_dir;     // must exist; fos.json goes there
-  int parallel_runs = 0;   // SRF runs at a time; 0: the number of cores
+  int parallel_runs = 0;   // SRF runs at a time; 0: the number of cores (of all MPI ranks)
   bool quiet = false;
   double delta_fail = 5.0;          // failure threshold on E |du| / (gamma H^2)
   double settle_fraction = 0.02;    // stable when the last window moved less than this * delta_fail

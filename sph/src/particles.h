@@ -25,6 +25,10 @@ struct Particles {
   std::vector<double> sxx, syy, sxy, szz;
   // Velocity gradient L_ab = d v_a / d x_b, 1/s.
   std::vector<double> lxx, lxy, lyx, lyy;
+  // Kernel-gradient correction C (sph.kernel_correction = "bonet_lok"; docs/sph_method.md):
+  // grad~_i W_ij = C_i grad_i W_ij. Real and dummy particles from their moment matrix, ghosts
+  // mirrored from their source; unset (zero) without the correction.
+  std::vector<double> cxx, cxy, cyx, cyy;
   // Accumulated equivalent plastic strain, -.
   std::vector<double> eps_p;
   // Outward wall normal of a dummy particle (zero for others).
@@ -60,11 +64,18 @@ struct Particles {
   void for_each_scratch_field(F&& f) {
     f("ax", ax); f("ay", ay); f("drho", drho); f("vol", vol);
     f("L_xx", lxx); f("L_xy", lxy); f("L_yx", lyx); f("L_yy", lyy);
+    f("C_xx", cxx); f("C_xy", cxy); f("C_yx", cyx); f("C_yy", cyy);
   }
   template <typename F>
   void for_each_double_field(F&& f) {
     for_each_state_field(f);
     for_each_scratch_field(f);
+  }
+  // Visits the integer and flag fields, by name (f is called with vectors of several types).
+  template <typename F>
+  void for_each_integer_field(F&& f) {
+    f("id", id); f("source", source); f("wall", wall); f("kind", kind); f("state", state);
+    f("cracked", cracked);
   }
 };
 

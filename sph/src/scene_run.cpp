@@ -103,6 +103,7 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
   summary["settings"] = {{"dx", cfg.dx},
                          {"h", solver.smoothing_length()},
                          {"kernel", slope::to_string(cfg.kernel)},
+                         {"kernel_correction", slope::to_string(cfg.kernel_correction)},
                          {"boundary_treatment", slope::to_string(cfg.boundary)},
                          {"plane", slope::to_string(scene.plane)},
                          {"material", slope::to_string(scene.material.model)},

@@ -26,6 +26,7 @@ SphSolver::SphSolver(const slope::Scene& scene)
   params_.beta = scene.sph.viscosity_beta;
   params_.art_stress_eps = scene.sph.artificial_stress;
   params_.plastic_factor = scene.sph.plastic_factor && plastic();
+  params_.kernel_correction = scene.sph.kernel_correction == slope::KernelCorrection::bonet_lok;
   params_.gx = scene.gravity[0];
   params_.gy = scene.gravity[1];
 }
@@ -33,7 +34,6 @@ SphSolver::SphSolver(const slope::Scene& scene)
 SphSolver::~SphSolver() = default;
 
 void SphSolver::set_strength_reduction(double srf) {
-  srf_ = srf;
   if (scene_.material.model == slope::MaterialModel::drucker_prager)
     dp_ = std::make_unique<DruckerPrager>(slope::drucker_prager_constants(scene_.material, srf),
                                           moduli_);

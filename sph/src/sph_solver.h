@@ -54,7 +54,6 @@ public:
   double critical_damping() const;
   // Strength reduction: c / srf, tan(phi) / srf (no effect on an elastic scene).
   void set_strength_reduction(double srf);
-  double strength_reduction() const { return srf_; }
 
   double time() const { return time_; }
   long steps() const { return steps_; }
@@ -92,7 +91,6 @@ private:
   slope::Scene scene_;
   double dx_, h_, sound_speed_;
   ElasticModuli moduli_;
-  double srf_ = 1.0;
   std::unique_ptr<DruckerPrager> dp_;
   Particles p_;
   std::optional<CellList> cells_;

@@ -21,6 +21,7 @@
 #include "cell_list.h"
 #include "kernel.h"
 #include "particle_generator.h"
+#include "random_state.h"
 #include "reference_solutions.h"
 #include "scene.h"
 #include "sph_solver.h"
@@ -365,17 +366,7 @@ TEST(FreeSlipGhosts, GhostCarriesTheMirroredState) {
     p.y0[i] += 0.01 * u(rng);
   }
   auto randomise = [&] {
-    for (int i = 0; i < n; ++i) {
-      p.vx[i] = u(rng);
-      p.vy[i] = u(rng);
-      p.sxx[i] = 1e4 * u(rng);
-      p.syy[i] = 1e4 * u(rng);
-      p.sxy[i] = 1e4 * u(rng);
-      p.szz[i] = 1e4 * u(rng);
-      p.eps_p[i] = std::abs(u(rng));
-      p.state[i] = static_cast<uint8_t>(i % 3);
-      p.cracked[i] = static_cast<uint8_t>(i % 2);
-    }
+    for (int i = 0; i < n; ++i) sph::testing::randomise_state(p, i, rng);
   };
   randomise();
   const sph::FreeSlipGhosts ghosts(w.scene, 2.0 * kH, 0.0);

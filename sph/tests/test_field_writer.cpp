@@ -4,6 +4,7 @@
 // every snapshot, names exactly the datasets that exist, with their sizes and the times.
 #include "field_writer.h"
 #include "particles.h"
+#include "random_state.h"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -52,15 +53,7 @@ sph::Particles particle_set(unsigned seed) {
     const size_t i = p.add(k, u(rng), u(rng), 2.96, 1850.0 * (1 + 0.01 * u(rng)));
     p.x[i] += 1e-3 * u(rng);  // displaced: ux, uy nonzero
     p.y[i] += 1e-3 * u(rng);
-    p.vx[i] = u(rng);
-    p.vy[i] = u(rng);
-    p.sxx[i] = 1e4 * u(rng);
-    p.syy[i] = 1e4 * u(rng);
-    p.sxy[i] = 1e4 * u(rng);
-    p.szz[i] = 1e4 * u(rng);
-    p.eps_p[i] = std::abs(u(rng)) * 1e-2;
-    p.state[i] = static_cast<uint8_t>(i % 3);
-    p.cracked[i] = static_cast<uint8_t>(i % 2);
+    sph::testing::randomise_state(p, i, rng, 1e-2);
     p.id[i] = static_cast<uint32_t>(1000 + 7 * i);
   }
   p.sxy[0] = -0.0;

@@ -2,6 +2,7 @@
 // gives zero acceleration on interior particles.
 #include "cell_list.h"
 #include "interactions.h"
+#include "random_state.h"
 #include "kernel.h"
 
 #include <gtest/gtest.h>
@@ -11,17 +12,10 @@
 namespace {
 
 struct Block {
-  sph::Particles p;
-  double dx = 0.04, h = 0.048;
+  double dx = 0.04, h = 0.048;  // declared before p: its initialiser uses them
   int n = 30;
-  explicit Block(double jitter, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(-jitter, jitter);
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        p.add(sph::Kind::real, (i + 0.5) * dx + u(rng) * dx, (j + 0.5) * dx + u(rng) * dx,
-              1850.0 * dx * dx, 1850.0);
-  }
+  sph::Particles p;
+  explicit Block(double jitter, unsigned seed) : p(sph::testing::jittered_block(n, dx, jitter, seed)) {}
 };
 
 sph::InteractionParams params(double h, double dx) {

@@ -3,8 +3,8 @@
 // reductions are max, which does not depend on the order). Checked on the gravity column,
 // elastic and Drucker-Prager (started from the K0 geostatic stress so that particles yield).
 // The speed-up on 2 cores is measured by benchmarks/bench_step, not asserted here.
-#include "reference_solutions.h"
 #include "scene.h"
+#include "column_verification.h"
 #include "sph_solver.h"
 
 #include <gtest/gtest.h>
@@ -32,18 +32,7 @@ slope::Scene column(bool yielding) {
 }
 
 // The exact K0 geostatic stress of the column (reference_solutions.h) on the real particles.
-void set_geostatic_stress(sph::SphSolver& s) {
-  const slope::exact::GravityColumn column(s.scene());
-  sph::Particles& p = s.particles();
-  for (size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != sph::Kind::real) continue;
-    const slope::exact::Stress e = column.stress(p.y0[i]);
-    p.sxx[i] = e.xx;
-    p.syy[i] = e.yy;
-    p.szz[i] = e.zz;
-    p.sxy[i] = e.xy;
-  }
-}
+void set_geostatic_stress(sph::SphSolver& s) { sph::set_exact_column_stress(s.particles(), s.scene()); }
 
 sph::Particles run(const slope::Scene& scene, int threads, int steps, bool geostatic) {
   const int saved = omp_get_max_threads();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -105,4 +106,16 @@ TEST(FosResult, WritesAtomicallyAndNamesAnUnwritablePath) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("missing"), std::string::npos) << e.what();
   }
+}
+
+TEST(FosResult, EncodedRunDecodesBitForBit) {
+  slope::srm::SrfRun r = run(1.2345678901234567, true, 0.1 + 0.2, {{1.0 / 3.0, 2.0 / 7.0}});
+  r.details["history"] = {{0.1, 1e-300}, {0.7, 6.02214076e23}};
+  const slope::srm::SrfRun back = slope::srm::decode_run(nlohmann::json::parse(slope::srm::encode_run(r).dump()));
+  EXPECT_EQ(std::memcmp(&back.srf, &r.srf, sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(&back.normalised_displacement, &r.normalised_displacement, sizeof(double)), 0);
+  EXPECT_EQ(back.failed, r.failed);
+  ASSERT_EQ(back.failure_surface.size(), 1u);
+  EXPECT_EQ(std::memcmp(back.failure_surface[0].data(), r.failure_surface[0].data(), 2 * sizeof(double)), 0);
+  EXPECT_EQ(back.details, r.details);
 }

@@ -1,8 +1,10 @@
 // slope-lem SCENE [--out FILE.json] [--set key=value ...]: Bishop's simplified FOS of a slope
 // scene with a critical-circle search (docs/lem.md).
-// Exit status: 0 done; 1 no admissible slip circle or the output could not be written; 2 bad
-// scene (slope::SceneError, one line on stderr).
+// Exit status: 0 done; 1 no admissible slip circle; 2 bad input: a bad scene (slope::SceneError),
+// a command-line usage error, or an --out file that cannot be written, one line FILE: KEY: message
+// on stderr and nothing written (docs/input_validation.md).
 #include "bishop.h"
+#include "scene_rules.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -15,6 +17,14 @@
 namespace {
 
 nlohmann::json point(const lem::Vec2& p) { return nlohmann::json::array({p[0], p[1]}); }
+
+// `text` on one line (newlines become spaces).
+std::string one_line(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
 
 }  // namespace
 
@@ -34,13 +44,20 @@ int main(int argc, char** argv) {
                  "Domain ends that are free faces (slip surfaces may end on them): none, left, right, both")
       ->check(CLI::IsMember({"none", "left", "right", "both"}));
   app.add_flag("--no-tension-cracks", no_cracks, "Do not let slip surfaces leave through surface-open cracks");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "slope-lem: <usage>: " << one_line(e.what()) << " (see slope-lem --help)\n";
+    return 2;
+  }
 
   slope::Scene scene;
   try {
     scene = slope::read_scene(scene_path, overrides);
+    if (!out_path.empty()) slope::check_output_file(out_path);
   } catch (const slope::SceneError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << one_line(e.what()) << "\n";
     return 2;
   }
   const lem::Slope slope = lem::slope_from_scene(scene);
@@ -96,8 +113,8 @@ int main(int argc, char** argv) {
     std::ofstream f(out_path);
     f << j.dump(2) << "\n";
     if (!f) {
-      std::cerr << out_path << ": cannot write\n";
-      return 1;
+      std::cerr << out_path << ": --out: cannot write\n";
+      return 2;
     }
   }
   return 0;

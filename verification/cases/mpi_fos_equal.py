@@ -1,0 +1,79 @@
+"""The SRF runs of `slope-sph fos` spread over MPI ranks give the single-process result.
+
+Runs `slope-sph fos SCENE --parallel 2` once as one process and once under `mpirun -n 2`, and
+compares the two fos.json: every field equal (numbers bit for bit, as parsed doubles) except
+those that measure the machine (wall times) or the launch (details.mpi_ranks).
+Usage: mpi_fos_equal.py MPIEXEC SLOPE_SPH SCENE WORK_DIR [--set KEY=VALUE ...]
+Exit 0 when equal, 1 otherwise (also when either run fails).
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+MACHINE_KEYS = {"wall_time_s", "mpi_ranks", "early_stop_wall_time_s_estimate",
+                "geostatic_reuse_wall_time_s", "srf_runs_wall_time_s"}
+
+
+def strip(v):
+    if isinstance(v, dict):
+        return {k: strip(x) for k, x in v.items() if k not in MACHINE_KEYS}
+    if isinstance(v, list):
+        return [strip(x) for x in v]
+    return v
+
+
+def differences(a, b, path="fos.json"):
+    if type(a) is not type(b):
+        return [f"{path}: {a!r} != {b!r}"]
+    if isinstance(a, dict):
+        out = [f"{path}.{k}: only in one" for k in set(a) ^ set(b)]
+        for k in sorted(set(a) & set(b)):
+            out += differences(a[k], b[k], f"{path}.{k}")
+        return out
+    if isinstance(a, list):
+        if len(a) != len(b):
+            return [f"{path}: length {len(a)} != {len(b)}"]
+        out = []
+        for i, (x, y) in enumerate(zip(a, b)):
+            out += differences(x, y, f"{path}[{i}]")
+        return out
+    return [] if a == b else [f"{path}: {a!r} != {b!r}"]
+
+
+def main():
+    mpiexec, exe, scene, work = sys.argv[1:5]
+    extra = sys.argv[5:]
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    base = [exe, "fos", scene, "--parallel", "2", "--quiet"] + extra
+    runs = {}
+    for name, prefix in [("serial", []),
+                         ("mpi2", [mpiexec, "-n", "2", "--oversubscribe"] +
+                          (["--allow-run-as-root"] if os.geteuid() == 0 else []))]:
+        out = os.path.join(work, name)
+        t0 = time.monotonic()
+        p = subprocess.run(prefix + base + ["--out", out], capture_output=True, text=True)
+        wall = time.monotonic() - t0
+        print(f"{name}: exit {p.returncode}, {wall:.1f} s wall: {p.stdout.strip()}")
+        if p.returncode != 0:
+            print(p.stderr)
+            sys.exit(1)
+        with open(os.path.join(out, "fos.json")) as f:
+            runs[name] = json.load(f)
+    a, b = strip(runs["serial"]), strip(runs["mpi2"])
+    diff = differences(a, b)
+    print(f"FOS serial {runs['serial']['fos']} vs 2 ranks {runs['mpi2']['fos']}; "
+          f"{runs['serial']['srf_runs']} SRF runs; details.mpi_ranks = {runs['mpi2']['details'].get('mpi_ranks')}")
+    print(f"fields compared: {len(json.dumps(a))} characters; differences: {len(diff)}")
+    for d in diff[:20]:
+        print("  " + d)
+    if runs["mpi2"]["details"].get("mpi_ranks") != 2:
+        print("the MPI run did not run on 2 ranks")
+        sys.exit(1)
+    sys.exit(1 if diff else 0)
+
+
+main()
