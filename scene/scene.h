@@ -87,6 +87,7 @@ struct SphSettings {
   double damping = -1.0;           // 1/s, mass-proportional damping in the geostatic stage; <0: auto
   double output_interval = 0.0;    // s between field snapshots; 0: first and last only
   int progress_every = 0;          // steps between progress lines; 0: about every 2 s of wall time
+  double checkpoint_interval = 60.0;  // s of wall time between checkpoints of `run`; 0: never
   double max_particles = 2e7;      // ceiling on the particle count estimated from dx (docs/input_validation.md)
 };
 

@@ -314,6 +314,9 @@ void read_sph(TableReader& r, SphSettings& s) {
   s.damping = r.number("damping", s.damping);
   s.output_interval = r.number("output_interval", s.output_interval);
   s.progress_every = r.integer("progress_every", s.progress_every, 0, INT32_MAX);
+  s.checkpoint_interval = r.number("checkpoint_interval", s.checkpoint_interval);
+  if (!(s.checkpoint_interval >= 0 && s.checkpoint_interval <= 1e6))
+    r.fail("checkpoint_interval", "must be in [0, 1e6] s of wall time (got " + format_number(s.checkpoint_interval) + ")");
   s.max_particles = r.number("max_particles", s.max_particles);
   if (!(s.dx > 0)) r.fail("dx", "must be > 0 (got " + format_number(s.dx) + ")");
   if (!(s.h_over_dx >= 1.0 && s.h_over_dx <= 3.0))

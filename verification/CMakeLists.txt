@@ -49,6 +49,31 @@ add_test(NAME cli_bad_input
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/cli_bad_input.cmake)
 set_tests_properties(cli_bad_input PROPERTIES LABELS "quick;cli")
 
+# Checkpoint and resume: `slope-sph run` killed with SIGKILL, resumed, stopped with SIGTERM
+# (exit 143), resumed again, ends bit for bit like an uninterrupted run (final state and every
+# snapshot of fields.h5); the killed run's fields.h5 opens with h5py. About 20 s.
+add_test(NAME checkpoint_resume
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/checkpoint_resume.py $<TARGET_FILE:slope-sph>
+                 ${SLOPE_SCENES}/gravity_column.toml ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_resume
+                 --set "sph.dx = 0.08" --set "sph.end_time = 2.0" --set "sph.output_interval = 0.1"
+                 --set "sph.checkpoint_interval = 0.2")
+set_tests_properties(checkpoint_resume PROPERTIES LABELS "quick;cli" TIMEOUT 300)
+# The same on a plastic scene: the failure tracker's events (before and after the checkpoint)
+# come out the same.
+add_test(NAME checkpoint_resume_plastic
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/checkpoint_resume.py $<TARGET_FILE:slope-sph>
+                 ${SLOPE_SCENES}/slope_one_crack.toml ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_resume_plastic
+                 --set "sph.dx = 0.16" --set "sph.end_time = 5.0" --set "strength_reduction.srf = 4.0"
+                 --set "sph.checkpoint_interval = 0.2")
+set_tests_properties(checkpoint_resume_plastic PROPERTIES LABELS "quick;cli" TIMEOUT 300)
+
+# `slope-sph fos --resume` replays the SRF runs of fos_runs.json and writes the same fos.json
+# (Griffiths & Lane at dx = 1 m, about 10 s).
+add_test(NAME fos_resume
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/fos_resume.py $<TARGET_FILE:slope-sph>
+                 ${SLOPE_SCENES}/griffiths_lane_ex1.toml ${CMAKE_CURRENT_BINARY_DIR}/fos_resume --set "sph.dx = 1.0")
+set_tests_properties(fos_resume PROPERTIES LABELS "quick;cli" TIMEOUT 300)
+
 # The factor-of-safety search over 2 MPI ranks gives the single-process fos.json (Griffiths &
 # Lane at dx = 1 m, about 15 s).
 if(SLOPE_HAVE_MPI AND MPIEXEC_EXECUTABLE)
@@ -58,6 +83,15 @@ if(SLOPE_HAVE_MPI AND MPIEXEC_EXECUTABLE)
                    ${CMAKE_CURRENT_BINARY_DIR}/fos_mpi_two_ranks --set "sph.dx = 1.0")
   set_tests_properties(fos_mpi_two_ranks PROPERTIES LABELS "quick;mpi" TIMEOUT 300)
 endif()
+
+# Solution verification of the factor of safety (Roache's GCI): the arithmetic on manufactured
+# sequences (quick) and the studies of both solvers on both slopes (full, about 20 minutes).
+add_test(NAME gci_arithmetic COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/convergence/test_gci.py)
+set_tests_properties(gci_arithmetic PROPERTIES LABELS "quick;verification")
+add_test(NAME gci_studies
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/convergence/run_studies.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_BINARY_DIR}/convergence)
+set_tests_properties(gci_studies PROPERTIES LABELS "full;verification" TIMEOUT 5400)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lem/CMakeLists.txt)
   add_subdirectory(lem)

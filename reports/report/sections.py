@@ -3,7 +3,7 @@
 Add a section by writing a module with a build function and listing it here."""
 from collections import namedtuple
 
-from . import accuracy_cost, benchmarks, collapse, column, fos, records
+from . import accuracy_cost, benchmarks, collapse, column, convergence, fos, records
 
 SectionSpec = namedtuple("SectionSpec", "id title build")
 
@@ -11,6 +11,7 @@ SECTIONS = (
     SectionSpec("column", "Gravity column", column.build),
     SectionSpec("collapse", "Collapse of the cracked slopes", collapse.build),
     SectionSpec("fos", "Factor of safety", fos.build),
+    SectionSpec("convergence", "Convergence of the factor of safety", convergence.build),
     SectionSpec("accuracy_cost", "Accuracy against cost", accuracy_cost.build),
     SectionSpec("records", "Verification records", records.build),
     SectionSpec("benchmarks", "Benchmarks", benchmarks.build),

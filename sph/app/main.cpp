@@ -1,9 +1,11 @@
 // slope-sph: command-line front end of the SPH solver.
-//   slope-sph run SCENE --out DIR [--set key=value ...] [--threads N] [--quiet]
-//   slope-sph fos SCENE --out DIR [--set key=value ...] [--parallel N] [--quiet]
+//   slope-sph run SCENE --out DIR [--set key=value ...] [--threads N] [--quiet] [--resume]
+//   slope-sph fos SCENE --out DIR [--set key=value ...] [--parallel N] [--quiet] [--resume]
 // Exit codes: 0 done, 2 bad input (one line FILE: KEY: message; also a command-line usage error
 // or an output directory that cannot be created; nothing written), 3 the strength-reduction
-// plan could not bracket the factor of safety, 4 the run diverged, 1 an internal error.
+// plan could not bracket the factor of safety, 4 the run diverged, 1 an internal error,
+// 130 / 143 `run` stopped by SIGINT / SIGTERM after writing its checkpoint (continue with --resume);
+// --resume with no usable checkpoint exits 2.
 // The contract is shared with slope-fem and slope-lem: docs/input_validation.md.
 #include "fos_analysis.h"
 #include "mpi_context.h"
@@ -57,7 +59,7 @@ int run_main(int argc, char** argv) {
   std::string scene_path, out_dir;
   std::vector<std::string> overrides;
   int threads = 0;
-  bool quiet = false, no_fields = false;
+  bool quiet = false, no_fields = false, resume = false;
 
   CLI::App* run = app.add_subcommand("run", "run a scene and write its fields and summary");
   run->add_option("scene", scene_path, "scene file (TOML)")->required();
@@ -66,6 +68,7 @@ int run_main(int argc, char** argv) {
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)");
   run->add_flag("--quiet", quiet, "no progress lines");
   run->add_flag("--no-fields", no_fields, "do not write fields.h5");
+  run->add_flag("--resume", resume, "continue from DIR/checkpoint.bin");
 
   int parallel = 0;
   CLI::App* fos = app.add_subcommand("fos", "factor of safety by strength reduction (fos.json)");
@@ -73,7 +76,14 @@ int run_main(int argc, char** argv) {
   fos->add_option("--out", out_dir, "output directory (created)")->required();
   fos->add_option("--set", overrides, "override a scene key, e.g. --set sph.dx=0.08");
   fos->add_option("--parallel", parallel, "SRF runs at a time (default: the number of cores)");
+  // The stability criterion's two parameters (docs/fos.md), for sensitivity studies.
+  double delta_fail = sph::FosOptions{}.delta_fail, settle_periods = sph::FosOptions{}.settle_periods;
+  fos->add_option("--delta-fail", delta_fail, "failure threshold on E|du|/(gamma H^2) (default 5)")
+      ->check(CLI::Range(1e-3, 1e6));
+  fos->add_option("--settle-periods", settle_periods, "settle window t_settle in fundamental periods (default 10)")
+      ->check(CLI::Range(1e-2, 1e4));
   fos->add_flag("--quiet", quiet, "no progress lines");
+  fos->add_flag("--resume", resume, "reuse the finished SRF runs of DIR/fos_runs.json");
 
   try {
     app.parse(argc, argv);
@@ -97,7 +107,10 @@ int run_main(int argc, char** argv) {
     sph::FosOptions fo;
     fo.out_dir = out_dir;
     fo.parallel_runs = parallel;
+    fo.delta_fail = delta_fail;
+    fo.settle_periods = settle_periods;
     fo.quiet = quiet;
+    fo.resume = resume;
     const nlohmann::json j = sph::run_factor_of_safety(scene, fo);
     if (sph::mpi::rank() != 0) return j["bracketed"].get<bool>() ? 0 : 3;  // rank 0 reports
     if (!j["bracketed"].get<bool>()) {
@@ -116,7 +129,15 @@ int run_main(int argc, char** argv) {
   opt.out_dir = out_dir;
   opt.write_fields = !no_fields;
   opt.quiet = quiet;
-  const nlohmann::json summary = sph::run_scene(scene, opt);
+  opt.resume = resume;
+  nlohmann::json summary;
+  try {
+    summary = sph::run_scene(scene, opt);
+  } catch (const sph::ResumeError& e) {
+    std::fprintf(stderr, "slope-sph: --resume: %s\n", one_line(e.what()).c_str());
+    return 2;
+  }
+  if (summary["status"] == "interrupted") return 128 + summary["signal"].get<int>();
   std::printf("slope-sph: %s %s in %.1f s (%ld steps, %zu real particles); results in %s/\n",
               scene.name.c_str(), summary["status"].get<std::string>().c_str(),
               summary["wall_time_s"].get<double>(), summary["steps"].get<long>(),

@@ -44,6 +44,12 @@ public:
   void check(const Particles& p, double t, size_t feature, double kinetic_energy);
 
   const std::map<std::string, double>& events() const { return events_; }
+  double peak_energy() const { return peak_energy_; }
+  // The events and peak kinetic energy so far, from a checkpoint (checkpoint.h).
+  void restore(const std::map<std::string, double>& events, double peak_energy) {
+    events_ = events;
+    peak_energy_ = peak_energy;
+  }
   // Events, thresholds and the largest band's centreline, for summary.json.
   nlohmann::json report(const Particles& p) const;
 

@@ -83,6 +83,37 @@ FieldWriter::FieldWriter(const std::string& directory, bool with_dummies)
   if (file_ < 0) throw std::runtime_error("cannot create " + path);
 }
 
+FieldWriter::FieldWriter(const std::string& directory, bool with_dummies, const std::vector<double>& times,
+                         const std::vector<size_t>& counts, const std::vector<size_t>& dummy_counts,
+                         const std::vector<std::string>& field_names, std::string* warning)
+    : dir_(directory), with_dummies_(with_dummies), times_(times), counts_(counts),
+      dummy_counts_(dummy_counts), field_names_(field_names) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const std::string path = dir_ + "/fields.h5";
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  bool ok = f >= 0;
+  for (size_t k = 0; ok && k < times_.size(); ++k)
+    ok = H5Lexists(f, snapshot_name(k).c_str(), H5P_DEFAULT) > 0;
+  if (ok) {
+    // Snapshots the killed run wrote after its checkpoint are written again by this one.
+    for (size_t k = times_.size(); H5Lexists(f, snapshot_name(k).c_str(), H5P_DEFAULT) > 0; ++k)
+      H5Ldelete(f, snapshot_name(k).c_str(), H5P_DEFAULT);
+    H5Fflush(f, H5F_SCOPE_GLOBAL);
+    file_ = f;
+    write_xdmf();
+    return;
+  }
+  if (f >= 0) H5Fclose(f);
+  const std::string broken = path + ".broken";
+  std::rename(path.c_str(), broken.c_str());
+  if (warning)
+    *warning = "cannot reopen " + path + " with the " + std::to_string(times_.size()) +
+               " snapshots of the checkpoint; kept as " + broken + ", new snapshots go to a new " + path;
+  first_ = times_.size();
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("cannot create " + path);
+}
+
 FieldWriter::~FieldWriter() {
   if (file_ >= 0) H5Fclose(static_cast<hid_t>(file_));
 }
@@ -127,7 +158,7 @@ void FieldWriter::write_xdmf() const {
   std::ostringstream x;
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
     << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (size_t k = 0; k < times_.size(); ++k) {
+  for (size_t k = first_; k < times_.size(); ++k) {
     const std::string g = snapshot_name(k);
     const size_t n = counts_[k];
     x << "   <Grid Name=\"" << g << "\" GridType=\"Uniform\">\n"

@@ -14,6 +14,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 namespace sph {
@@ -117,6 +120,25 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const SphSolver::State
   return run;
 }
 
+// fos_runs.json: the finished SRF runs, losslessly (encode_run), for --resume.
+constexpr const char* kRunsSchema = "slope-sph-fos-runs/1";
+
+std::vector<char> read_bytes(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return {};
+  return std::vector<char>(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+void write_bytes_atomically(const std::string& path, const std::vector<char>& bytes) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+}
+
 }  // namespace
 
 nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions& opt) {
@@ -137,9 +159,31 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   SphSolver geo(scene);
   geo.setup();
   SphSolver::State geostatic;
+  const std::string geo_path = opt.out_dir.empty() ? std::string() : opt.out_dir + "/fos_geostatic.bin";
+  const std::string runs_path = opt.out_dir.empty() ? std::string() : opt.out_dir + "/fos_runs.json";
   if (root) {
-    run_stage(geo, geostatic_stage(scene, geo), quiet);
-    geostatic = geo.save_state();
+    bool restored = false;
+    if (opt.resume && !geo_path.empty()) {
+      const std::vector<char> bytes = read_bytes(geo_path);
+      if (!bytes.empty()) {
+        try {
+          SphSolver::State s = unpack_state(bytes);
+          if (s.particles.size() == geo.particles().size()) {
+            geo.restore_state(s);
+            geostatic = std::move(s);
+            restored = true;
+            if (!quiet) std::printf("[fos] resume: geostatic state from %s\n", geo_path.c_str());
+          }
+        } catch (const std::runtime_error& e) {
+          std::fprintf(stderr, "slope-sph: warning: %s: %s; running the geostatic stage\n", geo_path.c_str(), e.what());
+        }
+      }
+    }
+    if (!restored) {
+      run_stage(geo, geostatic_stage(scene, geo), quiet);
+      geostatic = geo.save_state();
+      if (!geo_path.empty()) write_bytes_atomically(geo_path, pack_state(geostatic));
+    }
   }
   if (mpi::size() > 1) {
     std::vector<char> bytes;
@@ -185,13 +229,48 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   // share its cores; the verdicts are then gathered on every rank, so every rank follows the
   // same search. A run's result does not depend on the threads it had, so the search and its
   // fos.json are the same for any number of ranks.
+  // --resume: the runs already finished (fos_runs.json, read on rank 0 and handed to all),
+  // replayed by SRF (bit for bit) instead of run again.
+  std::vector<slope::srm::SrfRun> finished;
+  if (opt.resume) {
+    std::vector<char> bytes;
+    if (root && !runs_path.empty()) bytes = read_bytes(runs_path);
+    if (mpi::size() > 1) mpi::broadcast(bytes);
+    if (!bytes.empty()) {
+      try {
+        const nlohmann::json j = nlohmann::json::parse(bytes.begin(), bytes.end());
+        if (j.at("schema") != kRunsSchema || j.at("scene") != scene.name)
+          throw std::runtime_error("another schema or scene");
+        for (const auto& r : j.at("runs")) finished.push_back(slope::srm::decode_run(r));
+      } catch (const std::exception& e) {
+        finished.clear();
+        if (root) std::fprintf(stderr, "slope-sph: warning: %s: %s; running every SRF\n", runs_path.c_str(), e.what());
+      }
+    }
+    if (!quiet) std::printf("[fos] resume: %zu finished SRF runs\n", finished.size());
+  }
+  auto find_finished = [&](double srf) -> const slope::srm::SrfRun* {
+    for (const auto& r : finished)
+      if (std::memcmp(&r.srf, &srf, sizeof(double)) == 0) return &r;
+    return nullptr;
+  };
+
   auto run_batch = [&](const std::vector<double>& srfs) {
-    std::vector<size_t> mine;
-    for (size_t k = me; k < srfs.size(); k += ranks) mine.push_back(k);
     std::vector<slope::srm::SrfRun> results(srfs.size());
+    std::vector<size_t> todo;
+    for (size_t k = 0; k < srfs.size(); ++k) {
+      if (const slope::srm::SrfRun* r = find_finished(srfs[k])) {
+        results[k] = *r;
+        if (!quiet) std::printf("[fos] SRF %.4f: finished before, replayed\n", srfs[k]);
+      } else {
+        todo.push_back(k);
+      }
+    }
+    std::vector<size_t> mine;
+    for (size_t i = me; i < todo.size(); i += ranks) mine.push_back(todo[i]);
     std::vector<std::thread> threads;
     const int inner = ranks > 1 ? std::max(1, rank_threads / std::max<int>(1, mine.size()))
-                                : std::max(1, workers / static_cast<int>(srfs.size()));
+                                : std::max(1, workers / std::max<int>(1, todo.size()));
     for (size_t k : mine)
       threads.emplace_back([&, k]() {
         omp_set_num_threads(inner);
@@ -212,9 +291,16 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
     std::fflush(stdout);
     return results;
   };
+  auto write_runs = [&](const std::vector<slope::srm::SrfRun>& runs) {
+    nlohmann::json j = {{"schema", kRunsSchema}, {"scene", scene.name}, {"runs", nlohmann::json::array()}};
+    for (const auto& r : runs) j["runs"].push_back(slope::srm::encode_run(r));
+    slope::srm::write_json_atomically(runs_path, j);
+  };
   auto write_partial = [&](const std::vector<slope::srm::SrfRun>& runs) {
-    if (root && !opt.out_dir.empty())
+    if (root && !opt.out_dir.empty()) {
+      write_runs(runs);
       slope::srm::write_json_atomically(opt.out_dir + "/fos.json", slope::srm::partial_fos_json(scene, info, runs));
+    }
   };
   const slope::srm::SearchResult s =
       slope::srm::search_factor_of_safety(scene.strength_reduction, workers, run_batch, write_partial);

@@ -28,6 +28,8 @@ struct FosOptions {
   std::string out_dir;     // must exist; fos.json goes there
   int parallel_runs = 0;   // SRF runs at a time; 0: the number of cores (of all MPI ranks)
   bool quiet = false;
+  bool resume = false;     // reuse the finished SRF runs of out_dir/fos_runs.json and the
+                           // geostatic state of out_dir/fos_geostatic.bin
   double delta_fail = 5.0;          // failure threshold on E |du| / (gamma H^2)
   double settle_fraction = 0.02;    // stable when the last window moved less than this * delta_fail
   double damping_fraction = 0.25;   // of critical damping, during the SRF runs

@@ -1,5 +1,6 @@
 #include "scene_run.h"
 
+#include "checkpoint.h"
 #include "column_verification.h"
 #include "failure_path.h"
 #include "field_writer.h"
@@ -8,6 +9,7 @@
 #include "sph_solver.h"
 
 #include <algorithm>
+#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +28,41 @@ nlohmann::json feature_record(const SphSolver& s) {
           {"speed", std::hypot(p.vx[i], p.vy[i])}};
 }
 
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_signal(int sig) {
+  if (g_signal != 0) {  // the second signal: stop at once
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  g_signal = sig;
+}
+
+// SIGINT and SIGTERM set g_signal while an instance lives; the previous handlers come back after.
+class SignalGuard {
+public:
+  SignalGuard() {
+    g_signal = 0;
+    struct sigaction a {};
+    a.sa_handler = on_signal;
+    sigemptyset(&a.sa_mask);
+    sigaction(SIGINT, &a, &old_int_);
+    sigaction(SIGTERM, &a, &old_term_);
+  }
+  ~SignalGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+struct Interrupted {
+  int signal;
+};
+
 }  // namespace
 
 nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
@@ -34,9 +71,35 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
   SphSolver solver(scene);
   solver.setup();
 
+  const std::string checkpoint_path = opt.out_dir.empty() ? std::string() : opt.out_dir + "/checkpoint.bin";
+  Checkpoint resumed;
+  if (opt.resume) {
+    if (checkpoint_path.empty()) throw ResumeError("--resume needs an output directory");
+    try {
+      resumed = read_checkpoint(checkpoint_path);
+    } catch (const std::runtime_error& e) {
+      throw ResumeError(e.what());
+    }
+    if (resumed.scene_name != scene.name || resumed.dx != scene.sph.dx ||
+        resumed.state.particles.size() != solver.particles().size())
+      throw ResumeError(checkpoint_path + ": written by another scene or resolution (scene '" + resumed.scene_name +
+                        "', dx " + std::to_string(resumed.dx) + ", " + std::to_string(resumed.state.particles.size()) +
+                        " particles)");
+    solver.restore_state(resumed.state);
+  }
+
   std::unique_ptr<FieldWriter> writer;
-  if (!opt.out_dir.empty() && opt.write_fields)
-    writer = std::make_unique<FieldWriter>(opt.out_dir, /*with_dummies=*/true);
+  if (!opt.out_dir.empty() && opt.write_fields) {
+    if (opt.resume) {
+      std::string warning;
+      writer = std::make_unique<FieldWriter>(opt.out_dir, /*with_dummies=*/true, resumed.snapshot_times,
+                                             resumed.snapshot_counts, resumed.snapshot_dummy_counts,
+                                             resumed.field_names, &warning);
+      if (!warning.empty()) std::fprintf(stderr, "slope-sph: warning: %s\n", warning.c_str());
+    } else {
+      writer = std::make_unique<FieldWriter>(opt.out_dir, /*with_dummies=*/true);
+    }
+  }
 
   const slope::SphSettings& cfg = scene.sph;
   const double t_geo = cfg.geostatic_time, t_end = cfg.geostatic_time + cfg.end_time;
@@ -66,8 +129,57 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
   double next_check = t_geo;
 
   StepDiagnostics last;
+  double wall_before = 0.0;
+  if (opt.resume) {
+    next_output = resumed.next_output;
+    next_check = resumed.next_check;
+    dt_min = resumed.dt_min;
+    dt_max = resumed.dt_max;
+    particle_steps = resumed.particle_steps;
+    wall_before = resumed.wall_before_s;
+    last = resumed.state.last;
+    if (tracker) tracker->restore(resumed.events, resumed.peak_energy);
+    summary["resumed"] = {{"from_time", resumed.state.time}, {"from_step", resumed.state.steps},
+                          {"wall_time_before_s", wall_before}};
+    if (!opt.quiet)
+      std::printf("[resume] from %s: t = %.6g s, step %ld\n", checkpoint_path.c_str(), resumed.state.time,
+                  resumed.state.steps);
+  }
+
+  // Checkpoints: every sph.checkpoint_interval s of wall time, on SIGINT/SIGTERM, at the end.
+  const double checkpoint_interval = checkpoint_path.empty() ? 0.0 : cfg.checkpoint_interval;
+  std::unique_ptr<SignalGuard> signals;
+  if (!checkpoint_path.empty()) signals = std::make_unique<SignalGuard>();
+  auto last_checkpoint = clock::now();
+  auto save_checkpoint = [&]() {
+    Checkpoint c;
+    c.state = solver.save_state();
+    c.scene_name = scene.name;
+    c.dx = cfg.dx;
+    c.stage = solver.time() < t_geo - 1e-12 ? 0 : 1;
+    c.next_output = next_output;
+    c.next_check = next_check;
+    c.dt_min = dt_min;
+    c.dt_max = dt_max;
+    c.particle_steps = particle_steps;
+    c.wall_before_s = wall_before + std::chrono::duration<double>(clock::now() - wall_start).count();
+    if (tracker) {
+      c.has_tracker = true;
+      c.peak_energy = tracker->peak_energy();
+      c.events = tracker->events();
+    }
+    if (writer) {
+      c.snapshot_times = writer->times();
+      c.snapshot_counts = writer->counts();
+      c.snapshot_dummy_counts = writer->dummy_counts();
+      c.field_names = writer->field_names();
+    }
+    write_checkpoint(checkpoint_path, c);
+    last_checkpoint = clock::now();
+  };
+
   try {
-    snapshot_if_due(true);
+    if (!opt.resume) snapshot_if_due(true);
     // The geostatic stage loads gravity at full strength with damping (geostatic_stage.h); the
     // run stage is undamped at the scene's strength reduction factor.
     const Stage geostatic = geostatic_stage(scene, solver);
@@ -86,17 +198,33 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
             if (std::abs(t - solver.time()) < 1e-12) std::printf("[event] t = %.3f s: %s\n", t, name.c_str());
         next_check += check_interval;
       }
+      if (checkpoint_path.empty()) return;
+      if (g_signal != 0 ||
+          (checkpoint_interval > 0 &&
+           std::chrono::duration<double>(clock::now() - last_checkpoint).count() >= checkpoint_interval))
+        save_checkpoint();
+      if (g_signal != 0) throw Interrupted{g_signal};
     };
     for (const Stage& stage : {geostatic, run}) run_stage(solver, stage, opt.quiet, after_step);
     if (writer && (writer->times().empty() || writer->times().back() < solver.time()))
       snapshot_if_due(true);
+    if (checkpoint_interval > 0) save_checkpoint();
   } catch (const Diverged& e) {
     summary["status"] = "diverged";
     summary["message"] = e.what();
     std::fprintf(stderr, "slope-sph: %s\n", e.what());
+  } catch (const Interrupted& e) {
+    summary["status"] = "interrupted";
+    summary["signal"] = e.signal;
+    summary["message"] = std::string("stopped by signal ") + std::to_string(e.signal) + " at t = " +
+                         std::to_string(solver.time()) + " s (step " + std::to_string(solver.steps()) +
+                         "); continue with --resume";
+    std::fprintf(stderr, "slope-sph: %s; checkpoint %s\n", summary["message"].get<std::string>().c_str(),
+                 checkpoint_path.c_str());
   }
+  signals.reset();
 
-  const double wall = std::chrono::duration<double>(clock::now() - wall_start).count();
+  const double wall = wall_before + std::chrono::duration<double>(clock::now() - wall_start).count();
   summary["particles"] = {{"real", solver.real_count()},
                           {"dummy", solver.dummy_count()},
                           {"ghost", solver.ghost_count()}};

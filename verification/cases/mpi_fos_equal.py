@@ -13,34 +13,8 @@ import subprocess
 import sys
 import time
 
-MACHINE_KEYS = {"wall_time_s", "mpi_ranks", "early_stop_wall_time_s_estimate",
-                "geostatic_reuse_wall_time_s", "srf_runs_wall_time_s"}
-
-
-def strip(v):
-    if isinstance(v, dict):
-        return {k: strip(x) for k, x in v.items() if k not in MACHINE_KEYS}
-    if isinstance(v, list):
-        return [strip(x) for x in v]
-    return v
-
-
-def differences(a, b, path="fos.json"):
-    if type(a) is not type(b):
-        return [f"{path}: {a!r} != {b!r}"]
-    if isinstance(a, dict):
-        out = [f"{path}.{k}: only in one" for k in set(a) ^ set(b)]
-        for k in sorted(set(a) & set(b)):
-            out += differences(a[k], b[k], f"{path}.{k}")
-        return out
-    if isinstance(a, list):
-        if len(a) != len(b):
-            return [f"{path}: length {len(a)} != {len(b)}"]
-        out = []
-        for i, (x, y) in enumerate(zip(a, b)):
-            out += differences(x, y, f"{path}[{i}]")
-        return out
-    return [] if a == b else [f"{path}: {a!r} != {b!r}"]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fos_compare import differences, strip  # noqa: E402
 
 
 def main():

@@ -162,6 +162,7 @@ const std::vector<SceneFault> kSceneFaults = {
     {"dx_nan", {"sph.dx = nan"}, "sph.dx"},
     {"progress_every_int64", {"sph.progress_every = 4294967297"}, "sph.progress_every"},
     {"output_interval_tiny", {"sph.output_interval = 1e-12"}, "sph.output_interval"},
+    {"checkpoint_interval_negative", {"sph.checkpoint_interval = -1"}, "sph.checkpoint_interval"},
     {"max_particles_zero", {"sph.max_particles = 0"}, "sph.max_particles"},
     {"fem_degree_int64", {"fem.degree = 4294967298"}, "fem.degree"},
     {"fem_max_iterations_int64_min", {"fem.max_iterations = -9223372036854775808"}, "fem.max_iterations"},

@@ -1,0 +1,95 @@
+"""Section: solution verification of the factor of safety (grid convergence index).
+
+For each slope with three bracketed searches of one solver, the observed order, the
+Richardson-extrapolated FOS and the GCI band of the finest solution, computed by
+verification/convergence/gci.py (Roache's GCI, Celik et al. 2008) from the campaign's fos.json;
+and the two solvers' extrapolated values against each other."""
+import os
+import sys
+
+import matplotlib.pyplot as plt
+
+from .common import fos_inputs
+from .core import NotAvailable, esc
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "verification",
+                                "convergence"))
+from gci import gci  # noqa: E402
+
+SLOPES = (("gl", "Griffiths & Lane Example 1"), ("one_crack", "one-crack slope"))
+
+
+def studies(ctx):
+    """{(slope, solver): (runs, gci dict)} for every slope and solver with three bracketed runs."""
+    out = {}
+    for key, _ in SLOPES:
+        fem, sph, _ = fos_inputs(ctx, key)
+        for solver, runs in (("SPH", sph), ("FEM", fem)):
+            done = sorted((r for r in runs if r.bracketed), key=lambda r: r.size)[:3]
+            if len(done) == 3:
+                out[(key, solver)] = (done, gci([r.size for r in done], [r.fos for r in done]))
+    return out
+
+
+def fmt(v, spec=".4f"):
+    return "-" if v is None else format(v, spec)
+
+
+def fig_convergence(ctx, found):
+    if not found:
+        raise NotAvailable("no slope has three bracketed searches of one solver")
+    keys = [k for k, _ in SLOPES if any((k, s) in found for s in ("SPH", "FEM"))]
+    fig, axes = plt.subplots(1, len(keys), figsize=(7.5 * len(keys), 5), squeeze=False)
+    cap = ["FOS against the resolution (SPH dx, FEM element size h), with the Richardson-extrapolated "
+           "FOS (dashed) and the GCI band of the finest solution (shaded)."]
+    for ax, key in zip(axes[0], keys):
+        for solver, mk, col in (("SPH", "o-", "tab:blue"), ("FEM", "^-", "tab:green")):
+            if (key, solver) not in found:
+                continue
+            runs, g = found[(key, solver)]
+            h = [r.size for r in runs]
+            ax.plot(h, [r.fos for r in runs], mk, color=col, label=f"{solver} (order {fmt(g['observed_order'], '.2f')})")
+            for r in runs:
+                lo, hi = r.bracket
+                ax.plot([r.size, r.size], [lo, hi], "-", color=col, lw=3, alpha=0.35)
+            if g["extrapolated"] is not None:
+                ax.axhline(g["extrapolated"], color=col, ls="--", lw=1)
+                ax.axhspan(g["band"][0], g["band"][1], color=col, alpha=0.12)
+        ax.set_xscale("log")
+        ax.set_xlabel("spacing (m): SPH dx, FEM h")
+        ax.set_ylabel("factor of safety")
+        ax.set_title(dict(SLOPES)[key])
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=8)
+    cap.append("The bars are the bisection brackets: a FOS is known to half its bracket, which bounds how "
+               "well the order can be observed.")
+    return fig, " ".join(cap)
+
+
+def build(ctx, sec):
+    found = studies(ctx)
+    sec.intro("Solution verification of the factor of safety by Roache's grid convergence index: three "
+              "resolutions per solver, the observed order p, the extrapolated FOS "
+              "(r<sup>p</sup> f<sub>1</sub> &minus; f<sub>2</sub>) / (r<sup>p</sup> &minus; 1) and "
+              "GCI = 1.25 |f<sub>1</sub> &minus; f<sub>2</sub>| / |f<sub>1</sub>| / (r<sup>p</sup> &minus; 1) "
+              "(verification/convergence/gci.py).")
+    if not found:
+        sec.not_available("no slope has three bracketed searches of one solver")
+    rows = []
+    for (key, solver), (runs, g) in sorted(found.items()):
+        rows.append([dict(SLOPES)[key], solver, ", ".join(f"{r.size:g}" for r in runs),
+                     ", ".join(f"{r.fos:.4f}" for r in runs), fmt(g["observed_order"], ".2f"), g["convergence"],
+                     fmt(g["extrapolated"]), fmt(None if g["gci_fine"] is None else 100 * g["gci_fine"], ".2f")])
+        ctx.quote(f"gci_{key}_{solver.lower()}", g)
+    if rows:
+        sec.table(["slope", "solver", "spacings (m)", "FOS", "order", "convergence", "extrapolated FOS", "GCI (%)"],
+                  rows)
+    for key, name in SLOPES:
+        a, b = found.get((key, "SPH")), found.get((key, "FEM"))
+        if a and b and a[1]["extrapolated"] is not None and b[1]["extrapolated"] is not None:
+            d = abs(a[1]["extrapolated"] - b[1]["extrapolated"])
+            comb = a[1]["gci_fine"] * a[1]["f"][0] + b[1]["gci_fine"] * b[1]["f"][0]
+            ctx.quote(f"gci_{key}_difference", d)
+            sec.para(f"{esc(name)}: extrapolated SPH {a[1]['extrapolated']:.4f} and FEM {b[1]['extrapolated']:.4f} "
+                     f"differ by {d:.4f}, {'within' if d <= comb else 'outside'} their combined GCI {comb:.4f}.")
+    sec.figure("convergence", "Factor of safety against resolution", lambda: fig_convergence(ctx, found))

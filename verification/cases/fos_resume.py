@@ -1,0 +1,73 @@
+"""`slope-sph fos --resume` skips the SRF runs already finished and ends with the same fos.json.
+
+Runs `slope-sph fos SCENE` once to the end (the reference), then, in a second directory holding
+the reference's fos_runs.json cut to its first few runs (what a run killed after those batches
+leaves) and no geostatic state, `fos --resume`: it must replay the kept runs (not run them) and
+write a fos.json equal to the reference's in every field but wall times (numbers bit for bit as
+parsed doubles). A third `--resume` in the reference directory runs no SRF at all.
+Usage: fos_resume.py SLOPE_SPH SCENE WORK_DIR [--set KEY=VALUE ...]
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fos_compare import differences, strip  # noqa: E402
+
+
+def main():
+    exe, scene, work = sys.argv[1:4]
+    extra = sys.argv[4:]
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    ref, cut = os.path.join(work, "reference"), os.path.join(work, "resumed")
+    base = [exe, "fos", scene, "--parallel", "2"] + extra
+
+    def run(out, *flags):
+        t0 = time.monotonic()
+        p = subprocess.run(base + ["--out", out] + list(flags), capture_output=True, text=True)
+        if p.returncode != 0:
+            print(f"FAIL: fos {' '.join(flags)}: exit {p.returncode}: {p.stderr}")
+            sys.exit(1)
+        return p.stdout, time.monotonic() - t0
+
+    out, wall = run(ref, "--quiet")
+    print(f"reference: {wall:.1f} s: {out.strip()}")
+    with open(os.path.join(ref, "fos_runs.json")) as f:
+        runs = json.load(f)
+    keep = max(1, len(runs["runs"]) // 2)
+    os.makedirs(cut)
+    runs["runs"] = runs["runs"][:keep]
+    with open(os.path.join(cut, "fos_runs.json"), "w") as f:
+        json.dump(runs, f)
+    out, wall = run(cut, "--resume")
+    replayed = out.count("finished before, replayed")
+    print(f"resumed with {keep} finished runs: {wall:.1f} s, {replayed} replayed")
+    with open(os.path.join(ref, "fos.json")) as f:
+        a = json.load(f)
+    with open(os.path.join(cut, "fos.json")) as f:
+        b = json.load(f)
+    d = differences(strip(a), strip(b))
+    if replayed != keep or d:
+        print(f"FAIL: {replayed} of {keep} runs replayed; " + "; ".join(d[:10]))
+        return 1
+    out, wall = run(ref, "--resume")
+    n = len(a["runs"])
+    if out.count("finished before, replayed") != n or "geostatic state from" not in out:
+        print(f"FAIL: a resume of the finished search did not replay all {n} runs:\n{out}")
+        return 1
+    with open(os.path.join(ref, "fos.json")) as f:
+        c = json.load(f)
+    d = differences(strip(a), strip(c))
+    if d:
+        print("FAIL: " + "; ".join(d[:10]))
+        return 1
+    print(f"fos.json equal; a resume of the finished search replays all {n} runs in {wall:.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

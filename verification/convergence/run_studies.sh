@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Grid-convergence studies of the factor of safety (ctest gci_studies, label full): Griffiths &
+# Lane Example 1 and the one-crack slope, SPH and FEM at three resolutions each, GCI per study
+# and the two solvers compared (gci_study.py). Writes OUT/<slope>_<solver>.json and
+# OUT/<slope>_comparison.json; reruns reuse finished runs in OUT/work.
+#   run_studies.sh BUILD_DIR OUT_DIR
+# Exit 1 when a run fails or when, on a slope, the extrapolated FOS of the two solvers differ
+# by more than 0.02 or by more than their combined GCI.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+scenes=$(cd "$here/../scenes" && pwd)
+build=$(cd "${1:?usage: run_studies.sh BUILD_DIR OUT_DIR}" && pwd)
+out=${2:?usage: run_studies.sh BUILD_DIR OUT_DIR}
+mkdir -p "$out/work"
+py=/usr/bin/python3
+study() {  # slope scene solver values...
+  local slope=$1 scene=$2 solver=$3; shift 3
+  local t0=$SECONDS
+  "$py" "$here/gci_study.py" --build "$build" --scene "$scenes/$scene" --solver "$solver" --values "$@" \
+    --work "$out/work/${slope}_$solver" --out "$out/${slope}_$solver.json" > /dev/null
+  echo "gci_studies: $slope $solver ($*) in $((SECONDS - t0)) s"
+}
+study gl griffiths_lane_ex1.toml sph 1.0 0.7 0.5
+study gl griffiths_lane_ex1.toml fem 2.0 1.0 0.5
+study one_crack slope_one_crack.toml sph 0.16 0.08 0.04
+study one_crack slope_one_crack.toml fem 0.2 0.1 0.05
+status=0
+for slope in gl one_crack; do
+  "$py" "$here/gci_study.py" --compare "$out/${slope}_sph.json" "$out/${slope}_fem.json" \
+    --out "$out/${slope}_comparison.json" > /dev/null
+  "$py" - "$out" "$slope" <<'PY' || status=1
+import json, os, sys
+out, slope = sys.argv[1:3]
+c = json.load(open(os.path.join(out, f"{slope}_comparison.json")))
+for s in ("sph", "fem"):
+    g = c[s]
+    print(f"{slope} {s.upper()}: h {g['h']} FOS {[round(f, 4) for f in g['f']]} order {g['observed_order']:.2f} "
+          f"({g['convergence']}), extrapolated {g['extrapolated']}, GCI {g['gci_fine']}")
+if "extrapolated_difference" not in c:
+    print(f"{slope}: FAIL: {c['verdict']}")
+    sys.exit(1)
+ok = c["within_0_02"] and c["within_combined_gci"]
+print(f"{slope}: |SPH - FEM| extrapolated = {c['extrapolated_difference']:.4f} (<= 0.02: {c['within_0_02']}; "
+      f"combined GCI {c['combined_gci']:.4f}: within {c['within_combined_gci']})  {'PASS' if ok else 'FAIL'}")
+sys.exit(0 if ok else 1)
+PY
+done
+exit $status
