@@ -3,8 +3,8 @@
 #   reports/test_report.sh BUILD_DIR WORK_DIR
 # 1. reports/run_comparison.sh WORK_DIR/results --quick --jobs 2 (about 30-60 s on 2 cores);
 # 2. make_report.py into WORK_DIR/report: it fails on any figure drawn without data;
-# 3. figures.json: every figure "ok" (drawn, with data). Allowed "not_available": benchmarks
-#    when the build has no bench_neighbours;
+# 3. figures.json: every figure "ok" (drawn, with data). Allowed "not_available": convergence
+#    (one resolution per solver here) and benchmarks when the build has no bench_neighbours;
 # 4. index.html references every drawn PNG, and each PNG is non-trivial;
 # 5. reports/check_report.sh (headless chromium, screenshot not blank); skipped with a notice
 #    when chromium is not installed.
@@ -17,7 +17,9 @@ rm -rf "$work"; mkdir -p "$work"
 "$src/reports/run_comparison.sh" "$work/results" --quick --jobs 2 --build "$build" || {
   echo "test_report: run_comparison.sh --quick failed"; exit 1; }
 /usr/bin/python3 "$src/reports/make_report.py" "$work/results" "$work/report"
-allowed=()
+# The quick fixture runs one resolution per solver and slope, so the convergence figure (three
+# resolutions) has no data there; the full campaign draws it.
+allowed=(convergence)
 [ -x "$build/bin/bench_neighbours" ] || allowed+=(benchmarks)
 /usr/bin/python3 - "$work/report" "${allowed[@]}" <<'PY'
 import json, os, sys

@@ -8,7 +8,9 @@ discretization in CFD applications", J. Fluids Eng. 130):
                        (fixed-point iteration; q = 0 for a constant ratio)
     extrapolated:      f_ext = (r21^p f1 - f2) / (r21^p - 1)
     GCI (fine):        GCI21 = Fs |(f1 - f2) / f1| / (r21^p - 1),  Fs = 1.25 for three grids
-s < 0 is oscillatory convergence; e21 = 0 means the two finer solutions agree to the digit.
+s < 0 is oscillatory convergence: the order is reported, but there is no extrapolation and no
+GCI (the three-grid estimate assumes the asymptotic, monotonic range); e21 = 0 or e32 = 0 means
+two solutions agree to the digit, and no order can be observed.
 """
 import math
 
@@ -36,7 +38,7 @@ def gci(h, f, fs=1.25):
     p, s = observed_order(f1, f2, f3, r21, r32)
     out = {"h": [h1, h2, h3], "f": [f1, f2, f3], "r21": r21, "r32": r32, "observed_order": p,
            "convergence": "none" if math.isnan(p) else ("monotonic" if s > 0 else "oscillatory")}
-    if math.isnan(p) or p <= 0:
+    if math.isnan(p) or p <= 0 or s < 0:
         out.update(extrapolated=None, gci_fine=None, band=None)
         return out
     rp = r21 ** p

@@ -27,6 +27,6 @@ for f0, c, p, hs in [(1.4, 0.3, 2.0, (0.5, 1.0, 2.0)), (3.5, -0.2, 1.0, (0.04, 0
     check(f"GCI/(|f1-f0|/|f1|) = 1.25  {tag}", r["gci_fine"] / (abs(fine - f0) / abs(fine)), 1.25, 1e-9)
 osc = gci((1, 2, 4), [1.0, 1.1, 0.95])
 print(f"oscillatory sequence: {osc['convergence']}, order {osc['observed_order']:.3f}")
-failures += osc["convergence"] != "oscillatory"
+failures += osc["convergence"] != "oscillatory" or osc["extrapolated"] is not None
 print(f"{'PASSED' if failures == 0 else 'FAILED'}: {failures} failure(s)")
 sys.exit(1 if failures else 0)
