@@ -1,5 +1,5 @@
 # The scene module: parsing and validation of scene files, shared by both solvers.
-add_library(slope_scene STATIC scene_reader.cpp scene_rules.cpp strength.cpp)
+add_library(slope_scene STATIC scene_reader.cpp scene_rules.cpp strength.cpp toml_precheck.cpp)
 target_include_directories(slope_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slope_scene PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(slope_scene PRIVATE ${SLOPE_WARNINGS})

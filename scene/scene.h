@@ -136,6 +136,9 @@ struct Scene {
 // Reads and validates a scene file. `overrides` are TOML assignments ("sph.dx = 0.08") applied
 // on top of the file before validation. Throws SceneError naming the file and key.
 Scene read_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+// The same from the file's text (`path` names it in messages): the entry of the fuzz target.
+Scene read_scene_text(const std::string& text, const std::string& path,
+                      const std::vector<std::string>& overrides = {});
 
 // Geometry queries shared by both solvers.
 struct BoundingBox {

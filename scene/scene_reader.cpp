@@ -4,6 +4,7 @@
 // SceneError naming the file and the dotted key. Overrides ("sph.dx = 0.08") are merged into
 // the parsed table before validation, so they obey the same rules.
 #include "scene.h"
+#include "toml_precheck.h"
 
 #include <toml++/toml.h>
 
@@ -471,7 +472,6 @@ double Scene::height() const {
 }
 
 Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  toml::table root;
   {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -484,8 +484,23 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
       throw SceneError(path, "<file>", "is larger than 16 MiB (" + std::to_string(size) + " bytes), not a scene file");
     if (!std::ifstream(path).good()) throw SceneError(path, "<file>", "cannot be opened for reading");
   }
+  std::string text;
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (!in.good() && !in.eof()) throw SceneError(path, "<file>", "cannot be read");
+    text = buffer.str();
+  }
+  return read_scene_text(text, path, overrides);
+}
+
+Scene read_scene_text(const std::string& text, const std::string& path, const std::vector<std::string>& overrides) {
+  toml::table root;
+  check_toml_text(text, path, "<syntax>");
+  for (const std::string& o : overrides) check_toml_text(o, path, "--set '" + o + "'");
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     std::ostringstream msg;
     msg << e.description() << " (line " << e.source().begin.line << ")";

@@ -9,7 +9,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev libhdf5-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libnanoflann-dev
-  valgrind openmpi-bin libopenmpi-dev
+  valgrind openmpi-bin libopenmpi-dev clang libclang-rt-14-dev
   python3-matplotlib python3-h5py python3-numpy chromium
 )
 if [ "${1:-}" != "--no-fem" ]; then

@@ -84,6 +84,12 @@ if(SLOPE_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   set_tests_properties(fos_mpi_two_ranks PROPERTIES LABELS "quick;mpi" TIMEOUT 300)
 endif()
 
+# The scene reader under libFuzzer with ASan + UBSan (clang, built by the script): 30 s in the
+# quick suite (about 50 s with the build); skipped (77) without clang's libFuzzer runtime.
+add_test(NAME fuzz_scene_reader
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${CMAKE_BINARY_DIR}/fuzz --runs 150000)
+set_tests_properties(fuzz_scene_reader PROPERTIES LABELS "quick;fuzz" TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 # Solution verification of the factor of safety (Roache's GCI): the arithmetic on manufactured
 # sequences (quick) and the studies of both solvers on both slopes (full, about 20 minutes).
 add_test(NAME gci_arithmetic COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/convergence/test_gci.py)
