@@ -48,6 +48,7 @@ gtest_discover_tests(test_fem_cli NO_PRETTY_VALUES PROPERTIES LABELS quick TIMEO
 # Factors of safety against published values: Griffiths & Lane Example 1 (quick), its mesh
 # refinement (full).
 slope_fem_cli_test(test_fem_fos)
+target_include_directories(test_fem_fos PRIVATE ${PROJECT_SOURCE_DIR}/reference_solutions)
 add_test(NAME fem_griffiths_lane_fos COMMAND test_fem_fos --gtest_filter=FemFactorOfSafety.*)
 set_tests_properties(fem_griffiths_lane_fos PROPERTIES LABELS quick TIMEOUT 300)
 add_test(NAME fem_griffiths_lane_refinement COMMAND test_fem_fos --gtest_filter=FemFactorOfSafetyFull.*)

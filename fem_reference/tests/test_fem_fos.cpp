@@ -10,12 +10,22 @@
 //   allowed) and the FOS does not rise by more than the bisection tolerance from one mesh to the
 //   next finer one (the published FE results drift down with refinement).
 #include "fem_cli.h"
+#include "published_values.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
 using namespace fem_cli;
+
+namespace {
+
+// The published FE band of Example 1 (published_values.h), widened as the header comment says.
+const double kFeLow = slope::published::griffiths_lane_fe_low.value;    // 1.36
+const double kFeHigh = slope::published::griffiths_lane_fe_high.value;  // 1.42
+const double kMeshDrift = 0.03;
+
+}  // namespace
 
 namespace {
 
@@ -52,10 +62,11 @@ TEST(FemFactorOfSafety, GriffithsLaneExample1) {
   ASSERT_TRUE(j.at("bracketed").get<bool>()) << j.value("message", "");
   const double fos = j.at("fos").get<double>();
   const double lo = j.at("bracket")[0].get<double>(), hi = j.at("bracket")[1].get<double>();
-  std::printf("FOS measured %.4f, tolerance [1.33, 1.42]; bracket width %.4f <= %.4f\n", fos, hi - lo,
+  std::printf("FOS measured %.4f, tolerance [%.2f, %.2f]; bracket width %.4f <= %.4f\n", fos, kFeLow - kMeshDrift,
+              kFeHigh, hi - lo,
               j.at("plan").at("tolerance").get<double>());
-  EXPECT_GE(fos, 1.33);
-  EXPECT_LE(fos, 1.42);
+  EXPECT_GE(fos, kFeLow - kMeshDrift);
+  EXPECT_LE(fos, kFeHigh);
   EXPECT_LE(hi - lo, j.at("plan").at("tolerance").get<double>() + 1e-12);
   std::printf("displacement-jump signal: %s\n", j.at("details").at("displacement_signal").dump().c_str());
   ASSERT_FALSE(j.at("failure_surface").is_null());
@@ -79,8 +90,8 @@ TEST(FemFactorOfSafetyFull, GriffithsLaneRefinement) {
   std::printf("| h (m) | FOS |\n|---|---|\n");
   for (const Row& r : rows) std::printf("| %g | %.4f |\n", r.h, r.fos);
   for (const Row& r : rows) {
-    EXPECT_GE(r.fos, 1.33) << "h = " << r.h;
-    EXPECT_LE(r.fos, 1.45) << "h = " << r.h;
+    EXPECT_GE(r.fos, kFeLow - kMeshDrift) << "h = " << r.h;
+    EXPECT_LE(r.fos, kFeHigh + kMeshDrift) << "h = " << r.h;
   }
   for (size_t k = 1; k < rows.size(); ++k)
     EXPECT_LE(rows[k].fos, rows[k - 1].fos + 0.01) << "h = " << rows[k].h << " vs " << rows[k - 1].h;

@@ -1,5 +1,6 @@
 #include "checkpoint.h"
 
+#include "byte_buffer.h"
 #include "state_io.h"
 
 #include <cstdint>
@@ -16,51 +17,15 @@ namespace {
 constexpr uint64_t kMagic = 0x3154504B'43485053ull;  // "SPHCKPT1"
 constexpr uint32_t kVersion = 1;
 
-struct Out {
-  template <typename T>
-  void value(const T& v) {
-    const char* c = reinterpret_cast<const char*>(&v);
-    b.insert(b.end(), c, c + sizeof(T));
-  }
-  void text(const std::string& s) {
-    value<uint64_t>(s.size());
-    b.insert(b.end(), s.begin(), s.end());
-  }
-  std::vector<char> b;
-};
-
-struct In {
-  template <typename T>
-  T value() {
-    need(sizeof(T));
-    T v;
-    std::memcpy(&v, b.data() + pos, sizeof(T));
-    pos += sizeof(T);
-    return v;
-  }
-  std::string text() {
-    const size_t n = value<uint64_t>();
-    need(n);
-    std::string s(b.data() + pos, n);
-    pos += n;
-    return s;
-  }
-  void need(size_t n) const {
-    if (n > b.size() - pos) throw std::runtime_error("checkpoint: truncated");
-  }
-  std::vector<char> b;
-  size_t pos = 0;
-};
-
 }  // namespace
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
-  Out o;
+  ByteWriter o;
   o.value(kMagic);
   o.value(kVersion);
   const std::vector<char> state = pack_state(c.state);
   o.value<uint64_t>(state.size());
-  o.b.insert(o.b.end(), state.begin(), state.end());
+  o.raw(state);
   o.text(c.scene_name);
   o.value(c.dx);
   o.value<int32_t>(c.stage);
@@ -89,7 +54,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   const std::string tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw std::runtime_error("cannot write " + tmp);
-  const bool ok = std::fwrite(o.b.data(), 1, o.b.size(), f) == o.b.size();
+  const bool ok = std::fwrite(o.bytes.data(), 1, o.bytes.size(), f) == o.bytes.size();
   if (std::fclose(f) != 0 || !ok) throw std::runtime_error("cannot write " + tmp);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
 }
@@ -97,16 +62,14 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
 Checkpoint read_checkpoint(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw std::runtime_error("cannot read " + path);
-  In in;
-  in.b.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  const std::vector<char> bytes{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+  ByteReader in(bytes, "checkpoint");
   try {
     if (in.value<uint64_t>() != kMagic) throw std::runtime_error("not a slope-sph checkpoint");
     if (in.value<uint32_t>() != kVersion) throw std::runtime_error("checkpoint version not understood");
     Checkpoint c;
     const size_t n = in.value<uint64_t>();
-    in.need(n);
-    c.state = unpack_state(std::vector<char>(in.b.begin() + in.pos, in.b.begin() + in.pos + n));
-    in.pos += n;
+    c.state = unpack_state(in.raw(n));
     c.scene_name = in.text();
     c.dx = in.value<double>();
     c.stage = in.value<int32_t>();
@@ -128,7 +91,7 @@ Checkpoint read_checkpoint(const std::string& path) {
       c.snapshot_dummy_counts.push_back(in.value<uint64_t>());
     }
     for (size_t k = 0, m = in.value<uint64_t>(); k < m; ++k) c.field_names.push_back(in.text());
-    if (in.pos != in.b.size()) throw std::runtime_error("trailing bytes");
+    if (!in.done()) throw std::runtime_error("trailing bytes");
     return c;
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path + ": " + e.what());
