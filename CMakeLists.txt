@@ -13,6 +13,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SLOPE_BUILD_FEM "Build the deal.II FEM reference (fem_reference/)" ON)
 option(SLOPE_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(SLOPE_WITH_MPI "Use MPI where found (slope-sph fos over MPI ranks); without it the programs are serial" ON)
+option(SLOPE_SANITIZE "Instrument every target with AddressSanitizer and UndefinedBehaviorSanitizer (./test.sh sanitize)" OFF)
+
+# Sanitizers: every error is fatal (-fno-sanitize-recover), so a finding fails its test.
+if(SLOPE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 set(SLOPE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 

@@ -68,7 +68,7 @@ int run_main(int argc, char** argv) {
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)");
   run->add_flag("--quiet", quiet, "no progress lines");
   run->add_flag("--no-fields", no_fields, "do not write fields.h5");
-  run->add_flag("--resume", resume, "continue from DIR/checkpoint.bin");
+  run->add_flag("--resume", resume, "continue from DIR/checkpoint.h5");
 
   int parallel = 0;
   CLI::App* fos = app.add_subcommand("fos", "factor of safety by strength reduction (fos.json)");

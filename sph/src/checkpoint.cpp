@@ -1,97 +1,153 @@
 #include "checkpoint.h"
 
-#include "byte_buffer.h"
-#include "state_io.h"
+#include "hdf5_io.h"
 
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <iterator>
+#include <sstream>
 #include <stdexcept>
 
 namespace sph {
 
 namespace {
 
-constexpr uint64_t kMagic = 0x3154504B'43485053ull;  // "SPHCKPT1"
-constexpr uint32_t kVersion = 1;
+constexpr const char* kFormat = "slope-sph-checkpoint/1";
+
+// An open HDF5 file, closed at scope exit.
+struct File {
+  hid_t id = -1;
+  ~File() {
+    if (id >= 0) H5Fclose(id);
+  }
+};
+
+std::string join(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ",") + n;
+  return s;
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
+  return out;
+}
+
+void write_solver_state(hid_t file, const SphSolver::State& s) {
+  const h5::Group g = h5::Group::create(file, "solver");
+  h5::write_attribute(g.id(), "time", s.time);
+  h5::write_attribute<int64_t>(g.id(), "steps", s.steps);
+  h5::write_attribute(g.id(), "last_dt", s.last.dt);
+  h5::write_attribute(g.id(), "last_vmax", s.last.vmax);
+  h5::write_attribute(g.id(), "last_amax", s.last.amax);
+  h5::write_attribute<uint64_t>(g.id(), "particles", s.particles.size());
+  Particles& p = const_cast<Particles&>(s.particles);  // the visitors are non-const; only read here
+  auto write = [&](const char* name, const auto& v) { h5::write_vector(g.id(), name, v); };
+  p.for_each_double_field(write);
+  p.for_each_integer_field(write);
+}
+
+SphSolver::State read_solver_state(hid_t file) {
+  const h5::Group g = h5::Group::open(file, "solver");
+  SphSolver::State s;
+  s.time = h5::read_attribute<double>(g.id(), "time");
+  s.steps = static_cast<long>(h5::read_attribute<int64_t>(g.id(), "steps"));
+  s.last.dt = h5::read_attribute<double>(g.id(), "last_dt");
+  s.last.vmax = h5::read_attribute<double>(g.id(), "last_vmax");
+  s.last.amax = h5::read_attribute<double>(g.id(), "last_amax");
+  const size_t n = h5::read_attribute<uint64_t>(g.id(), "particles");
+  auto read = [&](const char* name, auto& v) {
+    v.resize(n);
+    h5::read_raw(g.id(), name, h5::native_type<typename std::decay_t<decltype(v)>::value_type>(), n, v.data());
+  };
+  s.particles.for_each_double_field(read);
+  s.particles.for_each_integer_field(read);
+  return s;
+}
 
 }  // namespace
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
-  ByteWriter o;
-  o.value(kMagic);
-  o.value(kVersion);
-  const std::vector<char> state = pack_state(c.state);
-  o.value<uint64_t>(state.size());
-  o.raw(state);
-  o.text(c.scene_name);
-  o.value(c.dx);
-  o.value<int32_t>(c.stage);
-  o.value(c.next_output);
-  o.value(c.next_check);
-  o.value(c.dt_min);
-  o.value(c.dt_max);
-  o.value<int64_t>(c.particle_steps);
-  o.value(c.wall_before_s);
-  o.value<uint8_t>(c.has_tracker ? 1 : 0);
-  o.value(c.peak_energy);
-  o.value<uint64_t>(c.events.size());
-  for (const auto& [name, t] : c.events) {
-    o.text(name);
-    o.value(t);
-  }
-  o.value<uint64_t>(c.snapshot_times.size());
-  for (size_t k = 0; k < c.snapshot_times.size(); ++k) {
-    o.value(c.snapshot_times[k]);
-    o.value<uint64_t>(c.snapshot_counts.at(k));
-    o.value<uint64_t>(c.snapshot_dummy_counts.at(k));
-  }
-  o.value<uint64_t>(c.field_names.size());
-  for (const auto& f : c.field_names) o.text(f);
-
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot write " + tmp);
-  const bool ok = std::fwrite(o.bytes.data(), 1, o.bytes.size(), f) == o.bytes.size();
-  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("cannot write " + tmp);
+  try {
+    File f;
+    f.id = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (f.id < 0) throw std::runtime_error("cannot create the file");
+    h5::write_string_attribute(f.id, "format", kFormat);
+    h5::write_string_attribute(f.id, "scene", c.scene_name);
+    h5::write_attribute(f.id, "dx", c.dx);
+    h5::write_attribute<int32_t>(f.id, "stage", c.stage);
+    h5::write_attribute(f.id, "next_output", c.next_output);
+    h5::write_attribute(f.id, "next_check", c.next_check);
+    h5::write_attribute(f.id, "dt_min", c.dt_min);
+    h5::write_attribute(f.id, "dt_max", c.dt_max);
+    h5::write_attribute<int64_t>(f.id, "particle_steps", c.particle_steps);
+    h5::write_attribute(f.id, "wall_before_s", c.wall_before_s);
+    h5::write_attribute<uint8_t>(f.id, "has_tracker", c.has_tracker ? 1 : 0);
+    h5::write_attribute(f.id, "peak_energy", c.peak_energy);
+    write_solver_state(f.id, c.state);
+    {
+      const h5::Group g = h5::Group::create(f.id, "failure_events");
+      for (const auto& [name, t] : c.events) h5::write_attribute(g.id(), name, t);
+    }
+    {
+      const h5::Group g = h5::Group::create(f.id, "snapshots");
+      h5::write_vector(g.id(), "time", c.snapshot_times);
+      std::vector<uint64_t> counts(c.snapshot_counts.begin(), c.snapshot_counts.end());
+      std::vector<uint64_t> dummy(c.snapshot_dummy_counts.begin(), c.snapshot_dummy_counts.end());
+      h5::write_vector(g.id(), "count", counts);
+      h5::write_vector(g.id(), "dummy_count", dummy);
+      h5::write_string_attribute(g.id(), "fields", join(c.field_names));
+    }
+    if (H5Fflush(f.id, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("cannot flush the file");
+  } catch (const std::runtime_error& e) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + tmp + ": " + e.what());
+  }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("cannot read " + path);
-  const std::vector<char> bytes{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-  ByteReader in(bytes, "checkpoint");
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  if (std::FILE* probe = std::fopen(path.c_str(), "rb")) {
+    std::fclose(probe);
+  } else {
+    throw std::runtime_error("cannot read " + path);
+  }
   try {
-    if (in.value<uint64_t>() != kMagic) throw std::runtime_error("not a slope-sph checkpoint");
-    if (in.value<uint32_t>() != kVersion) throw std::runtime_error("checkpoint version not understood");
+    File f;
+    f.id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f.id < 0) throw std::runtime_error("not an HDF5 file (truncated or damaged)");
+    if (H5Aexists(f.id, "format") <= 0 || h5::read_string_attribute(f.id, "format") != kFormat)
+      throw std::runtime_error(std::string("not a slope-sph checkpoint of format ") + kFormat);
     Checkpoint c;
-    const size_t n = in.value<uint64_t>();
-    c.state = unpack_state(in.raw(n));
-    c.scene_name = in.text();
-    c.dx = in.value<double>();
-    c.stage = in.value<int32_t>();
-    c.next_output = in.value<double>();
-    c.next_check = in.value<double>();
-    c.dt_min = in.value<double>();
-    c.dt_max = in.value<double>();
-    c.particle_steps = static_cast<long>(in.value<int64_t>());
-    c.wall_before_s = in.value<double>();
-    c.has_tracker = in.value<uint8_t>() != 0;
-    c.peak_energy = in.value<double>();
-    for (size_t k = 0, m = in.value<uint64_t>(); k < m; ++k) {
-      std::string name = in.text();
-      c.events[name] = in.value<double>();
+    c.scene_name = h5::read_string_attribute(f.id, "scene");
+    c.dx = h5::read_attribute<double>(f.id, "dx");
+    c.stage = h5::read_attribute<int32_t>(f.id, "stage");
+    c.next_output = h5::read_attribute<double>(f.id, "next_output");
+    c.next_check = h5::read_attribute<double>(f.id, "next_check");
+    c.dt_min = h5::read_attribute<double>(f.id, "dt_min");
+    c.dt_max = h5::read_attribute<double>(f.id, "dt_max");
+    c.particle_steps = static_cast<long>(h5::read_attribute<int64_t>(f.id, "particle_steps"));
+    c.wall_before_s = h5::read_attribute<double>(f.id, "wall_before_s");
+    c.has_tracker = h5::read_attribute<uint8_t>(f.id, "has_tracker") != 0;
+    c.peak_energy = h5::read_attribute<double>(f.id, "peak_energy");
+    c.state = read_solver_state(f.id);
+    {
+      const h5::Group g = h5::Group::open(f.id, "failure_events");
+      for (const std::string& name : h5::attribute_names(g.id())) c.events[name] = h5::read_attribute<double>(g.id(), name);
     }
-    for (size_t k = 0, m = in.value<uint64_t>(); k < m; ++k) {
-      c.snapshot_times.push_back(in.value<double>());
-      c.snapshot_counts.push_back(in.value<uint64_t>());
-      c.snapshot_dummy_counts.push_back(in.value<uint64_t>());
+    {
+      const h5::Group g = h5::Group::open(f.id, "snapshots");
+      c.snapshot_times = h5::read_vector<double>(g.id(), "time");
+      for (uint64_t n : h5::read_vector<uint64_t>(g.id(), "count")) c.snapshot_counts.push_back(n);
+      for (uint64_t n : h5::read_vector<uint64_t>(g.id(), "dummy_count")) c.snapshot_dummy_counts.push_back(n);
+      c.field_names = split(h5::read_string_attribute(g.id(), "fields"));
+      if (c.snapshot_counts.size() != c.snapshot_times.size() || c.snapshot_dummy_counts.size() != c.snapshot_times.size())
+        throw std::runtime_error("snapshot lists of different lengths");
     }
-    for (size_t k = 0, m = in.value<uint64_t>(); k < m; ++k) c.field_names.push_back(in.text());
-    if (!in.done()) throw std::runtime_error("trailing bytes");
     return c;
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path + ": " + e.what());

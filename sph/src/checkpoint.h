@@ -1,15 +1,19 @@
 // Checkpoints of `slope-sph run`: everything the run loop needs to continue a killed run so
 // that it ends bit for bit where an uninterrupted run ends.
 //
-// This module owns the byte layout of DIR/checkpoint.bin:
-//   "SPHCKPT1" (u64 magic), u32 version, u64 length + the packed solver state (state_io.h:
-//   particles, time, steps, last diagnostics), then the run loop's own state: scene name, dx,
-//   stage (0 geostatic, 1 run), next snapshot time, next failure-check time, dt min/max,
-//   particle-step counter, wall seconds spent before, the failure tracker's events and peak
-//   kinetic energy, and the snapshots already in fields.h5 (time, real and dummy counts, field
-//   names). Doubles are stored as raw bytes (infinities included). The packed state comes
-//   first so that a reader can compare states without knowing the rest.
-// Written to DIR/checkpoint.bin.tmp, then renamed: a reader never sees half a checkpoint.
+// This module owns the layout of DIR/checkpoint.h5 (HDF5, native types, so every double comes
+// back with the same bits):
+//   /                 attributes format ("slope-sph-checkpoint/1"), scene, dx, stage (0
+//                     geostatic, 1 run), next_output, next_check, dt_min, dt_max,
+//                     particle_steps, wall_before_s (wall seconds spent before), has_tracker,
+//                     peak_energy
+//   /solver           attributes time, steps, last_dt, last_vmax, last_amax; one dataset per
+//                     particle field, by the name Particles gives it (every double and integer
+//                     field: the whole solver state)
+//   /failure_events  one attribute per failure-path event: its name, the time it happened
+//   /snapshots        datasets time, count, dummy_count of the snapshots already in fields.h5;
+//                     attribute fields (their field names, comma-separated)
+// Written to DIR/checkpoint.h5.tmp, then renamed: a reader never sees half a checkpoint.
 #pragma once
 
 #include "sph_solver.h"
@@ -39,7 +43,8 @@ struct Checkpoint {
 
 // Writes atomically (temporary file, rename); throws std::runtime_error naming the path.
 void write_checkpoint(const std::string& path, const Checkpoint& c);
-// Throws std::runtime_error when the file is missing, truncated or not a checkpoint.
+// Throws std::runtime_error naming the path when the file is missing, unreadable, truncated or
+// not a checkpoint of this format.
 Checkpoint read_checkpoint(const std::string& path);
 
 }  // namespace sph

@@ -1,6 +1,6 @@
 #include "field_writer.h"
 
-#include <hdf5.h>
+#include "hdf5_io.h"
 
 #include <cmath>
 #include <cstdio>
@@ -17,17 +17,6 @@ std::string snapshot_name(size_t k) {
   std::ostringstream s;
   s << "snapshot_" << std::setw(4) << std::setfill('0') << k;
   return s.str();
-}
-
-void write_dataset(hid_t group, const std::string& name, const std::vector<double>& v) {
-  const hsize_t n = v.size();
-  hid_t space = H5Screate_simple(1, &n, nullptr);
-  hid_t set = H5Dcreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT,
-                         H5P_DEFAULT);
-  if (set < 0) throw std::runtime_error("HDF5: cannot create dataset " + name);
-  if (n > 0) H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Dclose(set);
-  H5Sclose(space);
 }
 
 // The fields written for each particle group, by name.
@@ -122,17 +111,12 @@ void FieldWriter::write(const Particles& p, double time) {
   const std::string name = snapshot_name(times_.size());
   hid_t group = H5Gcreate2(static_cast<hid_t>(file_), name.c_str(), H5P_DEFAULT, H5P_DEFAULT,
                            H5P_DEFAULT);
-  {
-    hid_t space = H5Screate(H5S_SCALAR);
-    hid_t attr = H5Acreate2(group, "time", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(attr, H5T_NATIVE_DOUBLE, &time);
-    H5Aclose(attr);
-    H5Sclose(space);
-  }
+  if (group < 0) throw std::runtime_error("HDF5: cannot create group " + name);
+  h5::write_attribute(group, "time", time);
   size_t count = 0;
   std::vector<std::string> names;
   for_each_output_field(p, Kind::real, [&](const char* field, const std::vector<double>& v) {
-    write_dataset(group, field, v);
+    h5::write_vector(group, field, v);
     count = v.size();
     names.emplace_back(field);
   });
@@ -140,7 +124,7 @@ void FieldWriter::write(const Particles& p, double time) {
   if (with_dummies_) {
     hid_t dg = H5Gcreate2(group, "dummy", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     for_each_output_field(p, Kind::dummy, [&](const char* field, const std::vector<double>& v) {
-      write_dataset(dg, field, v);
+      h5::write_vector(dg, field, v);
       dcount = v.size();
     });
     H5Gclose(dg);

@@ -71,7 +71,7 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
   SphSolver solver(scene);
   solver.setup();
 
-  const std::string checkpoint_path = opt.out_dir.empty() ? std::string() : opt.out_dir + "/checkpoint.bin";
+  const std::string checkpoint_path = opt.out_dir.empty() ? std::string() : opt.out_dir + "/checkpoint.h5";
   Checkpoint resumed;
   if (opt.resume) {
     if (checkpoint_path.empty()) throw ResumeError("--resume needs an output directory");

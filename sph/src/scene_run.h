@@ -5,13 +5,13 @@
 //   fields.h5 / fields.xdmf  particle fields at the scene's output times (as they go)
 //   summary.json             scene, particle counts, steps, wall time, final state and, for
 //                            verification scenes, the measured error figures
-//   checkpoint.bin           the state to continue from (checkpoint.h), every
+//   checkpoint.h5           the state to continue from (checkpoint.h), every
 //                            sph.checkpoint_interval s of wall time, on SIGINT/SIGTERM and at the end
 // A diverging run stops with a message; what was written stays, summary.json says "diverged".
 // SIGINT or SIGTERM (while run_scene runs with an output directory): the run stops after the
-// step under way, writes checkpoint.bin and summary.json (status "interrupted", "signal": the
+// step under way, writes checkpoint.h5 and summary.json (status "interrupted", "signal": the
 // number) and returns; the caller exits 128 + signal. A second signal kills at once.
-// Resuming (RunOptions::resume) continues from out_dir/checkpoint.bin and ends bit for bit
+// Resuming (RunOptions::resume) continues from out_dir/checkpoint.h5 and ends bit for bit
 // where the uninterrupted run ends; fields.h5 is reopened and appended to (snapshots the killed
 // run wrote after its checkpoint are replaced).
 #pragma once
@@ -29,7 +29,7 @@ struct RunOptions {
   std::string out_dir;        // must exist; empty: write nothing
   bool write_fields = true;
   bool quiet = false;         // no progress lines
-  bool resume = false;        // continue from out_dir/checkpoint.bin
+  bool resume = false;        // continue from out_dir/checkpoint.h5
 };
 
 // A checkpoint that cannot be resumed from (missing, unreadable, another scene).

@@ -4,9 +4,9 @@
 2. The same run, killed with SIGKILL once a checkpoint exists; its fields.h5 must open with
    h5py and every snapshot in it must be whole (FieldWriter flushes after each snapshot).
 3. `--resume`, stopped with SIGTERM once it has written a new checkpoint: exit 143,
-   summary.json status "interrupted", checkpoint.bin written.
+   summary.json status "interrupted", checkpoint.h5 written.
 4. `--resume` again, to the end.
-The final state (the packed solver state in the final checkpoint.bin), every snapshot of
+The final state (every dataset and attribute of /solver in the final checkpoint.h5), every snapshot of
 fields.h5 (times and datasets) and summary.json's steps, dt, final, failure (events of a plastic
 scene) and verification figures must equal the reference's bit for bit.
 Usage: checkpoint_resume.py SLOPE_SPH SCENE WORK_DIR [--set KEY=VALUE ...]
@@ -16,7 +16,6 @@ import json
 import os
 import shutil
 import signal
-import struct
 import subprocess
 import sys
 import time
@@ -30,14 +29,19 @@ def fail(msg):
     sys.exit(1)
 
 
-def packed_state(path):
-    """The packed solver state of a checkpoint (checkpoint.h: magic, version, length, state)."""
-    with open(path, "rb") as f:
-        b = f.read()
-    if b[:8] != b"SPHCKPT1":
-        fail(f"{path}: not a checkpoint")
-    (n,) = struct.unpack_from("<Q", b, 12)
-    return b[20:20 + n]
+def solver_state(path):
+    """{name: bytes} of every attribute and dataset of a checkpoint's /solver group
+    (checkpoint.h), and the number of bytes they hold."""
+    out = {}
+    with h5py.File(path, "r") as f:
+        if f.attrs.get("format") != b"slope-sph-checkpoint/1" and f.attrs.get("format") != "slope-sph-checkpoint/1":
+            fail(f"{path}: not a slope-sph checkpoint")
+        g = f["solver"]
+        for k, v in g.attrs.items():
+            out["@" + k] = np.asarray(v).tobytes()
+        for k, d in g.items():
+            out[k] = np.asarray(d[()]).tobytes()
+    return out, sum(len(b) for b in out.values())
 
 
 def snapshots(path):
@@ -81,7 +85,7 @@ def main():
         fail(p.stderr)
 
     # SIGKILL once a checkpoint exists (and a little later, so that work after it is lost).
-    ckpt = os.path.join(cut, "checkpoint.bin")
+    ckpt = os.path.join(cut, "checkpoint.h5")
     p = subprocess.Popen(base + ["--out", cut], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     wait_for_new_checkpoint(p, ckpt, -1, 0.1)
     p.send_signal(signal.SIGKILL)
@@ -94,10 +98,8 @@ def main():
     for g, (t, data) in killed.items():
         if len(data) == 0:
             fail(f"fields.h5 of the killed run: {g} is empty")
-    with open(ckpt, "rb") as f:
-        b = f.read()
-    (n,) = struct.unpack_from("<Q", b, 12)
-    (t_ckpt,) = struct.unpack_from("<d", b, 20 + 8)  # packed state: magic, then time
+    with h5py.File(ckpt, "r") as f:
+        t_ckpt = float(f["solver"].attrs["time"])
     print(f"killed (SIGKILL): checkpoint at t = {t_ckpt:.4f} s, fields.h5 opens with "
           f"{len(killed)} snapshots (last t = {max(t for t, _ in killed.values()):.3f} s)")
 
@@ -130,9 +132,12 @@ def main():
     for k in ["status", "steps", "simulated_time", "dt", "final", "failure", "verification"]:
         if a.get(k) != b.get(k):
             fail(f"summary.json {k}: {a.get(k)!r} != {b.get(k)!r}")
-    sa, sb = packed_state(os.path.join(ref, "checkpoint.bin")), packed_state(ckpt)
-    if sa != sb:
-        fail(f"final packed state differs ({len(sa)} and {len(sb)} bytes)")
+    (sa, na), (sb, nb) = solver_state(os.path.join(ref, "checkpoint.h5")), solver_state(ckpt)
+    if sorted(sa) != sorted(sb):
+        fail(f"final solver state: fields {sorted(sa)} != {sorted(sb)}")
+    for k in sa:
+        if sa[k] != sb[k]:
+            fail(f"final solver state: {k} differs")
     ra, rb = snapshots(os.path.join(ref, "fields.h5")), snapshots(os.path.join(cut, "fields.h5"))
     if list(ra) != list(rb):
         fail(f"fields.h5 snapshots {list(ra)} != {list(rb)}")
@@ -140,7 +145,7 @@ def main():
         if ra[g][0] != rb[g][0] or ra[g][1] != rb[g][1]:
             fail(f"fields.h5 {g} differs")
     print(f"resumed to the end: {b['steps']} steps, t = {b['simulated_time']} s; final state "
-          f"({len(sa)} bytes) and {len(ra)} snapshots of fields.h5 equal bit for bit")
+          f"({len(sa)} fields, {na} bytes) and {len(ra)} snapshots of fields.h5 equal bit for bit")
     return 0
 
 
