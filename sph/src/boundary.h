@@ -4,8 +4,14 @@
 // Their stress is either
 //  - treated (the paper's kernel interpolation, with the weight correction of Adami et al. 2012):
 //      sigma_d = sum_f W_df [sigma_f + rho_f (g . (x_f - x_d)) n n] / sum_f W_df
+//      rho_d   = sum_f W_df rho_f / sum_f W_df
 //    over the real particles f near dummy d, n the wall's outward normal; the correction adds
-//    the weight of the material between f and d to the normal stress on the wall;
+//    the weight of the material between f and d to the normal stress on the wall. The density
+//    follows the material's compression as the stress does (Adami et al. derive the wall
+//    density from the extrapolated pressure for the same reason): with the rest density the
+//    dummy's sigma_d / rho_d^2 term is weighted as if the material at the wall were
+//    uncompressed, which leaves a row oscillation of the stress near the wall (docs/sph_method.md,
+//    Boundary density). A dummy with no real neighbour keeps its density;
 //  - untreated: zero, the wall acting only through a Lennard-Jones repulsion (Monaghan 1994)
 //      a_i += D [(r0/r)^12 - (r0/r)^4] (x_i - x_d) / r^2,  r < r0 = dx,  D = |g| H,
 //    which gives the layered stress oscillation of the paper's Fig. 4B.
@@ -82,7 +88,7 @@ void DummyWallBoundary::update_stress(Particles& p, const CellList& cells,
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (size_t d = 0; d < n; ++d) {
     if (p.kind[d] != Kind::dummy) continue;
-    double sxx = 0, syy = 0, sxy = 0, szz = 0, wsum = 0;
+    double sxx = 0, syy = 0, sxy = 0, szz = 0, rho = 0, wsum = 0;
     if (treated()) {
       const double xd = p.x[d], yd = p.y[d], nnx = p.nx[d], nny = p.ny[d];
       cells.for_each_candidate(xd, yd, [&](uint32_t f) {
@@ -98,6 +104,7 @@ void DummyWallBoundary::update_stress(Particles& p, const CellList& cells,
         syy += w * (p.syy[f] + weight * nny * nny);
         sxy += w * (p.sxy[f] + weight * nnx * nny);
         szz += w * p.szz[f];
+        rho += w * p.rho[f];
         wsum += w;
       });
     }
@@ -107,6 +114,7 @@ void DummyWallBoundary::update_stress(Particles& p, const CellList& cells,
       p.syy[d] = syy * inv;
       p.sxy[d] = sxy * inv;
       p.szz[d] = szz * inv;
+      p.rho[d] = rho * inv;
     } else {
       p.sxx[d] = p.syy[d] = p.sxy[d] = p.szz[d] = 0.0;
     }

@@ -62,13 +62,34 @@ void for_each_output_field(const Particles& p, Kind kind, F&& f) {
   f("id", id);
 }
 
+// File access with a bounded metadata cache: HDF5 lets it grow to 32 MiB by default, which a
+// long run writing many snapshots would reach (the memory of the run then grows with its
+// snapshot count); kMetadataCacheBytes caps it.
+constexpr size_t kMetadataCacheBytes = 2u << 20;
+
+struct FileAccess {
+  hid_t id = H5Pcreate(H5P_FILE_ACCESS);
+  FileAccess() {
+    H5AC_cache_config_t config;
+    config.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+    if (H5Pget_mdc_config(id, &config) >= 0) {
+      config.set_initial_size = true;
+      config.initial_size = kMetadataCacheBytes / 2;
+      config.min_size = kMetadataCacheBytes / 4;
+      config.max_size = kMetadataCacheBytes;
+      H5Pset_mdc_config(id, &config);
+    }
+  }
+  ~FileAccess() { H5Pclose(id); }
+};
+
 }  // namespace
 
 FieldWriter::FieldWriter(const std::string& directory, bool with_dummies)
     : dir_(directory), with_dummies_(with_dummies) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const std::string path = dir_ + "/fields.h5";
-  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, FileAccess().id);
   if (file_ < 0) throw std::runtime_error("cannot create " + path);
 }
 
@@ -79,7 +100,7 @@ FieldWriter::FieldWriter(const std::string& directory, bool with_dummies, const 
       dummy_counts_(dummy_counts), field_names_(field_names) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const std::string path = dir_ + "/fields.h5";
-  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, FileAccess().id);
   bool ok = f >= 0;
   for (size_t k = 0; ok && k < times_.size(); ++k)
     ok = H5Lexists(f, snapshot_name(k).c_str(), H5P_DEFAULT) > 0;
@@ -99,7 +120,7 @@ FieldWriter::FieldWriter(const std::string& directory, bool with_dummies, const 
     *warning = "cannot reopen " + path + " with the " + std::to_string(times_.size()) +
                " snapshots of the checkpoint; kept as " + broken + ", new snapshots go to a new " + path;
   first_ = times_.size();
-  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, FileAccess().id);
   if (file_ < 0) throw std::runtime_error("cannot create " + path);
 }
 
@@ -139,7 +160,9 @@ void FieldWriter::write(const Particles& p, double time) {
 }
 
 void FieldWriter::write_xdmf() const {
-  std::ostringstream x;
+  // Streamed to the file: the index grows with the snapshots, the memory does not.
+  const std::string path = dir_ + "/fields.xdmf", tmp = path + ".tmp";
+  std::ofstream x(tmp);
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
     << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (size_t k = first_; k < times_.size(); ++k) {
@@ -162,11 +185,8 @@ void FieldWriter::write_xdmf() const {
     x << "   </Grid>\n";
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  const std::string path = dir_ + "/fields.xdmf", tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << x.str();
-  }
+  x.close();
+  if (!x) throw std::runtime_error("cannot write " + tmp);
   std::rename(tmp.c_str(), path.c_str());
 }
 

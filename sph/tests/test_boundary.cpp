@@ -142,6 +142,31 @@ TEST(DummyWall, TreatedWallExtendsTheColumnsNormalStressExactly) {
   EXPECT_LT(max_err, 1e-10 * scale);
 }
 
+// The treated wall's density is the Shepard average of the material's: a uniformly compressed
+// material gives its density to every dummy within reach (to rounding); the third layer, out of
+// reach, keeps the rest density; the untreated wall leaves the rest density everywhere.
+TEST(DummyWall, TreatedWallTakesTheDensityOfTheCompressedMaterial) {
+  for (const auto treatment : {slope::BoundaryTreatment::treated, slope::BoundaryTreatment::untreated}) {
+    Block b;
+    const double compressed = 1.015 * kRho;
+    for (size_t i = 0; i < b.p.size(); ++i)
+      if (b.p.kind[i] == sph::Kind::real) b.p.rho[i] = compressed;
+    update_dummies(b.p, treatment, b.scene.gravity, b.scene.height());
+    size_t reached_count = 0;
+    double max_dev = 0.0;
+    for (size_t i = 0; i < b.p.size(); ++i) {
+      if (b.p.kind[i] != sph::Kind::dummy) continue;
+      const bool takes = treatment == slope::BoundaryTreatment::treated && reached(b.p, i);
+      reached_count += takes;
+      max_dev = std::max(max_dev, std::abs(b.p.rho[i] - (takes ? compressed : kRho)));
+    }
+    std::printf("%s wall: %zu dummies take the material's density; max deviation %.3g kg/m^3\n",
+                treatment == slope::BoundaryTreatment::treated ? "treated" : "untreated", reached_count, max_dev);
+    EXPECT_EQ(reached_count, treatment == slope::BoundaryTreatment::treated ? 50u : 0u);
+    EXPECT_LT(max_dev, 1e-9 * kRho);
+  }
+}
+
 // Shepard average: a constant stress is reproduced exactly; a shear stress linear along the
 // wall is reproduced on the dummies whose neighbourhood is symmetric (2h from the wall's ends);
 // the K0 lateral stress, linear along the normal with no weight term, comes out as the stress
