@@ -1,7 +1,7 @@
 """Endurance of `slope-sph run`: a settled slope stepped a million times.
 
-The slope (default: Griffiths & Lane Example 1 at dx = 1 m, strength reduction factor 1, below
-its factor of safety of about 1.34) is brought to equilibrium by the damped geostatic stage;
+The slope (ctest: Griffiths & Lane Example 1 at its own dx = 0.5 m, strength reduction factor 1,
+below its factor of safety of about 1.33) is brought to equilibrium by the damped geostatic stage;
 the undamped run stage then steps it on for --steps steps. Nothing in the physics changes over
 that time, so whatever the program does differently at the end than at the start is a defect:
   memory   resident set size (VmRSS of /proc/PID/status) sampled at every progress line; the
