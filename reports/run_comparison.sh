@@ -6,8 +6,9 @@
 #
 #     --quick      tiny resolutions (the ctest fixture, well under a minute)
 #     --threads N  OpenMP threads of slope-sph (default 1: the machines are shared)
-#     --no-bench   do not run the quick micro-benchmarks (the report then shows the latest
-#                  benchmark JSON it finds under RESULTS_DIR/bench, or "not available")
+#     --no-bench   do not run the quick micro-benchmarks nor the time-to-FOS benchmark (the
+#                  report then shows the latest benchmark JSON it finds under RESULTS_DIR/bench,
+#                  or "not available")
 #     --build DIR  the CMake build holding bin/slope-sph, slope-fem, slope-lem, slope-exact
 #                  (default: build)
 #     --jobs N     up to N independent steps at once (default 1); the benchmarks run alone
@@ -34,13 +35,13 @@ while [ $# -gt 0 ]; do
     --jobs) jobs=$2; shift ;;
     --launch) launch=$2; shift ;;
     --fos-launch) fos_launch=$2; shift ;;
-    -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
     -*) echo "run_comparison: unknown option $1" >&2; exit 2 ;;
     *) results=$1 ;;
   esac
   shift
 done
-[ -n "$results" ] || { sed -n '2,25p' "$0"; exit 2; }
+[ -n "$results" ] || { sed -n '2,26p' "$0"; exit 2; }
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "run_comparison: --jobs: expected a positive integer, got '$jobs'" >&2; exit 2; }
 mkdir -p "$results" || exit 2
 results=$(cd "$results" && pwd)
@@ -168,7 +169,15 @@ step "one_crack_sph_fos_dx$one_sph_dx" fos_sph -- "${F[@]}" "$scenes/slope_one_c
 
 finish_steps
 
-# 4. Micro-benchmarks (quick set, about 30 s; in --quick mode two tiny neighbour-search
+# 4. Time to a factor of safety (benchmarks/time_to_fos.py): slope-sph fos and slope-fem fos on
+#    both slopes, back to back, alone (after the steps above); --quick: coarse resolutions.
+if [ $bench -eq 1 ]; then
+  ttf=(/usr/bin/python3 "$src/benchmarks/time_to_fos.py" --build "$build" --out @OUT)
+  [ $quick -eq 1 ] && ttf+=(--quick)
+  step time_to_fos bench -- "${ttf[@]}"
+fi
+
+# 5. Micro-benchmarks (quick set, about 30 s; in --quick mode two tiny neighbour-search
 #    benchmarks, run directly so that nothing is rebuilt).
 if [ $bench -eq 1 ]; then
   if [ $quick -eq 1 ]; then
@@ -186,7 +195,7 @@ fi
 
 finish_steps
 
-# 5. Verification records: those the ctest cases wrote (a copy, refreshed every run), and the
+# 6. Verification records: those the ctest cases wrote (a copy, refreshed every run), and the
 #    report's own comparison records computed from the results above.
 rm -rf "$results/records/ctest"
 if compgen -G "$build/records/*.json" > /dev/null; then

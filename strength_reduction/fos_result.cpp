@@ -53,6 +53,7 @@ nlohmann::json run_json(const SrfRun& run) {
                       {"displacement_m", run.displacement},
                       {"wall_time_s", run.wall_time_s},
                       {"failure_surface", points_json(run.failure_surface)}};
+  if (std::isfinite(run.indicator)) j["indicator"] = run.indicator;
   for (const auto& [k, v] : run.details.items()) j[k] = v;
   return j;
 }
@@ -64,6 +65,7 @@ nlohmann::json encode_run(const SrfRun& run) {
           {"displacement", run.displacement},
           {"wall_time_s", run.wall_time_s},
           {"failure_surface", points_json(run.failure_surface)},
+          {"indicator", finite_or_null(run.indicator)},
           {"details", run.details}};
 }
 
@@ -76,6 +78,7 @@ SrfRun decode_run(const nlohmann::json& j) {
   r.wall_time_s = j.at("wall_time_s").get<double>();
   for (const auto& p : j.at("failure_surface")) r.failure_surface.push_back({p[0].get<double>(), p[1].get<double>()});
   r.details = j.at("details");
+  if (j.contains("indicator") && j["indicator"].is_number()) r.indicator = j["indicator"].get<double>();
   return r;
 }
 

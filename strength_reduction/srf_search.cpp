@@ -18,7 +18,8 @@ std::string fmt(double v) {
 }  // namespace
 
 SearchResult search_factor_of_safety(const StrengthReduction& plan, int batch, const BatchRunner& run,
-                                     const std::function<void(const std::vector<SrfRun>&)>& on_batch) {
+                                     const std::function<void(const std::vector<SrfRun>&)>& on_batch,
+                                     bool interpolate) {
   SearchResult r;
   batch = std::max(1, batch);
   auto run_batch = [&](const std::vector<double>& srfs) {
@@ -69,10 +70,34 @@ SearchResult search_factor_of_safety(const StrengthReduction& plan, int batch, c
     return r;
   }
   if (plan.plan == SrfPlan::bisect) {
+    auto indicator_at = [&](double srf) {
+      for (const SrfRun& x : r.runs)
+        if (x.srf == srf) return x.indicator;
+      return static_cast<double>(NAN);
+    };
+    bool equal_spacing = !interpolate;
     while (r.failed - r.stable > plan.tolerance + eps) {
+      const double lo = r.stable, hi = r.failed, width = hi - lo;
+      const double a = indicator_at(lo), b = indicator_at(hi);
       std::vector<double> srfs;
-      for (int k = 1; k <= batch; ++k) srfs.push_back(r.stable + (r.failed - r.stable) * k / (batch + 1));
+      if (!equal_spacing && std::isfinite(a) && std::isfinite(b) && a < 0 && b > 0) {
+        // Around the interpolated zero, 0.9 tolerance apart (batch >= 2: the zero lies between
+        // two of them if the interpolation is good to (batch - 1) 0.45 tolerance), kept a
+        // twentieth of the bracket inside its ends.
+        const double root = lo + width * (-a) / (b - a);
+        const double g = 0.9 * plan.tolerance, margin = 0.05 * width;
+        for (int k = 0; k < batch; ++k) {
+          const double p = std::clamp(root + (k - 0.5 * (batch - 1)) * g, lo + margin, hi - margin);
+          if (srfs.empty() || p > srfs.back() + 1e-12) srfs.push_back(p);
+        }
+      } else {
+        for (int k = 1; k <= batch; ++k) srfs.push_back(lo + width * k / (batch + 1));
+      }
+      const bool interpolated = !equal_spacing && srfs.size() > 0 && std::isfinite(a) && std::isfinite(b) && a < 0 && b > 0;
       run_batch(srfs);
+      // Safeguard: an interpolated batch that did not halve the bracket is followed by an
+      // equally spaced one, then interpolation again.
+      equal_spacing = !interpolate || (interpolated && r.failed - r.stable > 0.5 * width);
     }
     r.fos = 0.5 * (r.stable + r.failed);
   } else {

@@ -10,6 +10,10 @@
 //    SRF has failed, until the bracket holds one of each; then shrink the bracket by running
 //    `batch` equally spaced interior points at a time until it is no wider than `tolerance`.
 //    FOS = the bracket's midpoint.
+//    Where the solver gives each run an indicator (SrfRun::indicator), the interior points are
+//    placed around the zero of its linear interpolation between the bracket's ends, 0.9
+//    tolerance apart, so that one batch can close the bracket; a batch that did not halve the
+//    bracket is followed by an equally spaced one.
 //  - paper (the paper's section 4.2): the same stepping, without the bisection: the FOS is the
 //    smallest failed SRF found by the stepping (the SRF at which the displacement jumps).
 // A plan that cannot bracket (stable up to max, or failed down to min) says so in `message`.
@@ -20,6 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -35,6 +40,9 @@ struct SrfRun {
   double displacement = 0.0;             // |du| at the feature point, m
   double wall_time_s = 0.0;
   std::vector<Vec2> failure_surface;     // band centreline of a failed run, if extracted
+  // A signed measure of the verdict, positive where failed, continuous in the SRF (SPH: the
+  // creep exponent minus its failure value); NaN where the solver gives none (FEM).
+  double indicator = NAN;
   nlohmann::json details = nlohmann::json::object();  // solver-specific figures
 };
 
@@ -51,8 +59,11 @@ struct SearchResult {
 
 // `on_batch` (optional) is called after every batch with the runs so far (to write partial
 // results as they go).
+// `interpolate`: in the bisection, where both ends of the bracket carry a finite indicator of
+// opposite signs, the batch is placed around the indicator's linear interpolation zero instead
+// of equally spaced (see the .cpp); false, or no indicators: plain equally spaced points.
 SearchResult search_factor_of_safety(
     const StrengthReduction& plan, int batch, const BatchRunner& run,
-    const std::function<void(const std::vector<SrfRun>&)>& on_batch = {});
+    const std::function<void(const std::vector<SrfRun>&)>& on_batch = {}, bool interpolate = true);
 
 }  // namespace slope::srm

@@ -1,6 +1,7 @@
 // slope-sph: command-line front end of the SPH solver.
 //   slope-sph run SCENE --out DIR [--set key=value ...] [--threads N] [--quiet] [--resume]
-//   slope-sph fos SCENE --out DIR [--set key=value ...] [--parallel N] [--quiet] [--resume]
+//   slope-sph fos SCENE --out DIR [--set key=value ...] [--parallel N] [--quiet] [--resume] [--warm-start]
+//                 [--criterion creep|threshold] [--creep-exponent N] [--damping F] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
 // Exit codes: 0 done, 2 bad input (one line FILE: KEY: message; also a command-line usage error
 // or an output directory that cannot be created; nothing written), 3 the strength-reduction
 // plan could not bracket the factor of safety, 4 the run diverged, 1 an internal error,
@@ -82,6 +83,22 @@ int run_main(int argc, char** argv) {
       ->check(CLI::Range(1e-3, 1e6));
   fos->add_option("--settle-periods", settle_periods, "settle window t_settle in fundamental periods (default 10)")
       ->check(CLI::Range(1e-2, 1e4));
+  std::string criterion = "creep";
+  fos->add_option("--criterion", criterion, "how a run is judged: creep (default) or threshold (docs/fos.md)")
+      ->check(CLI::IsMember({"creep", "threshold"}));
+  double creep_exponent = sph::FosOptions{}.creep_exponent_fail;
+  fos->add_option("--creep-exponent", creep_exponent, "creep criterion: failed when log2(u(t)/u(t/2)) >= this (default 0.5)")
+      ->check(CLI::Range(0.01, 1.0));
+  double damping = sph::FosOptions{}.damping_fraction;
+  fos->add_option("--damping", damping, "damping of the SRF runs, fraction of critical (default 0.25)")
+      ->check(CLI::Range(0.0, 10.0));
+  bool bisect_only = false;
+  fos->add_flag("--equal-spacing", bisect_only,
+                "bisect with equally spaced points (default: placed by the runs' creep exponents)");
+  bool warm_start = false;
+  fos->add_flag("--warm-start", warm_start,
+                "start each SRF run from the end state of the largest stable SRF run so far (default: from the "
+                "geostatic state)");
   fos->add_flag("--quiet", quiet, "no progress lines");
   fos->add_flag("--resume", resume, "reuse the finished SRF runs of DIR/fos_runs.json");
 
@@ -109,6 +126,11 @@ int run_main(int argc, char** argv) {
     fo.parallel_runs = parallel;
     fo.delta_fail = delta_fail;
     fo.settle_periods = settle_periods;
+    fo.warm_start = warm_start;
+    fo.criterion = criterion == "threshold" ? sph::FosCriterion::threshold : sph::FosCriterion::creep;
+    fo.interpolate_search = !bisect_only;
+    fo.creep_exponent_fail = creep_exponent;
+    fo.damping_fraction = damping;
     fo.quiet = quiet;
     fo.resume = resume;
     const nlohmann::json j = sph::run_factor_of_safety(scene, fo);

@@ -17,6 +17,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <thread>
 
 namespace sph {
@@ -30,32 +31,65 @@ double seconds_since(clock_type::time_point t0) {
 }
 
 struct Criterion {
+  FosCriterion kind;
   double u_ref;      // gamma H^2 / E, m
   double delta_fail;
-  double settle_change;  // delta change over a window that counts as converged
+  double settle_change;  // threshold criterion: delta change over a window that counts as converged
+  double creep_exponent_fail;  // creep criterion: failed when n >= this
+  double converged_change;     // creep criterion: u(t) - u(t/2) below this counts as n = 0
   double t_settle, t_max, damping;
 };
 
-// One SRF run from the geostatic state.
-slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const SphSolver::State& geostatic, double srf,
-                               const Criterion& c) {
+// Linear interpolation of u at time t in the samples (t ascending).
+double value_at(const std::vector<std::array<double, 2>>& h, double t) {
+  auto it = std::lower_bound(h.begin(), h.end(), t, [](const std::array<double, 2>& a, double v) { return a[0] < v; });
+  if (it == h.begin()) return h.front()[1];
+  if (it == h.end()) return h.back()[1];
+  const auto& b = *it;
+  const auto& a = *(it - 1);
+  return b[0] > a[0] ? a[1] + (b[1] - a[1]) * (t - a[0]) / (b[0] - a[0]) : b[1];
+}
+
+// The creep exponent of the displacement u since the run's start over the last octave of time:
+// n = log2(u(t) / u(t/2)) (u = A t^n gives n exactly; a converged u gives 0, steady flow 1).
+// A change u(t) - u(t/2) below `converged` counts as converged (n = 0).
+double creep_exponent(const std::vector<std::array<double, 2>>& u, double t, double converged) {
+  const double a = value_at(u, 0.5 * t), b = u.back()[1];
+  if (b - a < converged) return 0.0;
+  if (a <= 0.0) return INFINITY;
+  return std::log2(b / a);
+}
+
+struct Start {
+  double srf = -INFINITY;
+  std::shared_ptr<const SphSolver::State> state;
+};
+
+// One SRF run from `start`; the feature point's displacement is measured from its geostatic
+// position (ux0, uy0) whatever the start. `end_state` (optional) receives the final state.
+slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, double ux0, double uy0,
+                               double srf, const Criterion& c, SphSolver::State* end_state = nullptr) {
   const auto t0 = clock_type::now();
   SphSolver solver(scene);
   solver.setup();
-  solver.restore_state(geostatic);
+  solver.restore_state(*start.state);
   solver.set_strength_reduction(srf);
   solver.set_damping(c.damping);
-  const size_t f = solver.feature_index();
-  const double ux0 = solver.particles().x[f], uy0 = solver.particles().y[f];
   const double t_start = solver.time();
   auto delta = [&]() {
     const size_t i = solver.feature_index();
     return std::hypot(solver.particles().x[i] - ux0, solver.particles().y[i] - uy0) / c.u_ref;
   };
-  std::vector<std::array<double, 2>> history{{0.0, 0.0}};
+  std::vector<std::array<double, 2>> history{{0.0, delta()}};
+  // The creep criterion judges the displacement since the run's own start (for a run from the
+  // geostatic state the same as delta).
+  const size_t fs = solver.feature_index();
+  const double xs = solver.particles().x[fs], ys = solver.particles().y[fs];
+  std::vector<std::array<double, 2>> u_history{{0.0, 0.0}};
   const double sample = std::max(c.t_settle / 50.0, 1e-4);
   double next_sample = sample;
   std::string verdict, reason;
+  double exponent = NAN;
   long steps = 0;
   try {
     while (verdict.empty()) {
@@ -66,10 +100,30 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const SphSolver::State
       next_sample += sample;
       const double d = delta();
       history.push_back({t, d});
+      {
+        const size_t k = solver.feature_index();
+        u_history.push_back({t, std::hypot(solver.particles().x[k] - xs, solver.particles().y[k] - ys) / c.u_ref});
+      }
       if (d > c.delta_fail) {
         verdict = "failed";
         reason = "E|du|/(gamma H^2) exceeded delta_fail";
         break;
+      }
+      if (c.kind == FosCriterion::creep) {
+        // Converged early (from t_settle / 2 on, |u(t) - u(t/2)| below converged_change):
+        // stable without waiting for t_settle.
+        const double change = u_history.back()[1] - value_at(u_history, 0.5 * t);
+        if (t >= 0.5 * c.t_settle && std::abs(change) < c.converged_change) {
+          exponent = 0.0;
+          verdict = "stable";
+          reason = "displacement converged";
+        } else if (t >= c.t_settle) {
+          exponent = creep_exponent(u_history, t, c.converged_change);
+          verdict = exponent >= c.creep_exponent_fail ? "failed" : "stable";
+          reason = verdict == "failed" ? "creep exponent at or above creep_exponent_fail at t_settle"
+                                       : "creep exponent below creep_exponent_fail at t_settle";
+        }
+        continue;
       }
       // Change over the last t_settle / 2.
       double change = INFINITY;
@@ -111,12 +165,19 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const SphSolver::State
   }
   run.details = {{"reason", reason},
                  {"simulated_time", t_run},
-                 {"early_stop", t_run < c.t_max - 1e-12},
+                 {"early_stop", t_run < (c.kind == FosCriterion::creep ? c.t_settle : c.t_max) - 1e-12},
                  {"steps", steps},
                  {"final_displacement", {solver.particles().x[i] - ux0, solver.particles().y[i] - uy0}},
                  {"final_speed", std::hypot(solver.particles().vx[i], solver.particles().vy[i])},
-                 {"history", history}};
+                 {"history", history},
+                 {"start_srf", std::isfinite(start.srf) ? nlohmann::json(start.srf) : nlohmann::json()}};
+  if (c.kind == FosCriterion::creep) {
+    run.details["creep_exponent"] = std::isfinite(exponent) ? nlohmann::json(exponent) : nlohmann::json();
+    // The search's indicator (srf_search.h): n - creep_exponent_fail, where n was judged.
+    if (std::isfinite(exponent)) run.indicator = exponent - c.creep_exponent_fail;
+  }
   run.wall_time_s = seconds_since(t0);
+  if (end_state) *end_state = solver.save_state();
   return run;
 }
 
@@ -200,30 +261,56 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
                 geo.time(), geo_wall, geo.real_count());
 
   Criterion c;
+  c.kind = opt.criterion;
   c.u_ref = gamma * H * H / scene.material.youngs_modulus;
   c.delta_fail = opt.delta_fail;
   c.settle_change = opt.settle_fraction * opt.delta_fail;
+  c.creep_exponent_fail = opt.creep_exponent_fail;
+  c.converged_change = opt.converged_change;
   const double period = 4.0 * H / geo.sound_speed();
   c.t_settle = opt.settle_periods * period;
-  c.t_max = opt.max_over_settle * c.t_settle;
+  c.t_max = c.kind == FosCriterion::creep ? c.t_settle : opt.max_over_settle * c.t_settle;
   c.damping = opt.damping_fraction * geo.critical_damping();
 
   slope::srm::SolverInfo info;
   info.solver = "sph";
   info.batch = workers;
   info.resolution = {{"dx", scene.sph.dx}, {"h", geo.smoothing_length()}, {"particles", geo.real_count()}};
-  info.criterion = {
-      {"text", "feature-point displacement since the geostatic state, delta = E|du|/(gamma H^2): "
-               "failed when delta > delta_fail; stable when, after t_settle, delta changed by less "
-               "than settle_fraction * delta_fail over the last t_settle/2; at t_max still moving "
-               "is failed"},
-      {"delta_fail", c.delta_fail},
-      {"settle_fraction", opt.settle_fraction},
-      {"u_ref_m", c.u_ref},
-      {"t_settle_s", c.t_settle},
-      {"t_max_s", c.t_max},
-      {"damping_per_s", c.damping},
-      {"damping_fraction_of_critical", opt.damping_fraction}};
+  if (c.kind == FosCriterion::creep)
+    info.criterion = {
+        {"name", "creep"},
+        {"text", "creep exponent of the feature point's displacement u since the run's start, "
+                 "n = log2(u(t)/u(t/2)), at t = t_settle: failed when n >= creep_exponent_fail "
+                 "(the displacement grows at least as fast as the square root of time; steady flow "
+                 "gives 1, a converged displacement 0), else stable; stable earlier when, from "
+                 "t_settle/2 on, |u(t) - u(t/2)| < converged_change; failed as soon as delta = "
+                 "E|du|/(gamma H^2) since the geostatic state exceeds delta_fail (runaway)"},
+        {"creep_exponent_fail", c.creep_exponent_fail},
+        {"converged_change", c.converged_change},
+        {"delta_fail", c.delta_fail},
+        {"u_ref_m", c.u_ref},
+        {"t_settle_s", c.t_settle},
+        {"t_max_s", c.t_max},
+        {"damping_per_s", c.damping},
+        {"damping_fraction_of_critical", opt.damping_fraction},
+        {"warm_start", opt.warm_start},
+      {"interpolated_search", opt.interpolate_search}};
+  else
+    info.criterion = {
+        {"name", "threshold"},
+        {"text", "feature-point displacement since the geostatic state, delta = E|du|/(gamma H^2): "
+                 "failed when delta > delta_fail; stable when, after t_settle, delta changed by less "
+                 "than settle_fraction * delta_fail over the last t_settle/2; at t_max still moving "
+                 "is failed"},
+        {"delta_fail", c.delta_fail},
+        {"settle_fraction", opt.settle_fraction},
+        {"u_ref_m", c.u_ref},
+        {"t_settle_s", c.t_settle},
+        {"t_max_s", c.t_max},
+        {"damping_per_s", c.damping},
+        {"damping_fraction_of_critical", opt.damping_fraction},
+        {"warm_start", opt.warm_start},
+      {"interpolated_search", opt.interpolate_search}};
 
   // A batch: SRF k runs on rank k mod (ranks), each rank's runs side by side in threads that
   // share its cores; the verdicts are then gathered on every rank, so every rank follows the
@@ -255,8 +342,31 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
     return nullptr;
   };
 
+  // Warm start (docs/fos.md): new runs start from the end state of the largest SRF judged
+  // stable so far, when it lies below theirs (every SRF the search tries after a stable one
+  // lies above it), else from the geostatic state. The state is kept for the largest stable
+  // SRF only, written to out_dir/fos_state_<srf bits>.bin for --resume; under MPI the rank that
+  // ran it hands it to the others.
+  const std::shared_ptr<const SphSolver::State> geostatic_ptr =
+      std::make_shared<const SphSolver::State>(geostatic);
+  Start start{-INFINITY, geostatic_ptr};
+  const size_t f0 = geo.feature_index();
+  const double ux0 = geo.particles().x[f0], uy0 = geo.particles().y[f0];
+  auto state_path = [&](double srf) {
+    uint64_t bits;
+    std::memcpy(&bits, &srf, sizeof bits);
+    char name[64];
+    std::snprintf(name, sizeof name, "/fos_state_%016llx.bin", static_cast<unsigned long long>(bits));
+    return opt.out_dir + name;
+  };
+  auto start_for = [&](double srf) -> Start {
+    if (opt.warm_start && start.srf < srf) return start;
+    return {-INFINITY, geostatic_ptr};
+  };
+
   auto run_batch = [&](const std::vector<double>& srfs) {
     std::vector<slope::srm::SrfRun> results(srfs.size());
+    std::vector<SphSolver::State> end_states(srfs.size());
     std::vector<size_t> todo;
     for (size_t k = 0; k < srfs.size(); ++k) {
       if (const slope::srm::SrfRun* r = find_finished(srfs[k])) {
@@ -274,7 +384,8 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
     for (size_t k : mine)
       threads.emplace_back([&, k]() {
         omp_set_num_threads(inner);
-        results[k] = run_one_srf(scene, geostatic, srfs[k], c);
+        results[k] = run_one_srf(scene, start_for(srfs[k]), ux0, uy0, srfs[k], c,
+                                 opt.warm_start ? &end_states[k] : nullptr);
       });
     for (auto& t : threads) t.join();
     if (ranks > 1) {
@@ -282,6 +393,43 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
       for (size_t k : mine) local.push_back({k, slope::srm::encode_run(results[k])});
       for (const std::string& part : mpi::all_gather(local.dump()))
         for (const auto& e : nlohmann::json::parse(part)) results[e[0].get<size_t>()] = slope::srm::decode_run(e[1]);
+    }
+    if (opt.warm_start) {
+      // The largest stable SRF of the batch becomes the start of later runs if above the
+      // current start: its state from the rank that ran it, from its file (a replayed run), or
+      // run again from the start it had (the same start, so the same state bit for bit).
+      size_t best = srfs.size();
+      for (size_t k = 0; k < srfs.size(); ++k)
+        if (!results[k].failed && srfs[k] > start.srf && (best == srfs.size() || srfs[k] > srfs[best])) best = k;
+      if (best < srfs.size()) {
+        const auto pos = std::find(todo.begin(), todo.end(), best);
+        std::vector<char> bytes;
+        int owner = 0;
+        if (pos != todo.end()) {
+          owner = static_cast<int>((pos - todo.begin()) % ranks);
+          if (me == owner) bytes = pack_state(end_states[best]);
+        } else if (root) {
+          if (!opt.out_dir.empty()) bytes = read_bytes(state_path(srfs[best]));
+          if (!bytes.empty()) {
+            try {
+              if (unpack_state(bytes).particles.size() != geostatic.particles.size()) bytes.clear();
+            } catch (const std::runtime_error&) {
+              bytes.clear();
+            }
+          }
+          if (bytes.empty()) {
+            if (!quiet) std::printf("[fos] SRF %.4f: state not kept, run again for the warm start\n", srfs[best]);
+            SphSolver::State s;
+            run_one_srf(scene, start_for(srfs[best]), ux0, uy0, srfs[best], c, &s);
+            bytes = pack_state(s);
+          }
+        }
+        if (ranks > 1) mpi::broadcast(bytes, owner);
+        if (root && !opt.out_dir.empty()) write_bytes_atomically(state_path(srfs[best]), bytes);
+        start = {srfs[best], pos != todo.end() && me == owner
+                                 ? std::make_shared<const SphSolver::State>(std::move(end_states[best]))
+                                 : std::make_shared<const SphSolver::State>(unpack_state(bytes))};
+      }
     }
     if (!quiet)
       for (const auto& r : results)
@@ -303,7 +451,8 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
     }
   };
   const slope::srm::SearchResult s =
-      slope::srm::search_factor_of_safety(scene.strength_reduction, workers, run_batch, write_partial);
+      slope::srm::search_factor_of_safety(scene.strength_reduction, workers, run_batch, write_partial,
+                                          opt.interpolate_search);
 
   // Savings: early stopping (simulated time not run, wall estimated at each run's own rate)
   // and the geostatic state reused by every run after the first.
@@ -311,7 +460,7 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   for (const auto& r : s.runs) {
     const double ts = r.details["simulated_time"].get<double>(), w = r.wall_time_s;
     run_wall += w;
-    if (ts > 0 && ts < c.t_max) {
+    if (ts > 0 && ts < c.t_max) {  // t_max: the longest a run goes
       sim_saved += c.t_max - ts;
       wall_saved += w * (c.t_max - ts) / ts;
     }

@@ -24,17 +24,29 @@
 
 namespace sph {
 
+// How one SRF run is judged (docs/fos.md): `creep` (default) by the creep exponent of the
+// feature point's displacement at t_settle, `threshold` by the displacement threshold and its
+// convergence over a window (the criterion before; kept for comparison).
+enum class FosCriterion { creep, threshold };
+
 struct FosOptions {
   std::string out_dir;     // must exist; fos.json goes there
   int parallel_runs = 0;   // SRF runs at a time; 0: the number of cores (of all MPI ranks)
   bool quiet = false;
   bool resume = false;     // reuse the finished SRF runs of out_dir/fos_runs.json and the
                            // geostatic state of out_dir/fos_geostatic.bin
-  double delta_fail = 5.0;          // failure threshold on E |du| / (gamma H^2)
-  double settle_fraction = 0.02;    // stable when the last window moved less than this * delta_fail
+  FosCriterion criterion = FosCriterion::creep;
+  double creep_exponent_fail = 0.5;  // creep: failed when log2(u(t)/u(t/2)) >= this at t_settle
+  double converged_change = 1e-3;    // creep: |u(t) - u(t/2)| below this (normalised) is converged
+  double delta_fail = 5.0;          // failure threshold on E |du| / (gamma H^2) (creep: runaway)
+  double settle_fraction = 0.02;    // threshold: stable when the last window moved less than this * delta_fail
   double damping_fraction = 0.25;   // of critical damping, during the SRF runs
   double settle_periods = 10.0;     // t_settle in fundamental periods
-  double max_over_settle = 4.0;     // t_max / t_settle
+  double max_over_settle = 4.0;     // threshold: t_max / t_settle (creep: t_max = t_settle)
+  bool interpolate_search = true;   // place bisection points by the runs' creep exponents
+  bool warm_start = false;          // start each run from the largest stable SRF's end state
+                                    // (false: every run from the geostatic state; docs/fos.md
+                                    // says why it is off by default)
 };
 
 // Runs the procedure; returns fos.json's content (schema in docs/fos.md). ["bracketed"] false:

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -118,4 +120,8 @@ TEST(FosResult, EncodedRunDecodesBitForBit) {
   ASSERT_EQ(back.failure_surface.size(), 1u);
   EXPECT_EQ(std::memcmp(back.failure_surface[0].data(), r.failure_surface[0].data(), 2 * sizeof(double)), 0);
   EXPECT_EQ(back.details, r.details);
+  EXPECT_TRUE(std::isnan(back.indicator));  // none given: none back
+  r.indicator = 1.0 / 3.0 - 0.5;
+  const slope::srm::SrfRun with = slope::srm::decode_run(nlohmann::json::parse(slope::srm::encode_run(r).dump()));
+  EXPECT_EQ(std::memcmp(&with.indicator, &r.indicator, sizeof(double)), 0);
 }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace {
 
 using slope::srm::SrfRun;
@@ -113,4 +115,63 @@ TEST(SrfSearch, ReportsEveryBatchAsItEnds) {
                                       [&](const std::vector<SrfRun>& runs) { seen.push_back(runs.size()); });
   ASSERT_FALSE(seen.empty());
   for (size_t k = 0; k < seen.size(); ++k) EXPECT_EQ(seen[k], 2 * (k + 1));
+}
+
+namespace {
+
+// A model slope whose runs carry an indicator f(srf), failed where f > 0 (as the SPH creep
+// exponent minus its failure value).
+slope::srm::BatchRunner with_indicator(double (*f)(double), std::vector<double>* order = nullptr) {
+  return [f, order](const std::vector<double>& srfs) {
+    std::vector<SrfRun> runs;
+    for (double s : srfs) {
+      if (order) order->push_back(s);
+      SrfRun r;
+      r.srf = s;
+      r.indicator = f(s);
+      r.failed = r.indicator > 0;
+      runs.push_back(r);
+    }
+    return runs;
+  };
+}
+
+double linear_indicator(double s) { return 4.0 * (s - 1.373); }
+// Concave and steep near its zero, flat away from it (like n(SRF) of the SPH slope): the
+// interpolation is poor at first.
+double knee_indicator(double s) { return std::tanh(30.0 * (s - 1.3271)); }
+
+}  // namespace
+
+// The interpolated placement brackets the same FOS within the tolerance, with fewer runs than
+// equally spaced points where the indicator is close to linear, and never more batches than
+// twice the equally spaced search's bisection (its safeguard) where it is not.
+TEST(SrfSearch, InterpolatedBisectionBracketsWithFewerRuns) {
+  for (int batch : {1, 2, 3}) {
+    for (auto f : {linear_indicator, knee_indicator}) {
+      const double fos = f == linear_indicator ? 1.373 : 1.3271;
+      std::vector<double> a, b;
+      const auto i = slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 0.5, 3.0), batch,
+                                                         with_indicator(f, &a), {}, true);
+      const auto e = slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 0.5, 3.0), batch,
+                                                         with_indicator(f, &b), {}, false);
+      ASSERT_TRUE(i.bracketed);
+      ASSERT_TRUE(e.bracketed);
+      EXPECT_LE(i.stable, fos);
+      EXPECT_GT(i.failed, fos);
+      EXPECT_LE(i.failed - i.stable, 0.02 + 1e-12);
+      std::printf("batch %d, %s indicator: interpolated %zu runs, equally spaced %zu runs\n", batch,
+                  f == linear_indicator ? "linear" : "knee", a.size(), b.size());
+      if (f == linear_indicator) EXPECT_LT(a.size(), b.size());
+      else EXPECT_LE(a.size(), 2 * b.size());
+    }
+  }
+}
+
+// Without indicators (the FEM) the search is the equally spaced one, run for run.
+TEST(SrfSearch, NoIndicatorMeansEqualSpacing) {
+  std::vector<double> a, b;
+  slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 0.5, 3.0), 2, threshold(1.373, &a), {}, true);
+  slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 0.5, 3.0), 2, threshold(1.373, &b), {}, false);
+  EXPECT_EQ(a, b);
 }

@@ -1,0 +1,164 @@
+#!/usr/bin/env python3
+"""Time to a factor of safety: `slope-sph fos` and `slope-fem fos` back to back, on one machine,
+in one invocation, at resolutions chosen to be within 0.01 of each solver's own converged FOS.
+
+For every case (scene, solver, resolution) it runs the command once (wall time measured here,
+monotonic clock, output in OUT_DIR/<case>/), reads its fos.json and records the FOS, bracket,
+SRF run count, wall time, the error against the solver's own converged FOS (Richardson
+extrapolation of the GCI studies, docs/fos.md, or the finest search where a sequence gives
+none) and whether that error is within `tolerance`; per scene the ratio of SPH to FEM wall time.
+The machine's load average is recorded before and after each command (a shared machine makes
+wall times noisy: compare only runs made back to back).
+
+  benchmarks/time_to_fos.py --build BUILD --out OUT_DIR [--quick] [--label NAME]
+                            [--variant NAME=ARGS ...] [--only SCENE]
+
+--quick: coarse resolutions (seconds; for the report fixture; not within the tolerance).
+--variant NAME=ARGS: run `slope-sph fos` once more per variant with these extra arguments (e.g.
+"before=--criterion threshold --equal-spacing"), in the same invocation; the ratio uses the
+first SPH case of each scene (the default, without extra arguments).
+Writes OUT_DIR/time_to_fos.json (schema slope-time-to-fos/1) and prints a table.
+Standard library only.
+"""
+import argparse
+import json
+import os
+import resource
+import subprocess
+import sys
+import time
+
+SRC = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENES = os.path.join(SRC, "verification", "scenes")
+
+# The converged FOS of each solver (docs/fos.md, section Solution verification) and its source.
+CONVERGED = {
+    ("griffiths_lane_ex1", "sph"): (1.3416, "Richardson extrapolation, SPH dx 1, 0.7, 0.5 m (GCI 0.60 %)"),
+    ("griffiths_lane_ex1", "fem"): (1.3344, "Richardson extrapolation, FEM h 2, 1, 0.5 m (GCI 2.30 %)"),
+    ("slope_one_crack", "sph"): (3.4537, "finest search, SPH dx 0.04 m (the sequence is oscillatory: no extrapolation)"),
+    ("slope_one_crack", "fem"): (3.4531, "Richardson extrapolation, FEM h 0.2, 0.1, 0.05 m (GCI 2.22 %)"),
+}
+
+# (scene file, solver, resolution key, value, extra --set). The one-crack slope is searched to a
+# bisection tolerance of 0.01 (the scene's 0.05 would leave +-0.0125 of bisection noise alone).
+FULL = [
+    ("griffiths_lane_ex1.toml", "sph", "sph.dx", 0.5, []),
+    ("griffiths_lane_ex1.toml", "fem", "fem.element_size", 0.5, []),
+    ("slope_one_crack.toml", "sph", "sph.dx", 0.08, ["strength_reduction.tolerance = 0.01"]),
+    ("slope_one_crack.toml", "fem", "fem.element_size", 0.1, ["strength_reduction.tolerance = 0.01"]),
+]
+QUICK = [
+    ("griffiths_lane_ex1.toml", "sph", "sph.dx", 1.0, []),
+    ("griffiths_lane_ex1.toml", "fem", "fem.element_size", 2.0, []),
+    ("slope_one_crack.toml", "sph", "sph.dx", 0.2, []),
+    ("slope_one_crack.toml", "fem", "fem.element_size", 0.4, []),
+]
+
+
+def load():
+    try:
+        return list(os.getloadavg())
+    except OSError:
+        return None
+
+
+def run_case(build, out_dir, scene_file, solver, key, value, sets, sph_args, tolerance, variant=""):
+    name = f"{os.path.splitext(scene_file)[0]}_{solver}_{key.split('.')[-1]}{value:g}" + (f"_{variant}" if variant else "")
+    out = os.path.join(out_dir, name)
+    os.makedirs(out, exist_ok=True)
+    exe = os.path.join(build, "bin", "slope-sph" if solver == "sph" else "slope-fem")
+    cmd = [exe, "fos", os.path.join(SCENES, scene_file), "--out", out, "--set", f"{key} = {value}"]
+    for s in sets:
+        cmd += ["--set", s]
+    if solver == "sph":
+        cmd += ["--quiet"] + list(sph_args)
+    load_before = load()
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.monotonic()
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    wall = time.monotonic() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+    with open(os.path.join(out, "log"), "w") as f:
+        f.write(p.stdout + p.stderr)
+    rec = {"case": name, "variant": variant, "sph_args": list(sph_args) if solver == "sph" else [], "solver": solver, "resolution": {key: value}, "set": sets,
+           "command": [os.path.relpath(c, SRC) if c.startswith(SRC) else c for c in cmd],
+           "exit_code": p.returncode, "wall_time_s": wall, "cpu_time_s": cpu, "load_before": load_before, "load_after": load()}
+    try:
+        with open(os.path.join(out, "fos.json")) as f:
+            j = json.load(f)
+    except (OSError, ValueError):
+        rec["error"] = "no fos.json"
+        return rec
+    scene = j["scene"]
+    rec.update(scene=scene, fos=j["fos"], bracket=j["bracket"], srf_runs=j["srf_runs"],
+               solver_wall_time_s=j["wall_time_s"], plan_tolerance=j["plan"]["tolerance"],
+               criterion=j.get("criterion"))
+    if solver == "sph":
+        d = j.get("details", {})
+        rec["steps"] = sum(r.get("steps", 0) for r in j["runs"])
+        rec["simulated_time_s"] = sum(r.get("simulated_time", 0.0) for r in j["runs"])
+        rec["geostatic_wall_time_s"] = d.get("geostatic", {}).get("wall_time_s")
+        rec["particles"] = d.get("particles")
+    else:
+        rec["newton_iterations"] = j.get("details", {}).get("total_newton_iterations")
+    conv = CONVERGED.get((scene, solver))
+    if conv and j["fos"] is not None:
+        rec["converged_fos"], rec["converged_source"] = conv
+        rec["error"] = j["fos"] - conv[0]
+        rec["within_tolerance"] = abs(rec["error"]) <= tolerance
+    return rec
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--build", default=os.path.join(SRC, "build"))
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--label", default="")
+    ap.add_argument("--variant", action="append", default=[], help="NAME=ARGS, extra slope-sph fos arguments")
+    ap.add_argument("--only", help="scene name prefix, e.g. griffiths or slope_one")
+    ap.add_argument("--tolerance", type=float, default=0.01)
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    cases = QUICK if a.quick else FULL
+    if a.only:
+        cases = [c for c in cases if c[0].startswith(a.only)]
+    variants = [("", [])]
+    for v in a.variant:
+        name, _, args = v.partition("=")
+        variants.append((name, args.split()))
+    records = []
+    for c in cases:
+        for vname, vargs in (variants if c[1] == "sph" else [("", [])]):
+            r = run_case(a.build, a.out, *c, vargs, a.tolerance, vname)
+            records.append(r)
+            print(f"time_to_fos: {r['case']}: FOS {r.get('fos')} ({r.get('srf_runs')} SRF runs) in {r['wall_time_s']:.1f} s,"
+                  f" exit {r['exit_code']}", flush=True)
+    ratios = {}
+    for scene in sorted({r.get("scene") for r in records if r.get("scene")}):
+        w = {r["solver"]: r["wall_time_s"] for r in reversed(records)
+             if r.get("scene") == scene and r["exit_code"] == 0 and not r["variant"]}
+        if "sph" in w and "fem" in w:
+            ratios[scene] = w["sph"] / w["fem"]
+    doc = {"schema": "slope-time-to-fos/1", "label": a.label, "quick": a.quick, "tolerance": a.tolerance,
+           "cores": os.cpu_count(), "variants": a.variant,
+           "note": "wall times of one invocation, solvers run back to back; slope-sph runs its SRF runs one "
+                   "per core, slope-fem as it runs by default",
+           "cases": records, "ratio_sph_over_fem": ratios}
+    tmp = os.path.join(a.out, "time_to_fos.json.tmp")
+    with open(tmp, "w") as f:
+        json.dump(doc, f, indent=1)
+    os.replace(tmp, os.path.join(a.out, "time_to_fos.json"))
+    print(f"{'case':44s} {'FOS':>7s} {'error':>8s} {'runs':>4s} {'wall s':>7s} {'CPU s':>7s}")
+    for r in records:
+        err = r.get("error")
+        print(f"{r['case']:44s} {r.get('fos') or float('nan'):7.4f} "
+              f"{(err if isinstance(err, float) else float('nan')):8.4f} {r.get('srf_runs') or 0:4d} {r['wall_time_s']:7.1f} {r['cpu_time_s']:7.1f}")
+    for s, q in ratios.items():
+        print(f"{s}: SPH/FEM wall = {q:.2f}")
+    return 0 if all(r["exit_code"] == 0 for r in records) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
