@@ -31,12 +31,15 @@ import time
 SRC = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENES = os.path.join(SRC, "verification", "scenes")
 
-# The converged FOS of each solver (docs/fos.md, section Solution verification) and its source.
+# The converged FOS of each solver and SPH criterion (fos.json criterion.name; docs/fos.md,
+# section Solution verification) and its source.
 CONVERGED = {
-    ("griffiths_lane_ex1", "sph"): (1.3416, "Richardson extrapolation, SPH dx 1, 0.7, 0.5 m (GCI 0.60 %)"),
-    ("griffiths_lane_ex1", "fem"): (1.3344, "Richardson extrapolation, FEM h 2, 1, 0.5 m (GCI 2.30 %)"),
-    ("slope_one_crack", "sph"): (3.4537, "finest search, SPH dx 0.04 m (the sequence is oscillatory: no extrapolation)"),
-    ("slope_one_crack", "fem"): (3.4531, "Richardson extrapolation, FEM h 0.2, 0.1, 0.05 m (GCI 2.22 %)"),
+    ("griffiths_lane_ex1", "sph", "threshold"): (1.3416, "Richardson extrapolation, SPH dx 1, 0.7, 0.5 m (GCI 0.60 %)"),
+    ("griffiths_lane_ex1", "sph", "creep"): (1.3351, "Richardson extrapolation, SPH dx 1, 0.7, 0.5 m (GCI 0.42 %)"),
+    ("griffiths_lane_ex1", "fem", ""): (1.3344, "Richardson extrapolation, FEM h 2, 1, 0.5 m (GCI 2.30 %)"),
+    ("slope_one_crack", "sph", "threshold"): (3.4537, "finest search, SPH dx 0.04 m (oscillatory sequence: no extrapolation)"),
+    ("slope_one_crack", "sph", "creep"): (ONE_CRACK_SPH_CREEP),
+    ("slope_one_crack", "fem", ""): (3.4531, "Richardson extrapolation, FEM h 0.2, 0.1, 0.05 m (GCI 2.22 %)"),
 }
 
 # (scene file, solver, resolution key, value, extra --set). The one-crack slope is searched to a
@@ -93,7 +96,7 @@ def run_case(build, out_dir, scene_file, solver, key, value, sets, sph_args, tol
     scene = j["scene"]
     rec.update(scene=scene, fos=j["fos"], bracket=j["bracket"], srf_runs=j["srf_runs"],
                solver_wall_time_s=j["wall_time_s"], plan_tolerance=j["plan"]["tolerance"],
-               criterion=j.get("criterion"))
+               criterion_text=(j.get("criterion") or {}).get("text"))
     if solver == "sph":
         d = j.get("details", {})
         rec["steps"] = sum(r.get("steps", 0) for r in j["runs"])
@@ -102,7 +105,9 @@ def run_case(build, out_dir, scene_file, solver, key, value, sets, sph_args, tol
         rec["particles"] = d.get("particles")
     else:
         rec["newton_iterations"] = j.get("details", {}).get("total_newton_iterations")
-    conv = CONVERGED.get((scene, solver))
+    crit = (j.get("criterion") or {}).get("name", "threshold") if solver == "sph" else ""
+    rec["criterion_name"] = crit
+    conv = CONVERGED.get((scene, solver, crit))
     if conv and j["fos"] is not None:
         rec["converged_fos"], rec["converged_source"] = conv
         rec["error"] = j["fos"] - conv[0]

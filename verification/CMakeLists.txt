@@ -73,6 +73,13 @@ add_test(NAME fos_resume
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/fos_resume.py $<TARGET_FILE:slope-sph>
                  ${SLOPE_SCENES}/griffiths_lane_ex1.toml ${CMAKE_CURRENT_BINARY_DIR}/fos_resume --set "sph.dx = 1.0")
 set_tests_properties(fos_resume PROPERTIES LABELS "quick;cli" TIMEOUT 300)
+# The same with --warm-start: the resumed search has no kept states (fos_state_*.bin) and runs the
+# needed start again, bit for bit (about 10 s).
+add_test(NAME fos_resume_warm_start
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/fos_resume.py $<TARGET_FILE:slope-sph>
+                 ${SLOPE_SCENES}/griffiths_lane_ex1.toml ${CMAKE_CURRENT_BINARY_DIR}/fos_resume_warm_start
+                 --set "sph.dx = 1.0" --warm-start)
+set_tests_properties(fos_resume_warm_start PROPERTIES LABELS "quick;cli" TIMEOUT 300)
 
 # The factor-of-safety search over 2 MPI ranks gives the single-process fos.json (Griffiths &
 # Lane at dx = 1 m, about 15 s).
@@ -82,6 +89,12 @@ if(SLOPE_HAVE_MPI AND MPIEXEC_EXECUTABLE)
                    $<TARGET_FILE:slope-sph> ${SLOPE_SCENES}/griffiths_lane_ex1.toml
                    ${CMAKE_CURRENT_BINARY_DIR}/fos_mpi_two_ranks --set "sph.dx = 1.0")
   set_tests_properties(fos_mpi_two_ranks PROPERTIES LABELS "quick;mpi" TIMEOUT 300)
+  # With --warm-start the start state goes from the rank that ran it to the other (about 15 s).
+  add_test(NAME fos_mpi_two_ranks_warm_start
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/mpi_fos_equal.py ${MPIEXEC_EXECUTABLE}
+                   $<TARGET_FILE:slope-sph> ${SLOPE_SCENES}/griffiths_lane_ex1.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/fos_mpi_two_ranks_warm_start --set "sph.dx = 1.0" --warm-start)
+  set_tests_properties(fos_mpi_two_ranks_warm_start PROPERTIES LABELS "quick;mpi" TIMEOUT 300)
 endif()
 
 # The scene reader under libFuzzer with ASan + UBSan (clang, built by the script): 30 s in the
