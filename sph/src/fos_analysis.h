@@ -1,18 +1,21 @@
 // Factor of safety by strength reduction in SPH (the paper's section 4.2, made exact).
 //
 // Owns the SPH side of the strength-reduction procedure: one geostatic stage at full strength
-// (geostatic_stage.h), then one run per SRF, each restarted from that equilibrium state and
-// judged by the feature point (the crest). The search over those verdicts and fos.json belong
+// (geostatic_stage.h), then one run per SRF, each restarted from that equilibrium state (or,
+// with warm_start, from the end state of the largest stable SRF so far) and judged by the
+// feature point (the crest). The search over those verdicts and fos.json belong
 // to the shared module strength_reduction/ (srf_search.h, fos_result.h).
 //
-// Judgement of one SRF run, on the feature point's displacement since the geostatic state,
-// normalised as delta = E |du| / (gamma H^2) (Griffiths & Lane's dimensionless displacement):
-//   failed   as soon as delta > delta_fail (the slope is running away);
-//   stable   as soon as t >= t_settle and delta changed by less than settle_fraction *
-//            delta_fail over the last t_settle / 2 (it has converged);
-//   at t_max whichever holds for the last window: still moving (change >= settle_fraction
-//            * delta_fail) is failed, else stable.
-// t_settle = 10 periods of the fundamental mode, T1 = 4 H / c_p; t_max = 4 t_settle.
+// Judgement of one SRF run (docs/fos.md), by default (`creep`) on the creep exponent of the
+// feature point's displacement u since the run's start (normalised by gamma H^2 / E),
+// n(t) = log2(u(t) / u(t/2)):
+//   failed   when n >= creep_exponent_fail (0.5) at t = t_settle, else stable;
+//   stable   earlier, from t_settle / 2 on, once |u(t) - u(t/2)| < converged_change;
+//   failed   as soon as delta = E |du| / (gamma H^2) since the geostatic state > delta_fail.
+// The `threshold` criterion (before): failed as soon as delta > delta_fail; stable as soon as
+// t >= t_settle and delta changed by less than settle_fraction * delta_fail over the last
+// t_settle / 2; at t_max = 4 t_settle still moving is failed.
+// t_settle = 10 periods of the fundamental mode, T1 = 4 H / c_p.
 // The runs carry light damping (a fraction of critical) so that a stable slope settles.
 #pragma once
 
