@@ -11,7 +11,7 @@ The machine's load average is recorded before and after each command (a shared m
 wall times noisy: compare only runs made back to back).
 
   benchmarks/time_to_fos.py --build BUILD --out OUT_DIR [--quick] [--label NAME]
-                            [--variant NAME=ARGS ...] [--only SCENE]
+                            [--variant NAME=ARGS ...] [--only SCENE] [--case SCENE:SOLVER:SPACING ...]
 
 --quick: coarse resolutions (seconds; for the report fixture; not within the tolerance).
 --variant NAME=ARGS: run `slope-sph fos` once more per variant with these extra arguments (e.g.
@@ -86,7 +86,7 @@ def run_case(build, out_dir, scene_file, solver, key, value, sets, sph_args, tol
     with open(os.path.join(out, "log"), "w") as f:
         f.write(p.stdout + p.stderr)
     rec = {"case": name, "variant": variant, "sph_args": list(sph_args) if solver == "sph" else [], "solver": solver, "resolution": {key: value}, "set": sets,
-           "command": [os.path.relpath(c, SRC) if c.startswith(SRC) else c for c in cmd],
+           "command": [os.path.relpath(c, SRC) if c.startswith(SRC) else c.replace(out_dir, "OUT_DIR") for c in cmd],
            "exit_code": p.returncode, "wall_time_s": wall, "cpu_time_s": cpu, "load_before": load_before, "load_after": load()}
     try:
         with open(os.path.join(out, "fos.json")) as f:
@@ -125,9 +125,17 @@ def main():
     ap.add_argument("--variant", action="append", default=[], help="NAME=ARGS, extra slope-sph fos arguments")
     ap.add_argument("--only", help="scene name prefix, e.g. griffiths or slope_one")
     ap.add_argument("--tolerance", type=float, default=0.01)
+    ap.add_argument("--case", action="append", default=[],
+                    help="SCENE_FILE:SOLVER:SPACING instead of the built-in cases, e.g. griffiths_lane_ex1.toml:fem:0.2")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     cases = QUICK if a.quick else FULL
+    if a.case:
+        cases = []
+        for c in a.case:
+            scene_file, solver, spacing = c.split(":")
+            sets = ["strength_reduction.tolerance = 0.01"] if scene_file.startswith("slope_one_crack") else []
+            cases.append((scene_file, solver, "sph.dx" if solver == "sph" else "fem.element_size", float(spacing), sets))
     if a.only:
         cases = [c for c in cases if c[0].startswith(a.only)]
     variants = [("", [])]

@@ -276,6 +276,7 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   info.solver = "sph";
   info.batch = workers;
   info.resolution = {{"dx", scene.sph.dx}, {"h", geo.smoothing_length()}, {"particles", geo.real_count()}};
+  // The criterion's own fields first, then those both criteria share.
   if (c.kind == FosCriterion::creep)
     info.criterion = {
         {"name", "creep"},
@@ -286,15 +287,7 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
                  "t_settle/2 on, |u(t) - u(t/2)| < converged_change; failed as soon as delta = "
                  "E|du|/(gamma H^2) since the geostatic state exceeds delta_fail (runaway)"},
         {"creep_exponent_fail", c.creep_exponent_fail},
-        {"converged_change", c.converged_change},
-        {"delta_fail", c.delta_fail},
-        {"u_ref_m", c.u_ref},
-        {"t_settle_s", c.t_settle},
-        {"t_max_s", c.t_max},
-        {"damping_per_s", c.damping},
-        {"damping_fraction_of_critical", opt.damping_fraction},
-        {"warm_start", opt.warm_start},
-      {"interpolated_search", opt.interpolate_search}};
+        {"converged_change", c.converged_change}};
   else
     info.criterion = {
         {"name", "threshold"},
@@ -302,15 +295,15 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
                  "failed when delta > delta_fail; stable when, after t_settle, delta changed by less "
                  "than settle_fraction * delta_fail over the last t_settle/2; at t_max still moving "
                  "is failed"},
-        {"delta_fail", c.delta_fail},
-        {"settle_fraction", opt.settle_fraction},
-        {"u_ref_m", c.u_ref},
-        {"t_settle_s", c.t_settle},
-        {"t_max_s", c.t_max},
-        {"damping_per_s", c.damping},
-        {"damping_fraction_of_critical", opt.damping_fraction},
-        {"warm_start", opt.warm_start},
-      {"interpolated_search", opt.interpolate_search}};
+        {"settle_fraction", opt.settle_fraction}};
+  info.criterion.update({{"delta_fail", c.delta_fail},
+                         {"u_ref_m", c.u_ref},
+                         {"t_settle_s", c.t_settle},
+                         {"t_max_s", c.t_max},
+                         {"damping_per_s", c.damping},
+                         {"damping_fraction_of_critical", opt.damping_fraction},
+                         {"warm_start", opt.warm_start},
+                         {"interpolated_search", opt.interpolate_search}});
 
   // A batch: SRF k runs on rank k mod (ranks), each rank's runs side by side in threads that
   // share its cores; the verdicts are then gathered on every rank, so every rank follows the

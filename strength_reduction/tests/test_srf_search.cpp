@@ -11,18 +11,25 @@ namespace {
 
 using slope::srm::SrfRun;
 
-slope::srm::BatchRunner threshold(double fos, std::vector<double>* order = nullptr) {
-  return [fos, order](const std::vector<double>& srfs) {
+// A model slope: failed above `fos`, or, given an indicator f(srf), where f > 0 (as the SPH creep
+// exponent minus its failure value); without f the runs carry no indicator (as the FEM's).
+slope::srm::BatchRunner model(double fos, double (*f)(double), std::vector<double>* order) {
+  return [fos, f, order](const std::vector<double>& srfs) {
     std::vector<SrfRun> runs;
     for (double s : srfs) {
       if (order) order->push_back(s);
       SrfRun r;
       r.srf = s;
-      r.failed = s > fos;
+      if (f) r.indicator = f(s);
+      r.failed = f ? r.indicator > 0 : s > fos;
       runs.push_back(r);
     }
     return runs;
   };
+}
+
+slope::srm::BatchRunner threshold(double fos, std::vector<double>* order = nullptr) {
+  return model(fos, nullptr, order);
 }
 
 slope::StrengthReduction plan(slope::SrfPlan p, double min, double max, double step = 0.1) {
@@ -119,21 +126,8 @@ TEST(SrfSearch, ReportsEveryBatchAsItEnds) {
 
 namespace {
 
-// A model slope whose runs carry an indicator f(srf), failed where f > 0 (as the SPH creep
-// exponent minus its failure value).
 slope::srm::BatchRunner with_indicator(double (*f)(double), std::vector<double>* order = nullptr) {
-  return [f, order](const std::vector<double>& srfs) {
-    std::vector<SrfRun> runs;
-    for (double s : srfs) {
-      if (order) order->push_back(s);
-      SrfRun r;
-      r.srf = s;
-      r.indicator = f(s);
-      r.failed = r.indicator > 0;
-      runs.push_back(r);
-    }
-    return runs;
-  };
+  return model(0.0, f, order);
 }
 
 double linear_indicator(double s) { return 4.0 * (s - 1.373); }
