@@ -173,7 +173,8 @@ finish_steps
 #    both slopes, back to back, alone (after the steps above); --quick: coarse resolutions.
 if [ $bench -eq 1 ]; then
   ttf=(/usr/bin/python3 "$src/benchmarks/time_to_fos.py" --build "$build" --out @OUT)
-  [ $quick -eq 1 ] && ttf+=(--quick)
+  # Full: also the search as it was before the creep criterion (docs/fos.md), for comparison.
+  if [ $quick -eq 1 ]; then ttf+=(--quick); else ttf+=(--variant "before=--criterion threshold --equal-spacing"); fi
   step time_to_fos bench -- "${ttf[@]}"
 fi
 

@@ -32,27 +32,30 @@ def fig_time(j):
     if not cases:
         raise NotAvailable("no case of time_to_fos.json finished")
     scenes = sorted({r["scene"] for r in cases})
-    fig, ax = plt.subplots(figsize=(7.5, 4.5))
-    width = 0.38
+    per_scene = max(len([r for r in cases if r["scene"] == s]) for s in scenes)
+    fig, ax = plt.subplots(figsize=(4.0 + 1.6 * per_scene * len(scenes), 4.8))
+    width = 0.8 / per_scene
     for i, scene in enumerate(scenes):
-        for k, (solver, col) in enumerate((("sph", "tab:blue"), ("fem", "tab:green"))):
-            rs = [r for r in cases if r["scene"] == scene and r["solver"] == solver]
-            if not rs:
-                continue
-            r = rs[0]
-            x = i + (k - 0.5) * width
-            ax.bar([x], [r["wall_time_s"]], width * 0.9, color=col, label="bar")
+        rs = sorted((r for r in cases if r["scene"] == scene), key=lambda r: (r["solver"] != "sph", r.get("variant", "")))
+        for k, r in enumerate(rs):
+            x = i + (k - 0.5 * (len(rs) - 1)) * width
+            col = "tab:blue" if r["solver"] == "sph" else "tab:green"
+            for patch in ax.bar([x], [r["wall_time_s"]], width * 0.9, color=col, hatch="//" if r.get("variant") else None,
+                                alpha=0.6 if r.get("variant") else 1.0):
+                patch.set_label("bar")  # a data patch for the figure check (core.count_points)
             err = r.get("error")
-            tag = f"{solver.upper()} {resolution(r)}\nFOS {r['fos']:.4f}" + (
-                f" ({err:+.4f})" if isinstance(err, float) else "") + f"\n{r['srf_runs']} runs"
+            name = r["solver"].upper() + (f" {r['variant']}" if r.get("variant") else "")
+            tag = f"{name}\n{resolution(r)}\nFOS {r['fos']:.4f}" + (
+                f"\n({err:+.4f})" if isinstance(err, float) else "") + f"\n{r['srf_runs']} runs"
             ax.text(x, r["wall_time_s"], tag, ha="center", va="bottom", fontsize=7)
     ax.set_xticks(range(len(scenes)))
     ax.set_xticklabels([NAMES.get(s, s) for s in scenes])
     ax.set_ylabel("wall time of the search (s)")
-    ax.set_ylim(0, 1.35 * max(r["wall_time_s"] for r in cases))
+    ax.set_ylim(0, 1.6 * max(r["wall_time_s"] for r in cases))
     ax.grid(alpha=0.3, axis="y")
     ratios = "; ".join(f"{esc(NAMES.get(s, s))}: SPH/FEM = {q:.2f}" for s, q in sorted(j["ratio_sph_over_fem"].items()))
-    cap = (f"Wall time of the whole factor-of-safety search (blue SPH, green FEM) on a machine of {j.get('cores')} "
+    cap = (f"Wall time of the whole factor-of-safety search (blue SPH, green FEM; hatched: SPH variants named in "
+           f"time_to_fos.json, e.g. the search before this change) on a machine of {j.get('cores')} "
            f"cores, the two commands run back to back{' (quick resolutions)' if j.get('quick') else ''}; each bar "
            "gives the resolution, the FOS with its difference from the solver's own converged FOS, and the SRF runs. "
            f"{ratios}.")
