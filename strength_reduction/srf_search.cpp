@@ -79,8 +79,9 @@ SearchResult search_factor_of_safety(const StrengthReduction& plan, int batch, c
     while (r.failed - r.stable > plan.tolerance + eps) {
       const double lo = r.stable, hi = r.failed, width = hi - lo;
       const double a = indicator_at(lo), b = indicator_at(hi);
+      const bool interpolated = !equal_spacing && std::isfinite(a) && std::isfinite(b) && a < 0 && b > 0;
       std::vector<double> srfs;
-      if (!equal_spacing && std::isfinite(a) && std::isfinite(b) && a < 0 && b > 0) {
+      if (interpolated) {
         // Around the interpolated zero, 0.9 tolerance apart (batch >= 2: the zero lies between
         // two of them if the interpolation is good to (batch - 1) 0.45 tolerance), kept a
         // twentieth of the bracket inside its ends.
@@ -93,7 +94,6 @@ SearchResult search_factor_of_safety(const StrengthReduction& plan, int batch, c
       } else {
         for (int k = 1; k <= batch; ++k) srfs.push_back(lo + width * k / (batch + 1));
       }
-      const bool interpolated = !equal_spacing && srfs.size() > 0 && std::isfinite(a) && std::isfinite(b) && a < 0 && b > 0;
       run_batch(srfs);
       // Safeguard: an interpolated batch that did not halve the bracket is followed by an
       // equally spaced one, then interpolation again.
