@@ -1,18 +1,21 @@
 // Factor of safety by strength reduction in SPH (the paper's section 4.2, made exact).
 //
 // Owns the SPH side of the strength-reduction procedure: one geostatic stage at full strength
-// (geostatic_stage.h), then one run per SRF, each restarted from that equilibrium state and
-// judged by the feature point (the crest). The search over those verdicts and fos.json belong
+// (geostatic_stage.h), then one run per SRF, each restarted from that equilibrium state (or,
+// with warm_start, from the end state of the largest stable SRF so far) and judged by the
+// feature point (the crest). The search over those verdicts and fos.json belong
 // to the shared module strength_reduction/ (srf_search.h, fos_result.h).
 //
-// Judgement of one SRF run, on the feature point's displacement since the geostatic state,
-// normalised as delta = E |du| / (gamma H^2) (Griffiths & Lane's dimensionless displacement):
-//   failed   as soon as delta > delta_fail (the slope is running away);
-//   stable   as soon as t >= t_settle and delta changed by less than settle_fraction *
-//            delta_fail over the last t_settle / 2 (it has converged);
-//   at t_max whichever holds for the last window: still moving (change >= settle_fraction
-//            * delta_fail) is failed, else stable.
-// t_settle = 10 periods of the fundamental mode, T1 = 4 H / c_p; t_max = 4 t_settle.
+// Judgement of one SRF run (docs/fos.md), by default (`creep`) on the creep exponent of the
+// feature point's displacement u since the run's start (normalised by gamma H^2 / E),
+// n(t) = log2(u(t) / u(t/2)):
+//   failed   when n >= creep_exponent_fail (0.5) at t = t_settle, else stable;
+//   stable   earlier, from t_settle / 2 on, once |u(t) - u(t/2)| < converged_change;
+//   failed   as soon as delta = E |du| / (gamma H^2) since the geostatic state > delta_fail.
+// The `threshold` criterion (before): failed as soon as delta > delta_fail; stable as soon as
+// t >= t_settle and delta changed by less than settle_fraction * delta_fail over the last
+// t_settle / 2; at t_max = 4 t_settle still moving is failed.
+// t_settle = 10 periods of the fundamental mode, T1 = 4 H / c_p.
 // The runs carry light damping (a fraction of critical) so that a stable slope settles.
 #pragma once
 
@@ -24,17 +27,29 @@
 
 namespace sph {
 
+// How one SRF run is judged (docs/fos.md): `creep` (default) by the creep exponent of the
+// feature point's displacement at t_settle, `threshold` by the displacement threshold and its
+// convergence over a window (the criterion before; kept for comparison).
+enum class FosCriterion { creep, threshold };
+
 struct FosOptions {
   std::string out_dir;     // must exist; fos.json goes there
   int parallel_runs = 0;   // SRF runs at a time; 0: the number of cores (of all MPI ranks)
   bool quiet = false;
   bool resume = false;     // reuse the finished SRF runs of out_dir/fos_runs.json and the
                            // geostatic state of out_dir/fos_geostatic.bin
-  double delta_fail = 5.0;          // failure threshold on E |du| / (gamma H^2)
-  double settle_fraction = 0.02;    // stable when the last window moved less than this * delta_fail
+  FosCriterion criterion = FosCriterion::creep;
+  double creep_exponent_fail = 0.5;  // creep: failed when log2(u(t)/u(t/2)) >= this at t_settle
+  double converged_change = 1e-3;    // creep: |u(t) - u(t/2)| below this (normalised) is converged
+  double delta_fail = 5.0;          // failure threshold on E |du| / (gamma H^2) (creep: runaway)
+  double settle_fraction = 0.02;    // threshold: stable when the last window moved less than this * delta_fail
   double damping_fraction = 0.25;   // of critical damping, during the SRF runs
   double settle_periods = 10.0;     // t_settle in fundamental periods
-  double max_over_settle = 4.0;     // t_max / t_settle
+  double max_over_settle = 4.0;     // threshold: t_max / t_settle (creep: t_max = t_settle)
+  bool interpolate_search = true;   // place bisection points by the runs' creep exponents
+  bool warm_start = false;          // start each run from the largest stable SRF's end state
+                                    // (false: every run from the geostatic state; docs/fos.md
+                                    // says why it is off by default)
 };
 
 // Runs the procedure; returns fos.json's content (schema in docs/fos.md). ["bracketed"] false:
