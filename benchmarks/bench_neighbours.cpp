@@ -8,6 +8,15 @@
 //                          of for_each_candidate (3 x 3 cells)
 //   CellList/SortQuery     both: what a step pays to find its neighbours once
 //   BruteForce/Query       the same count by testing every pair (1e3, 1e4 particles only)
+//   Verlet/Build           what the solver pays at a rebuild of its Verlet list
+//                          (verlet_list.h): CellList::sort, then the rows within support + skin
+//                          (skin = SphSolver::kSkinOverSupport x support)
+//   Verlet/Step/N/K        what the solver pays per step, rebuilds amortised: every particle
+//                          moves by (skin / 2) / K per step (direction reversed every K steps),
+//                          the list is checked (needs_rebuild) and rebuilt when a particle has
+//                          moved more than half the skin, i.e. every K steps, and the j within
+//                          2h are counted from the rows. K = 10 and 50 (the collapse scenes
+//                          rebuild every 40-200 steps; the column almost never)
 //   Nanoflann/Build        nanoflann k-d tree construction (leaf size 10)
 //   Nanoflann/Query        radiusSearch of every particle (unsorted results, reused vector)
 //   Nanoflann/BuildQuery   both
@@ -17,9 +26,13 @@
 // cell list (Sort only). At the end a table prints the cell list's speed-up over nanoflann.
 #include "bench_common.h"
 
+#include "sph_solver.h"
+#include "verlet_list.h"
+
 #include <nanoflann.hpp>
 
 #include <cstdio>
+#include <random>
 
 namespace {
 
@@ -142,6 +155,89 @@ void BM_BruteForceQuery(benchmark::State& st) {
   set_counters(st, n, pairs);
 }
 
+// ---- Verlet lists, as the solver uses them ----
+constexpr double kSkin = sph::SphSolver::kSkinOverSupport * kSupport;
+
+sph::VerletList lattice_list(size_t n) {
+  const double L = bench::lattice_extent(n);
+  return sph::VerletList(-bench::kDx, L + bench::kDx, -bench::kDx, L + bench::kDx, kSupport, kSkin);
+}
+
+void rebuild(sph::Particles& p, sph::CellList& cells, sph::VerletList& list) {
+  cells.sort(p);
+  p.xr = p.x;
+  p.yr = p.y;
+  list.build(p, p.xr, p.yr);
+}
+
+size_t verlet_count(const sph::Particles& p, const sph::VerletList& list) {
+  const double r2max = kSupport * kSupport;
+  size_t pairs = 0;
+  const uint32_t* nb = list.neighbours();
+  for (size_t i = 0; i < p.size(); ++i) {
+    const double xi = p.x[i], yi = p.y[i];
+    size_t c = 0;
+    for (uint32_t k = list.begin(i); k < list.end(i); ++k) {
+      const uint32_t j = nb[k];
+      const double rx = xi - p.x[j], ry = yi - p.y[j];
+      c += rx * rx + ry * ry < r2max;
+    }
+    pairs += c;
+  }
+  return pairs;
+}
+
+void BM_VerletBuild(benchmark::State& st) {
+  const size_t n = static_cast<size_t>(st.range(0));
+  Set& s = particle_set(n);
+  sph::VerletList list = lattice_list(n);
+  for (auto _ : st) {
+    rebuild(s.p, s.cells, list);
+    benchmark::DoNotOptimize(list.neighbours());
+    benchmark::ClobberMemory();
+  }
+  set_counters(st, n, verlet_count(s.p, list));
+  st.counters["bytes_per_particle"] =
+      static_cast<double>(list.bytes()) / static_cast<double>(n);
+  st.counters["entries"] = static_cast<double>(list.entries()) / static_cast<double>(n);
+}
+
+void BM_VerletStep(benchmark::State& st) {
+  const size_t n = static_cast<size_t>(st.range(0));
+  const long K = static_cast<long>(st.range(1));
+  // A copy, so that the moves leave the shared set alone.
+  sph::Particles p = particle_set(n).p;
+  sph::CellList cells = bench::lattice_cells(n);
+  sph::VerletList list = lattice_list(n);
+  rebuild(p, cells, list);
+  // A fixed random direction per particle (by id: the sort reorders the particles).
+  std::vector<double> ux(n), uy(n);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI);
+  for (size_t i = 0; i < n; ++i) {
+    const double a = angle(rng);
+    ux[i] = std::cos(a);
+    uy[i] = std::sin(a);
+  }
+  const double delta = 1.01 * 0.5 * kSkin / static_cast<double>(K);
+  const size_t builds_before = list.builds();
+  long step = 0;
+  size_t pairs = 0;
+  for (auto _ : st) {
+    const double sign = (step++ / K) % 2 == 0 ? 1.0 : -1.0;
+    for (size_t i = 0; i < n; ++i) {
+      p.x[i] += sign * delta * ux[p.id[i]];
+      p.y[i] += sign * delta * uy[p.id[i]];
+    }
+    if (list.needs_rebuild(p)) rebuild(p, cells, list);
+    pairs = verlet_count(p, list);
+    benchmark::DoNotOptimize(pairs);
+  }
+  set_counters(st, n, pairs);
+  st.counters["steps_per_rebuild"] =
+      static_cast<double>(st.iterations()) / static_cast<double>(list.builds() - builds_before);
+}
+
 void BM_NanoflannBuild(benchmark::State& st) {
   const size_t n = static_cast<size_t>(st.range(0));
   const Set& s = particle_set(n);
@@ -198,6 +294,15 @@ void register_all(bool quick) {
   reg("CellList/Query", BM_CellListQuery, false);
   reg("CellList/SortQuery", BM_CellListSortQuery, false);
   reg("BruteForce/Query", BM_BruteForceQuery, true);
+  reg("Verlet/Build", BM_VerletBuild, false);
+  for (int64_t n : sizes)
+    for (int64_t k : {10, 50})
+      benchmark::RegisterBenchmark("Verlet/Step", BM_VerletStep)
+          ->Args({n, k})
+          ->Iterations(n >= 1000000 ? 4 * k : std::max<int64_t>(4 * k, 2000000 / n))
+          ->Unit(benchmark::kMicrosecond)
+          ->Repetitions(reps)
+          ->DisplayAggregatesOnly(true);
   reg("Nanoflann/Build", BM_NanoflannBuild, false);
   reg("Nanoflann/Query", BM_NanoflannQuery, false);
   reg("Nanoflann/BuildQuery", BM_NanoflannBuildQuery, false);
@@ -221,6 +326,26 @@ void print_ratios(const bench::KeepingReporter& rep) {
     const std::string label = n.substr(0, n.find('/'));
     std::printf("%10s %12.1f %12.1f %7.1fx %14.1f %14.1f %7.1fx\n", label.c_str(), a, b, b / a, c,
                 d, d / c);
+  }
+  std::printf("\nVerlet list per step, rebuild every K steps amortised, against nanoflann's query\n"
+              "and its build + query (ns per particle, CPU time, one thread)\n");
+  std::printf("%10s %4s %12s %12s %8s %14s %8s %12s\n", "particles", "K", "verlet step",
+              "kd query", "ratio", "kd build+q", "ratio", "verlet build");
+  for (const auto& [name, r] : rep.results) {
+    const std::string prefix = "Verlet/Step/";
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    const std::string n = rest.substr(0, rest.find('/'));
+    const std::string tail = rest.substr(rest.find('/') + 1);
+    const std::string k = tail.substr(0, tail.find('/'));
+    const auto* kq = rep.find("Nanoflann/Query/" + n);
+    const auto* kb = rep.find("Nanoflann/BuildQuery/" + n);
+    const auto* vb = rep.find("Verlet/Build/" + n);
+    if (!kq || !kb || !vb) continue;
+    const double a = r.counters.at("ns_per_particle");
+    const double b = kq->counters.at("ns_per_particle"), d = kb->counters.at("ns_per_particle");
+    std::printf("%10s %4s %12.1f %12.1f %7.1fx %14.1f %7.1fx %12.1f\n", n.c_str(), k.c_str(), a,
+                b, b / a, d, d / a, vb->counters.at("ns_per_particle"));
   }
 }
 

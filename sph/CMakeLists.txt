@@ -6,6 +6,10 @@ target_link_libraries(slope_sph PUBLIC slope_scene slope_srm slope_reference nlo
                       PRIVATE ${HDF5_C_LIBRARIES})
 target_include_directories(slope_sph PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_options(slope_sph PRIVATE ${SLOPE_WARNINGS})
+# The pair loops (templates, compiled where they are included) vectorise only when sqrt need
+# not set errno and the kernel's branches may be evaluated both: neither flag changes a result
+# (no reassociation, no contraction).
+target_compile_options(slope_sph PUBLIC -fno-math-errno -fno-trapping-math)
 
 # MPI (optional, top-level SLOPE_WITH_MPI): slope-sph fos spreads its SRF runs over the ranks.
 if(SLOPE_HAVE_MPI)

@@ -28,7 +28,7 @@ FreeSlipGhosts::FreeSlipGhosts(const slope::Scene& scene, double range, double m
   }
 }
 
-void FreeSlipGhosts::generate(Particles& p) const {
+void FreeSlipGhosts::generate(Particles& p, double skin) const {
   p.remove_ghosts();
   if (lines_.empty()) return;
   const size_t n = p.size();
@@ -39,19 +39,15 @@ void FreeSlipGhosts::generate(Particles& p) const {
     for (size_t i = 0; i < n; ++i) {
       const double rx = p.x[i] - m.ax, ry = p.y[i] - m.ay;
       const double d = rx * m.nx + ry * m.ny;  // distance into the material
-      if (d < 0.0 || d >= range_) continue;
+      if (d < -skin || d >= range_ + skin) continue;
       const double s = rx * m.tx + ry * m.ty;
-      if (s < -margin_ || s > m.length + margin_) continue;
+      if (s < -margin_ - skin || s > m.length + margin_ + skin) continue;
       mirrors.emplace_back(static_cast<uint32_t>(i), static_cast<uint16_t>(l));
     }
   }
   p.resize(n + mirrors.size());
   for (size_t k = 0; k < mirrors.size(); ++k) {
     const size_t g = n + k, i = mirrors[k].first;
-    const MirrorLine& m = lines_[mirrors[k].second];
-    const double d = (p.x[i] - m.ax) * m.nx + (p.y[i] - m.ay) * m.ny;
-    p.x[g] = p.x[i] - 2.0 * d * m.nx;
-    p.y[g] = p.y[i] - 2.0 * d * m.ny;
     p.kind[g] = Kind::ghost;
     p.source[g] = static_cast<int32_t>(i);
     p.wall[g] = static_cast<int16_t>(mirrors[k].second);
@@ -64,11 +60,17 @@ void FreeSlipGhosts::generate(Particles& p) const {
 
 void FreeSlipGhosts::refresh(Particles& p) const {
   const size_t n = p.size();
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
+#pragma omp parallel for schedule(static) num_threads(team_size()) if (parallel(n))
   for (size_t g = 0; g < n; ++g) {
     if (p.kind[g] != Kind::ghost) continue;
     const size_t i = static_cast<size_t>(p.source[g]);
     const MirrorLine& m = lines_[static_cast<size_t>(p.wall[g])];
+    const double rx = p.x[i] - m.ax, ry = p.y[i] - m.ay;
+    const double d = rx * m.nx + ry * m.ny;  // distance into the material
+    const double s = rx * m.tx + ry * m.ty;
+    p.x[g] = p.x[i] - 2.0 * d * m.nx;
+    p.y[g] = p.y[i] - 2.0 * d * m.ny;
+    const bool in_band = d >= 0.0 && d < range_ && s >= -margin_ && s <= m.length + margin_;
     // Reflection M = I - 2 n n.
     const double mxx = 1.0 - 2.0 * m.nx * m.nx, myy = 1.0 - 2.0 * m.ny * m.ny;
     const double mxy = -2.0 * m.nx * m.ny;
@@ -93,7 +95,7 @@ void FreeSlipGhosts::refresh(Particles& p) const {
     p.cyx[g] = byx * mxx + byy * mxy;
     p.cyy[g] = byx * mxy + byy * myy;
     p.rho[g] = p.rho[i];
-    p.mass[g] = p.mass[i];
+    p.mass[g] = in_band ? p.mass[i] : 0.0;
     p.state[g] = p.state[i];
     p.cracked[g] = p.cracked[i];
     p.eps_p[g] = p.eps_p[i];

@@ -10,16 +10,26 @@
 //      a_i += D [(r0/r)^12 - (r0/r)^4] (x_i - x_d) / r^2,  r < r0 = dx,  D = |g| H,
 //    which gives the layered stress oscillation of the paper's Fig. 4B.
 //
+// Only the dummies with a row in the Verlet list (verlet_list.h: reachable by a real particle
+// or its ghost) are interpolated; the others have an empty row and get zero stress, as the
+// interpolation would give them (no real particle within their support).
+//
 // FreeSlipGhosts owns the ghost particles of free-slip (roller) walls: each real or dummy
 // particle within k h of such a wall is mirrored across it. The ghost keeps the tangential
 // velocity and reverses the normal one (eq. 18a, corrected), and carries the mirrored stress
 // M sigma M, M = I - 2 n n: normal stresses kept, shear stress flipped (eq. 18b).
+// With Verlet lists the ghosts are generated at a rebuild for a band widened by the skin (a
+// particle moves less than half the skin before the next rebuild) and refreshed every step:
+// position mirrored from the source, state copied. A ghost whose source lies outside the band
+// of k h (and of the wall's ends) at the step weighs nothing (mass zero, not fluid-like), so
+// the pair sums see exactly the ghosts that a generation at this step would make.
 #pragma once
 
 #include "cell_list.h"
 #include "parallel.h"
 #include "particles.h"
 #include "scene.h"
+#include "verlet_list.h"
 
 #include <cmath>
 #include <vector>
@@ -36,9 +46,15 @@ public:
   double repulsion_strength() const { return repulsion_D_; }
   double repulsion_range() const { return r0_; }
 
-  // Sets the stress of every dummy particle (velocity stays zero).
+  // Sets the stress of every dummy particle (velocity stays zero) from the real particles
+  // (and their ghosts) in its row of `list`.
   template <typename Kernel>
-  void update_stress(Particles& p, const CellList& cells, const Kernel& kernel) const;
+  void update_stress(Particles& p, const VerletList& list, const Kernel& kernel) const;
+  // The same with the neighbours of a cell list (tests).
+  template <typename Kernel>
+  void update_stress(Particles& p, const CellList& cells, const Kernel& kernel) const {
+    update_stress(p, list_within_support(p, cells, kernel.support()), kernel);
+  }
 
 private:
   slope::BoundaryTreatment treatment_;
@@ -60,10 +76,11 @@ public:
 
   bool empty() const { return lines_.empty(); }
   // Removes the previous ghosts and appends a mirror of every real or dummy particle within
-  // range of a free-slip wall.
-  void generate(Particles& p) const;
-  // Copies the mirrored state (velocity, stress, density, plastic state, kernel-gradient
-  // correction) from the sources.
+  // range of a free-slip wall, the range and the ends widened by `skin` (Verlet lists).
+  void generate(Particles& p, double skin = 0.0) const;
+  // Mirrors the position and copies the mirrored state (velocity, stress, density, plastic
+  // state, kernel-gradient correction) from the sources; a ghost whose source is outside the
+  // unwidened band gets mass zero.
   void refresh(Particles& p) const;
 
 private:
@@ -75,23 +92,26 @@ private:
 // ---- implementation of the template ----
 
 template <typename Kernel>
-void DummyWallBoundary::update_stress(Particles& p, const CellList& cells,
+void DummyWallBoundary::update_stress(Particles& p, const VerletList& list,
                                       const Kernel& kernel) const {
   const size_t n = p.size();
   const double support2 = kernel.support() * kernel.support();
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
+  const uint32_t* nb = list.neighbours();
+#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
   for (size_t d = 0; d < n; ++d) {
     if (p.kind[d] != Kind::dummy) continue;
     double sxx = 0, syy = 0, sxy = 0, szz = 0, wsum = 0;
     if (treated()) {
       const double xd = p.x[d], yd = p.y[d], nnx = p.nx[d], nny = p.ny[d];
-      cells.for_each_candidate(xd, yd, [&](uint32_t f) {
+      for (uint32_t k = list.begin(d); k < list.end(d); ++k) {
+        const uint32_t f = nb[k];
         const bool fluid_like = p.kind[f] == Kind::real ||
-                                (p.kind[f] == Kind::ghost && p.kind[p.source[f]] == Kind::real);
-        if (!fluid_like) return;
+                                (p.kind[f] == Kind::ghost && p.kind[p.source[f]] == Kind::real &&
+                                 p.mass[f] > 0.0);
+        if (!fluid_like) continue;
         const double rx = p.x[f] - xd, ry = p.y[f] - yd;
         const double r2 = rx * rx + ry * ry;
-        if (r2 >= support2) return;
+        if (r2 >= support2) continue;
         const double w = kernel.W(std::sqrt(r2));
         const double weight = p.rho[f] * (gx_ * rx + gy_ * ry);  // rho_f g . (x_f - x_d)
         sxx += w * (p.sxx[f] + weight * nnx * nnx);
@@ -99,7 +119,7 @@ void DummyWallBoundary::update_stress(Particles& p, const CellList& cells,
         sxy += w * (p.sxy[f] + weight * nnx * nny);
         szz += w * p.szz[f];
         wsum += w;
-      });
+      }
     }
     if (wsum > 0) {
       const double inv = 1.0 / wsum;

@@ -35,6 +35,10 @@ public:
   int cell_x(double x) const { return static_cast<int>((x - xmin_) * inv_cell_); }
   int cell_y(double y) const { return static_cast<int>((y - ymin_) * inv_cell_); }
   int nx() const { return nx_; }
+  double xmin() const { return xmin_; }
+  double ymin() const { return ymin_; }
+  double xmax() const { return xmin_ + nx_ * cell_; }
+  double ymax() const { return ymin_ + ny_ * cell_; }
   int ny() const { return ny_; }
 
   // Calls f(j) for every particle j in the cells within `reach` of (px, py)'s cell; j may be

@@ -19,7 +19,7 @@ void StressOverRho2::compute(const Particles& p, double eps) {
     ryy.clear();
     rxy.clear();
   }
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
+#pragma omp parallel for schedule(static) num_threads(team_size()) if (parallel(n))
   for (size_t i = 0; i < n; ++i) {
     const double inv = 1.0 / (p.rho[i] * p.rho[i]);
     xx[i] = p.sxx[i] * inv;

@@ -2,7 +2,11 @@
 //
 // Owns the two neighbour passes; both are gathers (particle i sums over its neighbours j and
 // writes only its own rates), so they run in parallel with results independent of the number
-// of threads, bit for bit.
+// of threads and of the schedule, bit for bit. The neighbours are the rows of the Verlet list
+// (verlet_list.h) and grad_i W_ij the step's stored gradients (pair_gradients.h), evaluated
+// once per pair entry and step for both passes; entries beyond the support carry a zero
+// gradient and add exact zeros. The entry loops are OpenMP simd reductions (vectorised; the
+// order of a particle's sum is fixed by its row, not by the threads).
 //
 // Pass 1, kinematics (eqs. 9 and 17):
 //   L_i = sum_j (m_j / rho_j) (v_j - v_i) (x) grad_i W_ij        (velocity gradient)
@@ -39,8 +43,10 @@
 
 #include "cell_list.h"
 #include "kernel_correction.h"
+#include "pair_gradients.h"
 #include "parallel.h"
 #include "particles.h"
+#include "verlet_list.h"
 
 #include <cmath>
 #include <vector>
@@ -65,53 +71,52 @@ struct InteractionParams {
 
 namespace detail {
 
-template <bool Corrected, typename Kernel>
-void compute_kinematics(Particles& p, const CellList& cells, const Kernel& kernel,
+template <bool Corrected>
+void compute_kinematics(Particles& p, const VerletList& list, const PairGradients& g,
                         const InteractionParams& prm) {
   const size_t n = p.size();
-  const double support2 = kernel.support() * kernel.support();
   const bool pf = prm.plastic_factor;
   p.vol.resize(n);
   for (size_t i = 0; i < n; ++i) p.vol[i] = p.mass[i] / p.rho[i];
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
+  const uint32_t* nb = list.neighbours();
+  const double *gx = g.gx.data(), *gy = g.gy.data();
+  const double *x = p.x.data(), *y = p.y.data(), *vx = p.vx.data(), *vy = p.vy.data();
+  const double *vl = p.vol.data(), *ms = p.mass.data();
+  const uint8_t* cr = p.cracked.data();
+#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
   for (size_t i = 0; i < n; ++i) {
-    // With the correction the dummies get their C here too (their L is not needed).
+    // With the correction the dummies get their C here too (their L is not needed); an
+    // unreachable dummy has an empty row, hence C = I (never read).
     if (Corrected ? p.kind[i] == Kind::ghost : p.kind[i] != Kind::real) continue;
-    const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i];
-    const bool plastic_i = pf && p.cracked[i];
+    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i];
+    const bool plastic_i = pf && cr[i];
     double lxx = 0, lxy = 0, lyx = 0, lyy = 0, drho = 0;
     // Corrected: the moment matrix M and the density-rate tensor D_ab = sum m_j dv_a g_b.
     double mxx = 0, mxy = 0, myx = 0, myy = 0;
     double dxx = 0, dxy = 0, dyx = 0, dyy = 0;
-    cells.for_each_candidate(xi, yi, [&](uint32_t j) {
-      const double rx = xi - p.x[j], ry = yi - p.y[j];
-      const double r2 = rx * rx + ry * ry;
-      if (r2 >= support2 || j == i) return;
-      const double F = kernel.F(std::sqrt(r2));
-      const double gxw = F * rx, gyw = F * ry;
-      const double dvx = p.vx[j] - vxi, dvy = p.vy[j] - vyi;
-      const double vol = p.vol[j];
-      lxx += vol * dvx * gxw;
-      lxy += vol * dvx * gyw;
-      lyx += vol * dvy * gxw;
-      lyy += vol * dvy * gyw;
-      if constexpr (Corrected) {
+    const uint32_t b = list.begin(i), e = list.end(i);
+    if constexpr (Corrected) {
+#pragma omp simd reduction(+ : lxx, lxy, lyx, lyy, mxx, mxy, myx, myy, dxx, dxy, dyx, dyy)
+      for (uint32_t k = b; k < e; ++k) {
+        const uint32_t j = nb[k];
+        const double gxw = gx[k], gyw = gy[k];
+        const double rx = xi - x[j], ry = yi - y[j];
+        const double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
+        const double vol = vl[j];
+        lxx += vol * dvx * gxw;
+        lxy += vol * dvx * gyw;
+        lyx += vol * dvy * gxw;
+        lyy += vol * dvy * gyw;
         mxx -= vol * rx * gxw;  // (x_j - x_i) = -(rx, ry)
         mxy -= vol * rx * gyw;
         myx -= vol * ry * gxw;
         myy -= vol * ry * gyw;
-        if (!(plastic_i && p.cracked[j])) {
-          const double mj = p.mass[j];
-          dxx += mj * dvx * gxw;
-          dxy += mj * dvx * gyw;
-          dyx += mj * dvy * gxw;
-          dyy += mj * dvy * gyw;
-        }
-      } else {
-        if (!(plastic_i && p.cracked[j])) drho -= p.mass[j] * (dvx * gxw + dvy * gyw);
+        const double mj = (plastic_i && cr[j]) ? 0.0 : ms[j];  // plastic factor
+        dxx += mj * dvx * gxw;
+        dxy += mj * dvx * gyw;
+        dyx += mj * dvy * gxw;
+        dyy += mj * dvy * gyw;
       }
-    });
-    if constexpr (Corrected) {
       const Matrix2 c = correction_matrix(Matrix2{mxx, mxy, myx, myy});
       p.cxx[i] = c.xx;
       p.cxy[i] = c.xy;
@@ -125,6 +130,19 @@ void compute_kinematics(Particles& p, const CellList& cells, const Kernel& kerne
       p.lyy[i] = lyx * c.yx + lyy * c.yy;
       p.drho[i] = -(c.xx * dxx + c.xy * dxy + c.yx * dyx + c.yy * dyy);
     } else {
+#pragma omp simd reduction(+ : lxx, lxy, lyx, lyy, drho)
+      for (uint32_t k = b; k < e; ++k) {
+        const uint32_t j = nb[k];
+        const double gxw = gx[k], gyw = gy[k];
+        const double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
+        const double vol = vl[j];
+        lxx += vol * dvx * gxw;
+        lxy += vol * dvx * gyw;
+        lyx += vol * dvy * gxw;
+        lyy += vol * dvy * gyw;
+        const double mj = (plastic_i && cr[j]) ? 0.0 : ms[j];  // plastic factor
+        drho -= mj * (dvx * gxw + dvy * gyw);
+      }
       p.lxx[i] = lxx;
       p.lxy[i] = lxy;
       p.lyx[i] = lyx;
@@ -136,15 +154,15 @@ void compute_kinematics(Particles& p, const CellList& cells, const Kernel& kerne
 
 }  // namespace detail
 
-// Pass 1. With prm.kernel_correction it also sets the correction C of the real and dummy
-// particles (ghosts get theirs mirrored by FreeSlipGhosts::refresh).
-template <typename Kernel>
-void compute_kinematics(Particles& p, const CellList& cells, const Kernel& kernel,
-                        const InteractionParams& prm) {
+// Pass 1, over the rows of `list` with the step's gradients `g` (computed with the dummies'
+// rows when prm.kernel_correction). With prm.kernel_correction it also sets the correction C
+// of the real and dummy particles (ghosts get theirs mirrored by FreeSlipGhosts::refresh).
+inline void compute_kinematics(Particles& p, const VerletList& list, const PairGradients& g,
+                               const InteractionParams& prm) {
   if (prm.kernel_correction)
-    detail::compute_kinematics<true>(p, cells, kernel, prm);
+    detail::compute_kinematics<true>(p, list, g, prm);
   else
-    detail::compute_kinematics<false>(p, cells, kernel, prm);
+    detail::compute_kinematics<false>(p, list, g, prm);
 }
 
 // Scratch arrays of pass 2: sigma / rho^2 and the artificial stress of every particle.
@@ -157,74 +175,89 @@ struct StressOverRho2 {
 
 namespace detail {
 
-template <bool Corrected, typename Kernel>
-void compute_acceleration(Particles& p, const CellList& cells, const Kernel& kernel,
-                          const InteractionParams& prm, const StressOverRho2& A) {
+// Art: artificial stress on; Repel: Lennard-Jones repulsion of untreated dummies.
+template <bool Corrected, bool Art, bool Repel, typename Kernel>
+void compute_acceleration(Particles& p, const VerletList& list, const PairGradients& g,
+                          const Kernel& kernel, const InteractionParams& prm,
+                          const StressOverRho2& A) {
   const size_t n = p.size();
-  const double support2 = kernel.support() * kernel.support();
   const bool pf = prm.plastic_factor;
-  const bool art = !A.rxx.empty();
   const double inv_w_dx = 1.0 / kernel.W(prm.dx);
   const double h = prm.h, eta2 = 0.01 * h * h;
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
+  const double alpha_c = -prm.alpha * prm.sound_speed, beta = prm.beta;
+  const double art_n = prm.art_stress_n;
+  const double rep_D = prm.repulsion_D, rep_r0 = prm.repulsion_r0;
+  const uint32_t* nb = list.neighbours();
+  const double *gx = g.gx.data(), *gy = g.gy.data();
+  const double *x = p.x.data(), *y = p.y.data(), *vx = p.vx.data(), *vy = p.vy.data();
+  const double *rho = p.rho.data(), *ms = p.mass.data();
+  const double *cxx = p.cxx.data(), *cxy = p.cxy.data(), *cyx = p.cyx.data(), *cyy = p.cyy.data();
+  const double *Axx = A.xx.data(), *Ayy = A.yy.data(), *Axy = A.xy.data();
+  const double *Rxx = A.rxx.data(), *Ryy = A.ryy.data(), *Rxy = A.rxy.data();
+  const uint8_t *cr = p.cracked.data(), *comp = A.compressed.data();
+  const Kind* kd = p.kind.data();
+#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
   for (size_t i = 0; i < n; ++i) {
-    if (p.kind[i] != Kind::real) continue;
-    const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i], rhoi = p.rho[i];
-    const double axx = A.xx[i], ayy = A.yy[i], axy = A.xy[i];
-    const bool plastic_i = pf && p.cracked[i];
+    if (kd[i] != Kind::real) continue;
+    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], rhoi = rho[i];
+    const double axx = Axx[i], ayy = Ayy[i], axy = Axy[i];
+    const bool plastic_i = pf && cr[i];
+    const bool comp_i = comp[i];
     double cixx = 1, cixy = 0, ciyx = 0, ciyy = 1;
     if constexpr (Corrected) {
-      cixx = p.cxx[i];
-      cixy = p.cxy[i];
-      ciyx = p.cyx[i];
-      ciyy = p.cyy[i];
+      cixx = cxx[i];
+      cixy = cxy[i];
+      ciyx = cyx[i];
+      ciyy = cyy[i];
+    }
+    double rixx = 0, riyy = 0, rixy = 0;
+    if constexpr (Art) {
+      rixx = Rxx[i];
+      riyy = Ryy[i];
+      rixy = Rxy[i];
     }
     double ax = 0, ay = 0;
-    cells.for_each_candidate(xi, yi, [&](uint32_t j) {
-      const double rx = xi - p.x[j], ry = yi - p.y[j];
+    const uint32_t b = list.begin(i), e = list.end(i);
+#pragma omp simd reduction(+ : ax, ay)
+    for (uint32_t k = b; k < e; ++k) {
+      const uint32_t j = nb[k];
+      const double gxw = gx[k], gyw = gy[k];
+      const double rx = xi - x[j], ry = yi - y[j];
       const double r2 = rx * rx + ry * ry;
-      if (r2 >= support2 || j == i) return;
-      const double r = std::sqrt(r2);
-      const double F = kernel.F(r);
-      const double gxw = F * rx, gyw = F * ry;
-      const bool exchange =
-          !(plastic_i && p.cracked[j]) || (A.compressed[i] && A.compressed[j]);
+      // Plastic factor and contact: see the header comment.
+      const bool exchange = !(plastic_i && cr[j]) || (comp_i && comp[j]);
+      const double ex = exchange ? 1.0 : 0.0;
       double txx, tyy, txy;
       // Corrected: the stress term (sigma_i/rho_i^2) C_i g + (sigma_j/rho_j^2) C_j g, kept in
       // (sx, sy); t then holds only the artificial stress and viscosity (plain gradient).
       double sx = 0, sy = 0;
       if constexpr (Corrected) {
         txx = tyy = txy = 0.0;
-        if (exchange) {
-          const double gix = cixx * gxw + cixy * gyw, giy = ciyx * gxw + ciyy * gyw;
-          const double gjx = p.cxx[j] * gxw + p.cxy[j] * gyw;
-          const double gjy = p.cyx[j] * gxw + p.cyy[j] * gyw;
-          sx = axx * gix + axy * giy + A.xx[j] * gjx + A.xy[j] * gjy;
-          sy = axy * gix + ayy * giy + A.xy[j] * gjx + A.yy[j] * gjy;
-        }
-      } else if (exchange) {
-        txx = axx + A.xx[j];
-        tyy = ayy + A.yy[j];
-        txy = axy + A.xy[j];
+        const double gix = cixx * gxw + cixy * gyw, giy = ciyx * gxw + ciyy * gyw;
+        const double gjx = cxx[j] * gxw + cxy[j] * gyw;
+        const double gjy = cyx[j] * gxw + cyy[j] * gyw;
+        sx = ex * (axx * gix + axy * giy + Axx[j] * gjx + Axy[j] * gjy);
+        sy = ex * (axy * gix + ayy * giy + Axy[j] * gjx + Ayy[j] * gjy);
       } else {
-        txx = tyy = txy = 0.0;
+        txx = ex * (axx + Axx[j]);
+        tyy = ex * (ayy + Ayy[j]);
+        txy = ex * (axy + Axy[j]);
       }
-      if (art) {
-        const double phi = kernel.W(r) * inv_w_dx;
-        const double fn = std::pow(phi, prm.art_stress_n);
-        txx += fn * (A.rxx[i] + A.rxx[j]);
-        tyy += fn * (A.ryy[i] + A.ryy[j]);
-        txy += fn * (A.rxy[i] + A.rxy[j]);
+      if constexpr (Art) {
+        const double phi = kernel.W(std::sqrt(r2)) * inv_w_dx;
+        const double fn = std::pow(phi, art_n);
+        txx += fn * (rixx + Rxx[j]);
+        tyy += fn * (riyy + Ryy[j]);
+        txy += fn * (rixy + Rxy[j]);
       }
-      const double vr = (vxi - p.vx[j]) * rx + (vyi - p.vy[j]) * ry;
-      if (vr < 0.0) {
-        const double mu = h * vr / (r2 + eta2);
-        const double pi = (-prm.alpha * prm.sound_speed * mu + prm.beta * mu * mu) /
-                          (0.5 * (rhoi + p.rho[j]));
-        txx -= pi;
-        tyy -= pi;
-      }
-      const double mj = p.mass[j];
+      // Monaghan's viscosity, approaching pairs only.
+      const double vr = (vxi - vx[j]) * rx + (vyi - vy[j]) * ry;
+      const double mu = h * vr / (r2 + eta2);
+      const double pi_ij = (alpha_c * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
+      const double pi = vr < 0.0 ? pi_ij : 0.0;
+      txx -= pi;
+      tyy -= pi;
+      const double mj = ms[j];
       if constexpr (Corrected) {
         ax += mj * (sx + txx * gxw + txy * gyw);
         ay += mj * (sy + txy * gxw + tyy * gyw);
@@ -232,30 +265,75 @@ void compute_acceleration(Particles& p, const CellList& cells, const Kernel& ker
         ax += mj * (txx * gxw + txy * gyw);
         ay += mj * (txy * gxw + tyy * gyw);
       }
-      if (prm.wall_repulsion && p.kind[j] == Kind::dummy && r < prm.repulsion_r0) {
+      if constexpr (Repel) {
         // Lennard-Jones repulsion (Monaghan 1994): D [(r0/r)^12 - (r0/r)^4] x_ij / r^2.
-        const double q = prm.repulsion_r0 / r, q2 = q * q, q4 = q2 * q2;
-        const double f = prm.repulsion_D * (q4 * q4 * q4 - q4) / r2;
-        ax += f * rx;
-        ay += f * ry;
+        const double r = std::sqrt(r2);
+        if (kd[j] == Kind::dummy && r < rep_r0) {
+          const double q = rep_r0 / r, q2 = q * q, q4 = q2 * q2;
+          const double f = rep_D * (q4 * q4 * q4 - q4) / r2;
+          ax += f * rx;
+          ay += f * ry;
+        }
       }
-    });
+    }
     p.ax[i] = ax + prm.gx - prm.damping * vxi;
     p.ay[i] = ay + prm.gy - prm.damping * vyi;
   }
 }
 
+template <bool Corrected, bool Art, typename Kernel>
+void compute_acceleration_repel(Particles& p, const VerletList& list, const PairGradients& g,
+                                const Kernel& kernel, const InteractionParams& prm,
+                                const StressOverRho2& A) {
+  if (prm.wall_repulsion)
+    compute_acceleration<Corrected, Art, true>(p, list, g, kernel, prm, A);
+  else
+    compute_acceleration<Corrected, Art, false>(p, list, g, kernel, prm, A);
+}
+
+template <bool Corrected, typename Kernel>
+void compute_acceleration_art(Particles& p, const VerletList& list, const PairGradients& g,
+                              const Kernel& kernel, const InteractionParams& prm,
+                              const StressOverRho2& A) {
+  if (!A.rxx.empty())
+    compute_acceleration_repel<Corrected, true>(p, list, g, kernel, prm, A);
+  else
+    compute_acceleration_repel<Corrected, false>(p, list, g, kernel, prm, A);
+}
+
 }  // namespace detail
 
-// Pass 2. With prm.kernel_correction the C of every particle must be set (compute_kinematics,
-// then FreeSlipGhosts::refresh for the ghosts).
+// Pass 2, over the rows of `list` with the step's gradients `g`. With prm.kernel_correction
+// the C of every particle must be set (compute_kinematics, then FreeSlipGhosts::refresh for
+// the ghosts).
+template <typename Kernel>
+void compute_acceleration(Particles& p, const VerletList& list, const PairGradients& g,
+                          const Kernel& kernel, const InteractionParams& prm,
+                          const StressOverRho2& A) {
+  if (prm.kernel_correction)
+    detail::compute_acceleration_art<true>(p, list, g, kernel, prm, A);
+  else
+    detail::compute_acceleration_art<false>(p, list, g, kernel, prm, A);
+}
+
+// The same passes with the neighbours found on a cell list (tests, one-pass benchmarks): a
+// list without skin over the current positions, every dummy with a row, and its gradients.
+template <typename Kernel>
+void compute_kinematics(Particles& p, const CellList& cells, const Kernel& kernel,
+                        const InteractionParams& prm) {
+  const VerletList list = list_within_support(p, cells, kernel.support());
+  PairGradients g;
+  g.compute(p, list, kernel, prm.kernel_correction);
+  compute_kinematics(p, list, g, prm);
+}
+
 template <typename Kernel>
 void compute_acceleration(Particles& p, const CellList& cells, const Kernel& kernel,
                           const InteractionParams& prm, const StressOverRho2& A) {
-  if (prm.kernel_correction)
-    detail::compute_acceleration<true>(p, cells, kernel, prm, A);
-  else
-    detail::compute_acceleration<false>(p, cells, kernel, prm, A);
+  const VerletList list = list_within_support(p, cells, kernel.support());
+  PairGradients g;
+  g.compute(p, list, kernel, false);
+  compute_acceleration(p, list, g, kernel, prm, A);
 }
 
 }  // namespace sph

@@ -19,25 +19,22 @@ struct CubicSpline {
   double h, inv_h, norm;
   explicit CubicSpline(double h_) : h(h_), inv_h(1.0 / h_), norm(15.0 / (7.0 * M_PI * h_ * h_)) {}
   double support() const { return 2.0 * h; }
+  // Both pieces are evaluated and one selected, so that the pair loops vectorise.
   double W(double r) const {
     const double q = r * inv_h;
-    if (q < 1.0) return norm * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return norm * t * t * t / 6.0;
-    }
-    return 0.0;
+    const double t = 2.0 - q;
+    const double inner = norm * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
+    const double outer = norm * t * t * t / 6.0;
+    return q < 1.0 ? inner : (q < 2.0 ? outer : 0.0);
   }
   // (1/r) dW/dr
   double F(double r) const {
     const double q = r * inv_h;
     const double c = norm * inv_h * inv_h;
-    if (q < 1.0) return c * (-2.0 + 1.5 * q);
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return -0.5 * c * t * t / q;
-    }
-    return 0.0;
+    const double t = 2.0 - q;
+    const double inner = c * (-2.0 + 1.5 * q);
+    const double outer = -0.5 * c * t * t / q;
+    return q < 1.0 ? inner : (q < 2.0 ? outer : 0.0);
   }
 };
 
@@ -47,17 +44,17 @@ struct WendlandC2 {
   double support() const { return 2.0 * h; }
   double W(double r) const {
     const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
     const double t2 = t * t;
-    return norm * t2 * t2 * (2.0 * q + 1.0);
+    const double w = norm * t2 * t2 * (2.0 * q + 1.0);
+    return q >= 2.0 ? 0.0 : w;
   }
   // (1/r) dW/dr = -5 norm / h^2 (1 - q/2)^3
   double F(double r) const {
     const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
-    return -5.0 * norm * inv_h * inv_h * t * t * t;
+    const double f = -5.0 * norm * inv_h * inv_h * t * t * t;
+    return q >= 2.0 ? 0.0 : f;
   }
 };
 

@@ -19,6 +19,8 @@ struct Particles {
   std::vector<double> x, y, vx, vy, ax, ay;
   // Reference (initial) position, m: displacements and exact solutions use it.
   std::vector<double> x0, y0;
+  // Position at the last rebuild of the Verlet list, m (verlet_list.h).
+  std::vector<double> xr, yr;
   // Density (kg/m^3), its rate, mass (kg per m of thickness) and volume m / rho (m^2).
   std::vector<double> rho, drho, mass, vol;
   // Cauchy stress, Pa, tension positive; zz is out of plane.
@@ -54,7 +56,7 @@ struct Particles {
   template <typename F>
   void for_each_state_field(F&& f) {
     f("x", x); f("y", y); f("vx", vx); f("vy", vy);
-    f("x0", x0); f("y0", y0); f("rho", rho); f("mass", mass);
+    f("x0", x0); f("y0", y0); f("x_ref", xr); f("y_ref", yr); f("rho", rho); f("mass", mass);
     f("sigma_xx", sxx); f("sigma_yy", syy); f("sigma_xy", sxy); f("sigma_zz", szz);
     f("eps_p", eps_p); f("nx", nx); f("ny", ny);
   }

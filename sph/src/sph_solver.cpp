@@ -5,6 +5,8 @@
 #include "parallel.h"
 #include "particle_generator.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -70,6 +72,8 @@ void SphSolver::setup() {
   params_.repulsion_D = dummies_->repulsion_strength();
   params_.repulsion_r0 = dummies_->repulsion_range();
   ghosts_.emplace(scene_, scene_.sph.ghost_range * h_, kDummyLayers * dx_ + support);
+  verlet_.emplace(xmin - margin, xmax + margin, ymin - margin,
+                  ymax + margin + 0.5 * scene_.height(), support, kSkinOverSupport * support);
 
   // The feature particle: the real particle nearest the scene's feature point.
   double best = INFINITY;
@@ -84,7 +88,7 @@ void SphSolver::setup() {
   time_ = 0.0;
   steps_ = 0;
   last_ = {};
-  update_neighbours();
+  rebuild_neighbours();
   dt_initial_ = next_time_step();
 }
 
@@ -93,7 +97,9 @@ void SphSolver::restore_state(const State& s) {
   time_ = s.time;
   steps_ = s.steps;
   last_ = s.last;
-  // No cell ranges to rebuild here: every step starts by sorting the particles by cell.
+  // The list of the state's last rebuild, from the positions it was built from (the
+  // particles are still in the order of that rebuild's sort), so the run goes on bit for bit.
+  if (verlet_) verlet_->build(p_, p_.xr, p_.yr, all_dummies_);
 }
 
 size_t SphSolver::feature_index() const {
@@ -109,8 +115,8 @@ double SphSolver::kinetic_energy() const {
   return e;
 }
 
-void SphSolver::update_neighbours() {
-  if (!ghosts_->empty()) ghosts_->generate(p_);
+void SphSolver::rebuild_neighbours() {
+  if (!ghosts_->empty()) ghosts_->generate(p_, verlet_->skin());
   try {
     cells_->sort(p_);
   } catch (const ParticleEscaped& e) {
@@ -118,6 +124,16 @@ void SphSolver::update_neighbours() {
     msg << "diverged at t = " << time_ << " s (step " << steps_ << "): " << e.what();
     throw Diverged(msg.str());
   }
+  p_.xr = p_.x;
+  p_.yr = p_.y;
+  verlet_->build(p_, p_.xr, p_.yr, all_dummies_);
+}
+
+void SphSolver::update_neighbours() {
+  if (verlet_->rows() != p_.size() || verlet_->needs_rebuild(p_))
+    rebuild_neighbours();
+  else if (!ghosts_->empty())
+    ghosts_->refresh(p_);
 }
 
 double SphSolver::next_time_step() const {
@@ -133,7 +149,7 @@ void SphSolver::update_stress(double dt) {
   const DruckerPrager* dp = dp_.get();
   const ElasticModuli m = moduli_;
   const double crack_strain = scene_.sph.plastic_factor_strain;
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
+#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
   for (size_t i = 0; i < n; ++i) {
     if (p_.kind[i] != Kind::real) continue;
     const Stress s{p_.sxx[i], p_.syy[i], p_.sxy[i], p_.szz[i]};
@@ -169,21 +185,22 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
   }
   // 1. neighbours
   update_neighbours();
+  gradients_.compute(p_, *verlet_, kernel, params_.kernel_correction);
   // 2. kinematics
-  compute_kinematics(p_, *cells_, kernel, params_);
+  compute_kinematics(p_, *verlet_, gradients_, params_);
   // 3. stress
   update_stress(dt);
   // 4. boundaries
-  dummies_->update_stress(p_, *cells_, kernel);
+  dummies_->update_stress(p_, *verlet_, kernel);
   if (!ghosts_->empty()) ghosts_->refresh(p_);
   // 5. momentum
   stress_over_rho2_.compute(p_, params_.art_stress_eps);
-  compute_acceleration(p_, *cells_, kernel, params_, stress_over_rho2_);
+  compute_acceleration(p_, *verlet_, gradients_, kernel, params_, stress_over_rho2_);
   // 6. integrate (symplectic Euler: kick with the new stress, then drift)
   const size_t n = p_.size();
   double vmax2 = 0.0, amax2 = 0.0;
   long bad = -1;
-#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2, bad) if (n >= kMinParallelParticles)
+#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2, bad) num_threads(team_size()) if (parallel(n))
   for (size_t i = 0; i < n; ++i) {
     if (p_.kind[i] != Kind::real) continue;
     p_.vx[i] += dt * p_.ax[i];
@@ -210,8 +227,17 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
 }
 
 StepDiagnostics SphSolver::step() {
-  if (scene_.sph.kernel == slope::KernelType::cubic_spline) return step_with(CubicSpline(h_));
-  return step_with(WendlandC2(h_));
+  // The governor's team size for this step, reset on the way out (also by an exception).
+  struct Team {
+    explicit Team(int t) { set_team_size(t); }
+    ~Team() { set_team_size(0); }
+  } team(governor_.begin_step());
+  const double start = omp_get_wtime();
+  const StepDiagnostics d = scene_.sph.kernel == slope::KernelType::cubic_spline
+                                ? step_with(CubicSpline(h_))
+                                : step_with(WendlandC2(h_));
+  governor_.end_step(omp_get_wtime() - start);
+  return d;
 }
 
 }  // namespace sph

@@ -1,13 +1,20 @@
 // The SPH solver of one scene: particles, walls, neighbour search and the time step.
 //
 // One time step, in the order of the paper's algorithm (symplectic, stress before force):
-//   1. update_neighbours      mirror ghosts across free-slip walls, sort particles by cell
+//   1. update_neighbours      when a particle has moved more than half the Verlet skin since
+//                             the last rebuild: mirror ghosts across free-slip walls, sort
+//                             particles by cell, rebuild the Verlet list (verlet_list.h);
+//                             otherwise move the ghosts with their sources. Then the step's
+//                             kernel gradients of the list (pair_gradients.h)
 //   2. compute_kinematics     velocity gradient L and density rate (eqs. 9, 17)
 //   3. update_stress          Jaumann elastic trial + Drucker-Prager return (eqs. 10-15)
 //   4. update_boundaries      dummy stress by kernel interpolation, ghost state mirrored
 //   5. compute_acceleration   momentum with plastic factor, viscosity, gravity (eq. 16)
 //   6. integrate              v += dt a, x += dt v, rho += dt drho
-// The time step follows the CFL condition on the elastic wave speed.
+// The time step follows the CFL condition on the elastic wave speed. The team size of each
+// step is chosen by a ThreadGovernor (thread_governor.h). The Verlet list is rebuilt from the
+// reference positions Particles::xr, yr of a restored state, so a restored run continues bit
+// for bit.
 #pragma once
 
 #include "boundary.h"
@@ -17,6 +24,8 @@
 #include "particles.h"
 #include "scene.h"
 #include "strength.h"
+#include "thread_governor.h"
+#include "verlet_list.h"
 
 #include <memory>
 #include <optional>
@@ -66,6 +75,13 @@ public:
   size_t dummy_count() const { return n_dummy_; }
   size_t ghost_count() const { return p_.size() - n_real_ - n_dummy_; }
   bool plastic() const { return dp_ != nullptr; }
+  // The Verlet list (after setup): rebuild count, rows, reachable dummies.
+  const VerletList& neighbour_list() const { return *verlet_; }
+  // Skin of the Verlet list as a fraction of the kernel support.
+  static constexpr double kSkinOverSupport = 0.1;
+  // Gives every dummy a row (and so a stress interpolation), reachable or not: the measure of
+  // what skipping the unreachable ones saves. Takes effect at the next rebuild.
+  void set_interpolate_all_dummies(bool all) { all_dummies_ = all; }
   // Current index of the real particle nearest the scene's feature point at the start.
   size_t feature_index() const;
   // Kinetic energy of the real particles, J per m of thickness.
@@ -85,6 +101,7 @@ private:
   template <typename Kernel>
   StepDiagnostics step_with(const Kernel& kernel);
   void update_neighbours();
+  void rebuild_neighbours();
   void update_stress(double dt);
   double next_time_step() const;
 
@@ -96,6 +113,10 @@ private:
   std::optional<CellList> cells_;
   std::optional<DummyWallBoundary> dummies_;
   std::optional<FreeSlipGhosts> ghosts_;
+  std::optional<VerletList> verlet_;
+  PairGradients gradients_;
+  ThreadGovernor governor_;
+  bool all_dummies_ = false;
   InteractionParams params_;
   StressOverRho2 stress_over_rho2_;
   size_t n_real_ = 0, n_dummy_ = 0;

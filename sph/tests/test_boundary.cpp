@@ -428,13 +428,21 @@ TEST(FreeSlipGhosts, SolverMirrorsWithinGhostRangeTimesH) {
     solver.setup();
     const sph::Particles& p = solver.particles();
     const double h = scene.sph.h_over_dx * scene.sph.dx, xmax = 4.0;
+    // The solver mirrors a band widened by the Verlet skin; the ghosts beyond the range
+    // weigh nothing (mass zero) until the particles move.
+    const double skin = solver.neighbour_list().skin();
     size_t ghosts = 0, within = 0;
     double farthest = 0;
     for (size_t i = 0; i < p.size(); ++i) {
       if (p.kind[i] == sph::Kind::ghost) {
-        ++ghosts;
         const size_t s = static_cast<size_t>(p.source[i]);
         const double d = std::min(p.x[s], xmax - p.x[s]);
+        EXPECT_LT(d, range * h + skin);
+        if (p.mass[i] == 0.0) {
+          EXPECT_GE(d, range * h);
+          continue;
+        }
+        ++ghosts;
         farthest = std::max(farthest, d);
         EXPECT_NEAR(p.x[i], p.x[s] < 2.0 ? -p.x[s] : 2 * xmax - p.x[s], 1e-12);
         EXPECT_EQ(p.y[i], p.y[s]);

@@ -1,0 +1,118 @@
+#include "verlet_list.h"
+
+#include "parallel.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+VerletList::VerletList(double xmin, double xmax, double ymin, double ymax, double support,
+                       double skin)
+    : xmin_(xmin), ymin_(ymin), support_(support), skin_(skin),
+      inv_cell_(2.0 / (support + skin)) {
+  nx_ = std::max(1, static_cast<int>(std::ceil((xmax - xmin) * inv_cell_)));
+  ny_ = std::max(1, static_cast<int>(std::ceil((ymax - ymin) * inv_cell_)));
+}
+
+void VerletList::bin(const std::vector<double>& x, const std::vector<double>& y) {
+  const size_t n = x.size(), ncell = static_cast<size_t>(nx_) * ny_;
+  bin_of_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const int cx = std::clamp(static_cast<int>((x[i] - xmin_) * inv_cell_), 0, nx_ - 1);
+    const int cy = std::clamp(static_cast<int>((y[i] - ymin_) * inv_cell_), 0, ny_ - 1);
+    bin_of_[i] = static_cast<uint32_t>(cy * nx_ + cx);
+  }
+  count_.assign(ncell + 1, 0);
+  for (size_t i = 0; i < n; ++i) ++count_[bin_of_[i] + 1];
+  for (size_t c = 0; c < ncell; ++c) count_[c + 1] += count_[c];
+  bin_start_ = count_;
+  binned_.resize(n);
+  for (size_t i = 0; i < n; ++i) binned_[count_[bin_of_[i]]++] = static_cast<uint32_t>(i);
+}
+
+template <typename F>
+void VerletList::for_each_candidate(double px, double py, F&& f) const {
+  const int cx = std::clamp(static_cast<int>((px - xmin_) * inv_cell_), 0, nx_ - 1);
+  const int cy = std::clamp(static_cast<int>((py - ymin_) * inv_cell_), 0, ny_ - 1);
+  const int x_lo = std::max(cx - 2, 0), x_hi = std::min(cx + 2, nx_ - 1);
+  const int y_lo = std::max(cy - 2, 0), y_hi = std::min(cy + 2, ny_ - 1);
+  for (int yy = y_lo; yy <= y_hi; ++yy) {
+    const uint32_t b = bin_start_[yy * nx_ + x_lo], e = bin_start_[yy * nx_ + x_hi + 1];
+    for (uint32_t k = b; k < e; ++k) f(binned_[k]);
+  }
+}
+
+void VerletList::build(const Particles& p, const std::vector<double>& x,
+                       const std::vector<double>& y, bool all_dummies) {
+  const size_t n = p.size();
+  bin(x, y);
+  const double r2max = radius() * radius();
+  row_count_.assign(n, 0);
+  auto fluid_like = [&](uint32_t j) {
+    return p.kind[j] == Kind::real ||
+           (p.kind[j] == Kind::ghost && p.kind[static_cast<size_t>(p.source[j])] == Kind::real);
+  };
+  // Pass 1: the length of every row (zero for ghosts and unreachable dummies).
+#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
+  for (size_t i = 0; i < n; ++i) {
+    if (p.kind[i] == Kind::ghost) continue;
+    const double xi = x[i], yi = y[i];
+    uint32_t count = 0;
+    bool reachable = p.kind[i] == Kind::real || all_dummies;
+    for_each_candidate(xi, yi, [&](uint32_t j) {
+      const double rx = xi - x[j], ry = yi - y[j];
+      if (j == i || rx * rx + ry * ry >= r2max) return;
+      ++count;
+      if (!reachable && fluid_like(j)) reachable = true;
+    });
+    row_count_[i] = reachable ? count : 0;
+  }
+  start_.resize(n + 1);
+  start_[0] = 0;
+  reachable_dummies_ = unreachable_dummies_ = 0;
+  for (size_t i = 0; i < n; ++i) {
+    start_[i + 1] = start_[i] + row_count_[i];
+    if (p.kind[i] == Kind::dummy) ++(row_count_[i] > 0 ? reachable_dummies_ : unreachable_dummies_);
+  }
+  nbr_.resize(start_[n]);
+  // Pass 2: the rows, in the order of the candidates.
+#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
+  for (size_t i = 0; i < n; ++i) {
+    if (row_count_[i] == 0) continue;
+    const double xi = x[i], yi = y[i];
+    uint32_t k = start_[i];
+    for_each_candidate(xi, yi, [&](uint32_t j) {
+      const double rx = xi - x[j], ry = yi - y[j];
+      if (j != i && rx * rx + ry * ry < r2max) nbr_[k++] = j;
+    });
+  }
+  ++builds_;
+}
+
+bool VerletList::needs_rebuild(const Particles& p) const {
+  const size_t n = p.size();
+  const double limit2 = 0.25 * skin_ * skin_;
+  int far = 0;
+#pragma omp parallel for schedule(static) reduction(max : far) num_threads(team_size()) if (parallel(n))
+  for (size_t i = 0; i < n; ++i) {
+    if (p.kind[i] != Kind::real) continue;
+    const double dx = p.x[i] - p.xr[i], dy = p.y[i] - p.yr[i];
+    // Written so that NaN asks for a rebuild too (whose cell sort then reports it).
+    if (!(dx * dx + dy * dy <= limit2)) far = 1;
+  }
+  return far != 0;
+}
+
+size_t VerletList::bytes() const {
+  return 4 * (start_.capacity() + nbr_.capacity() + bin_start_.capacity() + binned_.capacity() +
+              bin_of_.capacity() + count_.capacity() + row_count_.capacity());
+}
+
+VerletList list_within_support(const Particles& p, const CellList& cells, double support) {
+  VerletList list(cells.xmin(), cells.xmax(), cells.ymin(), cells.ymax(), support, 0.0);
+  list.build(p, p.x, p.y, true);
+  return list;
+}
+
+}  // namespace sph

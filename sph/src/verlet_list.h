@@ -1,0 +1,79 @@
+// Verlet neighbour lists: the neighbours of each particle within the kernel support plus a
+// skin, kept over many steps and rebuilt only when a particle has moved too far.
+//
+// Owns the lists and the rebuild rule. Built from reference positions x^b (the solver passes
+// Particles::xr, yr, the positions at the last rebuild, which travel with the state, so that a
+// restored state rebuilds the very same list):
+//   j in list(i)  <=>  j != i  and  |x^b_i - x^b_j| < radius = support + skin.
+// The list holds every pair within the support as long as
+//   max_i |x_i - x^b_i| <= skin / 2,
+// since two particles then approach each other by at most the skin. Entries beyond the support
+// stay in the list; the pair passes give them a zero kernel gradient (pair_gradients.h).
+//
+// Rows (compressed: the neighbours of i are neighbours()[begin(i) .. end(i))):
+//  - real particles: neighbours of every kind;
+//  - dummy particles: only when a real particle, or a ghost of one, lies within the radius
+//    ("reachable"). No real particle comes within the support of an unreachable dummy while
+//    the list is valid, so its interpolated stress is zero and its correction matrix is never
+//    read (nor its ghost's: mirroring does not bring a point closer to the material): its row
+//    is left empty, which skips both (boundary.h, interactions.h);
+//  - ghosts: no row (they only appear as neighbours).
+// The candidates are binned in cells of side radius / 2 and searched two cells out, in a
+// stable counting sort, so a row depends only on the positions and the particle order, not on
+// the number of threads.
+#pragma once
+
+#include "cell_list.h"
+#include "particles.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+class VerletList {
+public:
+  // Covers [xmin, xmax] x [ymin, ymax] (positions outside are clamped into the edge cells).
+  VerletList(double xmin, double xmax, double ymin, double ymax, double support, double skin);
+
+  double support() const { return support_; }
+  double skin() const { return skin_; }
+  double radius() const { return support_ + skin_; }
+
+  // Builds the rows from positions (x, y) (one per particle of p). all_dummies: give every
+  // dummy a row, reachable or not (tests, and the measurement of what the skip saves).
+  void build(const Particles& p, const std::vector<double>& x, const std::vector<double>& y,
+             bool all_dummies = false);
+
+  // True when a real particle has moved more than skin / 2 from (xr, yr) or is not finite.
+  bool needs_rebuild(const Particles& p) const;
+
+  uint32_t begin(size_t i) const { return start_[i]; }
+  uint32_t end(size_t i) const { return start_[i + 1]; }
+  const uint32_t* neighbours() const { return nbr_.data(); }
+  size_t entries() const { return nbr_.size(); }
+  size_t rows() const { return start_.empty() ? 0 : start_.size() - 1; }
+  size_t builds() const { return builds_; }
+  size_t reachable_dummies() const { return reachable_dummies_; }
+  size_t unreachable_dummies() const { return unreachable_dummies_; }
+  size_t bytes() const;
+
+private:
+  double xmin_, ymin_, support_, skin_, inv_cell_;
+  int nx_, ny_;
+  std::vector<uint32_t> start_, nbr_;
+  std::vector<uint32_t> bin_start_, binned_, bin_of_, count_;
+  std::vector<uint32_t> row_count_;
+  size_t builds_ = 0, reachable_dummies_ = 0, unreachable_dummies_ = 0;
+  void bin(const std::vector<double>& x, const std::vector<double>& y);
+  // Visits the candidates of a point: particles in the 5 x 5 cells around it.
+  template <typename F>
+  void for_each_candidate(double px, double py, F&& f) const;
+};
+
+// A list without skin over the current positions, every dummy with a row, on the domain of
+// `cells` (the pair passes of tests and benchmarks that search with a cell list).
+VerletList list_within_support(const Particles& p, const CellList& cells, double support);
+
+}  // namespace sph
