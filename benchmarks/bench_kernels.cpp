@@ -6,11 +6,15 @@
 //                              to SoA arrays as the solver's stress pass does; one thread, CPU
 //                              time. Material: the gravity column's E, nu with c = 1 kPa,
 //                              phi = 20 deg.
-//   Kinematics/N/threads       compute_kinematics<CubicSpline> (velocity gradient and density
-//                              rate, interactions.h) on a jittered lattice sorted by cell,
-//                              h = 1.2 dx; wall time, 1 or 2 OpenMP threads.
+//   Gradients/N/threads        PairGradients::compute<CubicSpline> (pair_gradients.h): the
+//                              step's kernel gradient of every Verlet-list entry, on a jittered
+//                              lattice sorted by cell, h = 1.2 dx, the solver's skin; wall
+//                              time, 1 or 2 OpenMP threads. The list is built once, outside.
+//   Kinematics/N/threads       compute_kinematics (velocity gradient and density rate,
+//                              interactions.h) over the list and its gradients.
 //   Acceleration/N/threads     compute_acceleration<CubicSpline> (momentum pass, artificial
 //                              viscosity on, artificial stress off) on the same set.
+// A step runs Gradients once, then both passes.
 // Counters: items_per_second = particles per second, ns_per_particle.
 #include "bench_common.h"
 
@@ -18,7 +22,9 @@
 #include "elasticity.h"
 #include "interactions.h"
 #include "kernel.h"
+#include "sph_solver.h"
 #include "strength.h"
+#include "verlet_list.h"
 
 namespace {
 
@@ -110,14 +116,22 @@ struct PassSet {
   sph::CellList cells;
   sph::InteractionParams prm;
   sph::StressOverRho2 a;
+  std::unique_ptr<sph::VerletList> list;
+  sph::PairGradients g;
 };
 
 PassSet& pass_set(size_t n) {
   static std::map<size_t, std::unique_ptr<PassSet>> sets;
   auto& s = sets[n];
   if (!s) {
-    s.reset(new PassSet{bench::jittered_lattice(n), bench::lattice_cells(n), {}, {}});
+    s.reset(new PassSet{bench::jittered_lattice(n), bench::lattice_cells(n), {}, {}, {}, {}});
     s->cells.sort(s->p);
+    const double L = bench::lattice_extent(n);
+    s->list.reset(new sph::VerletList(-bench::kDx, L + bench::kDx, -bench::kDx, L + bench::kDx,
+                                      bench::kSupport,
+                                      sph::SphSolver::kSkinOverSupport * bench::kSupport));
+    s->list->build(s->p, s->p.x, s->p.y);
+    s->g.compute(s->p, *s->list, sph::CubicSpline(bench::kH), false);
     s->prm.h = bench::kH;
     s->prm.dx = bench::kDx;
     s->prm.sound_speed = 36.0;
@@ -128,13 +142,25 @@ PassSet& pass_set(size_t n) {
   return *s;
 }
 
-void BM_Kinematics(benchmark::State& st) {
+void BM_Gradients(benchmark::State& st) {
   const size_t n = static_cast<size_t>(st.range(0));
   omp_set_num_threads(static_cast<int>(st.range(1)));
   PassSet& s = pass_set(n);
   const sph::CubicSpline kernel(bench::kH);
   for (auto _ : st) {
-    sph::compute_kinematics(s.p, s.cells, kernel, s.prm);
+    s.g.compute(s.p, *s.list, kernel, false);
+    benchmark::DoNotOptimize(s.g.gx.data());
+    benchmark::ClobberMemory();
+  }
+  set_counters(st, n);
+}
+
+void BM_Kinematics(benchmark::State& st) {
+  const size_t n = static_cast<size_t>(st.range(0));
+  omp_set_num_threads(static_cast<int>(st.range(1)));
+  PassSet& s = pass_set(n);
+  for (auto _ : st) {
+    sph::compute_kinematics(s.p, *s.list, s.g, s.prm);
     benchmark::DoNotOptimize(s.p.lxx.data());
     benchmark::ClobberMemory();
   }
@@ -147,7 +173,7 @@ void BM_Acceleration(benchmark::State& st) {
   PassSet& s = pass_set(n);
   const sph::CubicSpline kernel(bench::kH);
   for (auto _ : st) {
-    sph::compute_acceleration(s.p, s.cells, kernel, s.prm, s.a);
+    sph::compute_acceleration(s.p, *s.list, s.g, kernel, s.prm, s.a);
     benchmark::DoNotOptimize(s.p.ax.data());
     benchmark::ClobberMemory();
   }
@@ -171,7 +197,7 @@ void register_all(bool quick) {
           ->DisplayAggregatesOnly(true);
   const std::vector<int64_t> sizes =
       quick ? std::vector<int64_t>{1000, 10000} : std::vector<int64_t>{1000, 10000, 100000, 1000000};
-  for (auto [name, fn] : {std::pair{"Kinematics", BM_Kinematics},
+  for (auto [name, fn] : {std::pair{"Gradients", BM_Gradients}, std::pair{"Kinematics", BM_Kinematics},
                           std::pair{"Acceleration", BM_Acceleration}})
     for (int64_t n : sizes)
       for (int64_t t : {1, 2})

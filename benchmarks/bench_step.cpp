@@ -4,6 +4,13 @@
 //
 //   Step/elastic/N/threads     the elastic column
 //   Step/yielding/N/threads    the same with Drucker-Prager, c = 1 kPa, phi = 20 deg
+//   ThreeCracks/{skip,all}/threads  one step of the three-crack slope at the paper's dx = 0.04
+//                              (verification/scenes/slope_three_cracks.toml: 4345 real, 2250
+//                              dummy particles) from its stress-free start, settling under
+//                              gravity; skip: the solver as it runs (dummies out of the
+//                              material's reach get no stress interpolation), all: every dummy
+//                              interpolated (SphSolver::set_interpolate_all_dummies), the
+//                              measure of what the skip saves
 // N is the target number of real particles (sph.dx = sqrt(4 m x 2 m / N)). Setup is outside the
 // timed loop: the solver of each (variant, N) is built once per process, given the K0
 // geostatic stress (bench_common.h; in the yielding variant about 3/4 of the particles are then
@@ -20,6 +27,7 @@
 //   soa_bytes_per_particle   the Particles arrays alone (capacity), per particle
 // At the end a table prints ns per particle-step against size and the 2-thread speed-up.
 #include "bench_common.h"
+#include "omp_environment.h"
 
 #include <atomic>
 #include <cstdlib>
@@ -115,6 +123,29 @@ void BM_Step(benchmark::State& st, bool yielding) {
   st.counters["soa_bytes_per_particle"] = c.soa_bytes_per_particle;
 }
 
+void BM_ThreeCracks(benchmark::State& st, bool all_dummies) {
+  omp_set_num_threads(static_cast<int>(st.range(0)));
+  static std::map<bool, std::unique_ptr<sph::SphSolver>> solvers;
+  auto& s = solvers[all_dummies];
+  if (!s) {
+    s.reset(new sph::SphSolver(
+        slope::read_scene(std::string(SLOPE_SCENES) + "/slope_three_cracks.toml", {})));
+    s->set_interpolate_all_dummies(all_dummies);
+    s->setup();
+    for (int i = 0; i < 20; ++i) s->step();
+  }
+  const size_t builds = s->neighbour_list().builds();
+  for (auto _ : st) benchmark::DoNotOptimize(s->step());
+  const double n_real = static_cast<double>(s->real_count());
+  const auto inv_rate = benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert;
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations()) * static_cast<int64_t>(n_real));
+  st.counters["ns_per_particle"] = benchmark::Counter(n_real * 1e-9, inv_rate);
+  st.counters["real"] = n_real;
+  st.counters["dummies_interpolated"] = static_cast<double>(s->neighbour_list().reachable_dummies());
+  st.counters["dummies_skipped"] = static_cast<double>(s->neighbour_list().unreachable_dummies());
+  st.counters["rebuilds"] = static_cast<double>(s->neighbour_list().builds() - builds);
+}
+
 void register_all(bool quick) {
   // (target real particles, steps per repetition, repetitions): about 0.2-2 s per repetition.
   struct Size {
@@ -135,6 +166,16 @@ void register_all(bool quick) {
             ->Iterations(sz.steps)
             ->Repetitions(sz.reps)
             ->DisplayAggregatesOnly(true);
+  for (const auto& [name, all] : {std::pair{"ThreeCracks/skip", false}, std::pair{"ThreeCracks/all", true}})
+    for (int64_t t : {1, 2})
+      benchmark::RegisterBenchmark(name, BM_ThreeCracks, all)
+          ->Arg(t)
+          ->ArgNames({"threads"})
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(quick ? 20 : 100)
+          ->Repetitions(quick ? 2 : 3)
+          ->DisplayAggregatesOnly(true);
 }
 
 void print_table(const bench::KeepingReporter& rep) {
@@ -159,11 +200,29 @@ void print_table(const bench::KeepingReporter& rep) {
                 n.c_str(), r.counters.at("real"), cpu, a, b, a / b,
                 r.counters.at("bytes_per_particle"), r.counters.at("peak_bytes_per_particle"));
   }
+  std::printf("\nThree-crack slope (dx = 0.04), ns per real particle per step, wall time\n");
+  std::printf("%-22s %10s %10s %8s %10s\n", "dummies", "1 thread", "2 threads", "speedup",
+              "1-thr CPU");
+  for (const char* v : {"skip", "all"}) {
+    auto by_prefix = [&](const std::string& prefix) -> const bench::KeepingReporter::Result* {
+      for (const auto& [name, r] : rep.results)
+        if (name.rfind(prefix, 0) == 0) return &r;
+      return nullptr;
+    };
+    const auto* one = by_prefix(std::string("ThreeCracks/") + v + "/threads:1/");
+    const auto* two = by_prefix(std::string("ThreeCracks/") + v + "/threads:2/");
+    if (!one || !two) continue;
+    const double a = one->counters.at("ns_per_particle"), b = two->counters.at("ns_per_particle");
+    std::printf("%-22s %10.0f %10.0f %7.2fx %10.0f\n",
+                (std::string(v) + " (" + std::to_string(static_cast<int>(one->counters.at("dummies_interpolated"))) +
+                 " interp.)").c_str(), a, b, a / b, one->cpu_time_ns / one->counters.at("real"));
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  sph::limit_omp_spin(argv);  // as slope-sph does (omp_environment.h)
   const bool quick = bench::take_flag(argc, argv, "--quick");
   register_all(quick);
   bench::KeepingReporter rep;

@@ -9,6 +9,7 @@
 // The contract is shared with slope-fem and slope-lem: docs/input_validation.md.
 #include "fos_analysis.h"
 #include "mpi_context.h"
+#include "omp_environment.h"
 #include "scene.h"
 #include "scene_rules.h"
 #include "scene_run.h"
@@ -36,6 +37,7 @@ int run_main(int argc, char** argv);
 }  // namespace
 
 int main(int argc, char** argv) {
+  sph::limit_omp_spin(argv);     // before any OpenMP or MPI call (omp_environment.h)
   sph::mpi::init(&argc, &argv);  // only when started by an MPI launcher (mpi_context.h)
   try {
     const int rc = run_main(argc, argv);

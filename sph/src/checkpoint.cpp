@@ -15,7 +15,7 @@ namespace sph {
 namespace {
 
 constexpr uint64_t kMagic = 0x3154504B'43485053ull;  // "SPHCKPT1"
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;  // 2: the particles carry x_ref, y_ref (Verlet list)
 
 }  // namespace
 

@@ -5,6 +5,9 @@
 // read by the kinematics and the momentum pass (interactions.h), which see the same positions:
 // each kernel gradient is computed once per step instead of once in each pass.
 //
+// A pair of real particles is evaluated once: its mirrored entry (verlet_list.h) gets the
+// negated gradient of its partner, bit for bit what evaluating it would give.
+//
 // Owns the per-entry arrays gx, gy. The entry loop is a map (no reduction), vectorised; each
 // row is written by one thread, so the values do not depend on the number of threads.
 #pragma once
@@ -39,7 +42,7 @@ struct PairGradients {
     for (size_t i = 0; i < n; ++i) {
       if (p.kind[i] != Kind::real && !(rows_of_dummies && p.kind[i] == Kind::dummy)) continue;
       const double xi = x[i], yi = y[i];
-      const uint32_t b = list.begin(i), e = list.end(i);
+      const uint32_t b = list.begin(i), e = list.mirror_begin(i);
 #pragma omp simd
       for (uint32_t k = b; k < e; ++k) {
         const uint32_t j = nb[k];
@@ -49,6 +52,17 @@ struct PairGradients {
         const double f = r2 < support2 ? fr : 0.0;
         gxe[k] = f * rx;
         gye[k] = f * ry;
+      }
+    }
+    // The mirrored entries (real pairs only, whose rows were all evaluated above).
+    const uint32_t* partner = list.partners();
+#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
+    for (size_t i = 0; i < n; ++i) {
+      const uint32_t b = list.mirror_begin(i), e = list.end(i);
+#pragma omp simd
+      for (uint32_t k = b; k < e; ++k) {
+        gxe[k] = -gxe[partner[k]];
+        gye[k] = -gye[partner[k]];
       }
     }
   }

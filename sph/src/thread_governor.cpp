@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 
@@ -12,23 +13,38 @@ ThreadGovernor::ThreadGovernor() {
   adaptive_ = !(env && std::strcmp(env, "0") == 0);
 }
 
+int ThreadGovernor::preferred() const {
+  if (avg_one_ < 0.0 || avg_full_ < 0.0) return 0;
+  return avg_one_ <= avg_full_ ? 1 : full_;
+}
+
 int ThreadGovernor::begin_step() {
-  const int full = omp_get_max_threads();
-  if (!adaptive_ || full <= 1) return team_ = full;
-  if (phase_ < kTrial) return team_ = 1;
-  if (phase_ < 2 * kTrial) return team_ = full;
-  return team_ = chosen_ > 0 ? chosen_ : full;
+  full_ = omp_get_max_threads();
+  if (!adaptive_ || full_ <= 1) return team_ = full_;
+  if (steps_ < kProbe) return team_ = 1;
+  if (steps_ < 2 * kProbe) return team_ = full_;
+  const int best = preferred();
+  if (probing_ == 0 && since_probe_ >= period_) {
+    probing_ = kProbe;
+    before_probe_ = best;
+  }
+  if (probing_ > 0) return team_ = best == 1 ? full_ : 1;
+  return team_ = best;
 }
 
 void ThreadGovernor::end_step(double seconds) {
-  if (!adaptive_ || omp_get_max_threads() <= 1) return;
-  if (phase_ < kTrial) {
-    t_one_ = phase_ == 0 ? seconds : t_one_ + seconds;
-  } else if (phase_ < 2 * kTrial) {
-    t_full_ = phase_ == kTrial ? seconds : t_full_ + seconds;
-    if (phase_ == 2 * kTrial - 1) chosen_ = t_one_ < t_full_ ? 1 : team_;
+  if (!adaptive_ || full_ <= 1) return;
+  double& avg = team_ == 1 ? avg_one_ : avg_full_;
+  avg = avg < 0.0 ? seconds : 0.75 * avg + 0.25 * seconds;
+  ++steps_;
+  if (probing_ > 0) {
+    if (--probing_ == 0) {
+      since_probe_ = 0;
+      period_ = preferred() == before_probe_ ? std::min(2 * period_, kMaxPeriod) : kPeriod;
+    }
+  } else {
+    ++since_probe_;
   }
-  if (++phase_ == kPeriod) phase_ = 0;
 }
 
 }  // namespace sph

@@ -76,16 +76,43 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
     if (p.kind[i] == Kind::dummy) ++(row_count_[i] > 0 ? reachable_dummies_ : unreachable_dummies_);
   }
   nbr_.resize(start_[n]);
-  // Pass 2: the rows, in the order of the candidates.
+  mirror_.resize(n);
+  partner_.resize(start_[n]);
+  auto mirrored = [&](size_t i, uint32_t j) {
+    return j < i && p.kind[i] == Kind::real && p.kind[j] == Kind::real;
+  };
+  // Pass 2: the rows, own entries then mirrored ones, each in the order of the candidates.
 #pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
   for (size_t i = 0; i < n; ++i) {
+    mirror_[i] = start_[i];
     if (row_count_[i] == 0) continue;
     const double xi = x[i], yi = y[i];
-    uint32_t k = start_[i];
+    uint32_t own = 0;
     for_each_candidate(xi, yi, [&](uint32_t j) {
       const double rx = xi - x[j], ry = yi - y[j];
-      if (j != i && rx * rx + ry * ry < r2max) nbr_[k++] = j;
+      own += j != i && rx * rx + ry * ry < r2max && !mirrored(i, j);
     });
+    uint32_t k = start_[i], m = start_[i] + own;
+    mirror_[i] = m;
+    for_each_candidate(xi, yi, [&](uint32_t j) {
+      const double rx = xi - x[j], ry = yi - y[j];
+      if (j == i || rx * rx + ry * ry >= r2max) return;
+      if (mirrored(i, j))
+        nbr_[m++] = j;
+      else
+        nbr_[k++] = j;
+    });
+  }
+  // Pass 3: the partner (j, i) of each mirrored entry, among the own entries of row j (the
+  // distance test is symmetric, so it is there).
+#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
+  for (size_t i = 0; i < n; ++i) {
+    for (uint32_t k = mirror_[i]; k < start_[i + 1]; ++k) {
+      const uint32_t j = nbr_[k];
+      uint32_t q = start_[j];
+      while (nbr_[q] != i) ++q;
+      partner_[k] = q;
+    }
   }
   ++builds_;
 }
@@ -105,7 +132,7 @@ bool VerletList::needs_rebuild(const Particles& p) const {
 }
 
 size_t VerletList::bytes() const {
-  return 4 * (start_.capacity() + nbr_.capacity() + bin_start_.capacity() + binned_.capacity() +
+  return 4 * (start_.capacity() + nbr_.capacity() + mirror_.capacity() + partner_.capacity() + bin_start_.capacity() + binned_.capacity() +
               bin_of_.capacity() + count_.capacity() + row_count_.capacity());
 }
 

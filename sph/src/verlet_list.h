@@ -18,6 +18,11 @@
 //    read (nor its ghost's: mirroring does not bring a point closer to the material): its row
 //    is left empty, which skips both (boundary.h, interactions.h);
 //  - ghosts: no row (they only appear as neighbours).
+// Mirrored entries: where i and j are both real, the pair appears in both rows, and
+// grad_j W_ji = -grad_i W_ij bit for bit (x_j - x_i = -(x_i - x_j) exactly in floating point, and
+// so is everything after it). A row therefore lists first its own entries (candidate order),
+// then, from mirror_begin(i), the real j < i whose gradient is copied, negated, from the
+// partner entry (j, i) in row j (pair_gradients.h): each such pair is evaluated once.
 // The candidates are binned in cells of side radius / 2 and searched two cells out, in a
 // stable counting sort, so a row depends only on the positions and the particle order, not on
 // the number of threads.
@@ -51,6 +56,10 @@ public:
 
   uint32_t begin(size_t i) const { return start_[i]; }
   uint32_t end(size_t i) const { return start_[i + 1]; }
+  // First mirrored entry of row i (begin(i) <= mirror_begin(i) <= end(i)).
+  uint32_t mirror_begin(size_t i) const { return mirror_[i]; }
+  // For a mirrored entry k = (i, j): the entry (j, i) in row j.
+  const uint32_t* partners() const { return partner_.data(); }
   const uint32_t* neighbours() const { return nbr_.data(); }
   size_t entries() const { return nbr_.size(); }
   size_t rows() const { return start_.empty() ? 0 : start_.size() - 1; }
@@ -62,7 +71,7 @@ public:
 private:
   double xmin_, ymin_, support_, skin_, inv_cell_;
   int nx_, ny_;
-  std::vector<uint32_t> start_, nbr_;
+  std::vector<uint32_t> start_, nbr_, mirror_, partner_;
   std::vector<uint32_t> bin_start_, binned_, bin_of_, count_;
   std::vector<uint32_t> row_count_;
   size_t builds_ = 0, reachable_dummies_ = 0, unreachable_dummies_ = 0;

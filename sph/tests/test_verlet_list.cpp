@@ -1,6 +1,8 @@
 // Verlet lists (verlet_list.h): after moves below half the skin the list still holds every
 // pair within the support (the same set as brute force); a move beyond half the skin asks for
 // a rebuild; unreachable dummies get no row, and skipping them changes no real particle.
+#include "kernel.h"
+#include "pair_gradients.h"
 #include "scene.h"
 #include "sph_solver.h"
 #include "verlet_list.h"
@@ -81,6 +83,33 @@ TEST(VerletList, RowsAreTheBruteForceSetWithinSupportPlusSkin) {
     std::sort(b.begin(), b.end());
     ASSERT_EQ(row, b) << "particle " << i;
   }
+}
+
+// The mirrored entries of real pairs get their partner's negated gradient: bit for bit what
+// evaluating them gives.
+TEST(VerletList, MirroredGradientsEqualTheEvaluatedOnesBitForBit) {
+  std::mt19937 rng(8);
+  sph::Particles p = random_set(rng, 800, 1.0);
+  for (size_t i = 0; i < p.size(); i += 7) p.kind[i] = sph::Kind::dummy;  // mixed rows
+  sph::VerletList list(0.0, 1.0, 0.0, 1.0, kSupport, kSkin);
+  list.build(p, p.xr, p.yr);
+  jiggle(rng, p, 0.4 * kSkin);
+  const sph::CubicSpline kernel(0.5 * kSupport);
+  sph::PairGradients g;
+  g.compute(p, list, kernel, true);
+  size_t mirrored = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    mirrored += list.end(i) - list.mirror_begin(i);
+    for (uint32_t k = list.begin(i); k < list.end(i); ++k) {
+      const uint32_t j = list.neighbours()[k];
+      const double rx = p.x[i] - p.x[j], ry = p.y[i] - p.y[j], r2 = rx * rx + ry * ry;
+      const double f = r2 < kSupport * kSupport ? kernel.F(std::sqrt(r2)) : 0.0;
+      const double gx = f * rx, gy = f * ry;
+      ASSERT_EQ(0, std::memcmp(&gx, &g.gx[k], sizeof(double))) << "entry " << k;
+      ASSERT_EQ(0, std::memcmp(&gy, &g.gy[k], sizeof(double))) << "entry " << k;
+    }
+  }
+  EXPECT_GT(2 * mirrored, list.entries() / 2);  // most pairs are real-real and evaluated once
 }
 
 TEST(VerletList, AMoveBeyondHalfTheSkinAsksForARebuild) {

@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# Speed-up of 2 threads over 1, on an idle machine and with another process busy on one core
+# (issue 12): a 2-thread run must never be slower than 1 thread.
+#
+#   benchmarks/thread_contention.sh OUT_DIR [--build BUILD_DIR] [--quick]
+#
+# Three phases, one after the other, in one go:
+#   idle        nothing else started by this script
+#   busy        a competing busy loop (sh -c 'while :; do :; done') on the machine
+#   busy_fixed  the same, with the solver's thread governor off (SLOPE_ADAPTIVE_THREADS=0:
+#               always the full team), to show what the governor avoids
+# In each: bench_step's Step/{elastic,yielding}/{1e4,1e5}/threads:{1,2} (wall time), and the
+# three-crack scene (verification/scenes/slope_three_cracks.toml at its dx = 0.04: 4345 real
+# and 2250 dummy particles) run by slope-sph for a fixed simulated time on 1 and 2 threads.
+# Writes OUT_DIR/contention.json (every figure, the load average before each phase) and
+# OUT_DIR/contention.txt (a table), and the raw outputs beside them. The machine is never
+# quite idle where it is shared: read the load averages beside the ratios.
+# --quick: the 1e4 size only and a shorter scene run.
+set -euo pipefail
+src=$(cd "$(dirname "$0")/.." && pwd)
+out=""; build="$src/build"; quick=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build) build=$(cd "$2" && pwd); shift ;;
+    --quick) quick=1 ;;
+    -*) echo "thread_contention: unknown option $1" >&2; exit 2 ;;
+    *) out=$1 ;;
+  esac
+  shift
+done
+[ -n "$out" ] || { sed -n '2,21p' "$0"; exit 2; }
+[ -x "$build/bin/bench_step" ] && [ -x "$build/bin/slope-sph" ] || {
+  echo "thread_contention: build bench_step and slope-sph in $build first" >&2; exit 2; }
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+if [ $quick = 1 ]; then
+  filter='Step/(elastic|yielding)/10000/threads:[12]/'
+  scene_time=(--set "sph.geostatic_time = 0.01" --set "sph.end_time = 0.02")
+else
+  filter='Step/(elastic|yielding)/(10000|100000)/threads:[12]/'
+  scene_time=(--set "sph.geostatic_time = 0.02" --set "sph.end_time = 0.06")
+fi
+scene="$src/verification/scenes/slope_three_cracks.toml"
+busy=""
+stop_busy() { if [ -n "$busy" ]; then kill "$busy" 2>/dev/null || true; wait "$busy" 2>/dev/null || true; busy=""; fi; }
+trap stop_busy EXIT
+
+phase() {  # name, then env assignments for the measured programs
+  local name=$1; shift
+  cut -d' ' -f1-3 /proc/loadavg > "$out/$name.load"
+  env "$@" "$build/bin/bench_step" --benchmark_filter="$filter" --benchmark_out="$out/$name.step.json" \
+    --benchmark_out_format=json --benchmark_color=false > "$out/$name.step.txt" 2>&1
+  for t in 1 2; do
+    local t0 t1
+    t0=$(date +%s.%N)
+    env "$@" "$build/bin/slope-sph" run "$scene" --out "$out/$name.scene$t" --threads "$t" --quiet \
+      --no-fields "${scene_time[@]}" > "$out/$name.scene$t.log" 2>&1
+    t1=$(date +%s.%N)
+    echo "$t0 $t1" > "$out/$name.scene$t.time"
+  done
+  cut -d' ' -f1-3 /proc/loadavg > "$out/$name.load_after"
+}
+
+echo "thread_contention: idle phase"
+phase idle
+echo "thread_contention: busy phase (a competing busy loop)"
+timeout 3600 sh -c 'while :; do :; done' &
+busy=$!
+sleep 2
+phase busy
+echo "thread_contention: busy phase, thread governor off"
+phase busy_fixed SLOPE_ADAPTIVE_THREADS=0
+stop_busy
+
+/usr/bin/python3 - "$out" <<'PY'
+import json, os, sys
+out = sys.argv[1]
+record = {"what": "2-thread against 1-thread wall time, idle and with a competing busy loop",
+          "cores": os.cpu_count(), "phases": {}}
+lines = []
+for name in ("idle", "busy", "busy_fixed"):
+    ph = {"load_before": open(f"{out}/{name}.load").read().split(),
+          "load_after": open(f"{out}/{name}.load_after").read().split(), "step": {}, "scene": {}}
+    bench = json.load(open(f"{out}/{name}.step.json"))
+    means = {b["run_name"]: b["ns_per_particle"] for b in bench["benchmarks"]
+             if b.get("aggregate_name") == "mean"}
+    for run, ns in sorted(means.items()):
+        if "threads:1" not in run:
+            continue
+        two = means.get(run.replace("threads:1", "threads:2"))
+        key = run.split("/threads")[0]
+        ph["step"][key] = {"ns_per_particle_1": ns, "ns_per_particle_2": two,
+                           "speedup": ns / two if two else None}
+    wall = {}
+    for t in (1, 2):
+        t0, t1 = map(float, open(f"{out}/{name}.scene{t}.time").read().split())
+        summary = json.load(open(f"{out}/{name}.scene{t}/summary.json"))
+        wall[t] = t1 - t0
+        ph["scene"][f"wall_s_{t}"] = wall[t]
+        ph["scene"][f"steps_{t}"] = summary.get("steps")
+    ph["scene"]["speedup"] = wall[1] / wall[2]
+    record["phases"][name] = ph
+    lines.append(f"{name}: load {' '.join(ph['load_before'])} -> {' '.join(ph['load_after'])}")
+    for key, v in ph["step"].items():
+        lines.append(f"  {key:28s} 1 thread {v['ns_per_particle_1']:8.0f}  2 threads "
+                     f"{v['ns_per_particle_2']:8.0f} ns/particle  speed-up {v['speedup']:.2f}x")
+    lines.append(f"  {'three-crack scene':28s} 1 thread {wall[1]:8.2f}  2 threads {wall[2]:8.2f} s"
+                 f"            speed-up {ph['scene']['speedup']:.2f}x")
+json.dump(record, open(f"{out}/contention.json", "w"), indent=1)
+open(f"{out}/contention.txt", "w").write("\n".join(lines) + "\n")
+print("\n".join(lines))
+PY
+echo "thread_contention: results in $out"
