@@ -158,6 +158,13 @@ void BM_BruteForceQuery(benchmark::State& st) {
 // ---- Verlet lists, as the solver uses them ----
 constexpr double kSkin = sph::SphSolver::kSkinOverSupport * kSupport;
 
+// The grid of the sort with the list's bins as cells, as in the solver.
+sph::CellList lattice_bins(size_t n) {
+  const double L = bench::lattice_extent(n);
+  return sph::CellList(-bench::kDx, L + bench::kDx, -bench::kDx, L + bench::kDx,
+                       0.5 * (kSupport + kSkin), 2);
+}
+
 sph::VerletList lattice_list(size_t n) {
   const double L = bench::lattice_extent(n);
   return sph::VerletList(-bench::kDx, L + bench::kDx, -bench::kDx, L + bench::kDx, kSupport, kSkin);
@@ -189,14 +196,17 @@ size_t verlet_count(const sph::Particles& p, const sph::VerletList& list) {
 
 void BM_VerletBuild(benchmark::State& st) {
   const size_t n = static_cast<size_t>(st.range(0));
-  Set& s = particle_set(n);
+  // A copy sorted on the list's bins, so that the shared set keeps its order.
+  sph::Particles p = particle_set(n).p;
+  sph::CellList bins = lattice_bins(n);
+  bins.sort(p);
   sph::VerletList list = lattice_list(n);
   for (auto _ : st) {
-    rebuild(s.p, s.cells, list);
+    rebuild(p, bins, list);
     benchmark::DoNotOptimize(list.neighbours());
     benchmark::ClobberMemory();
   }
-  set_counters(st, n, verlet_count(s.p, list));
+  set_counters(st, n, verlet_count(p, list));
   st.counters["bytes_per_particle"] =
       static_cast<double>(list.bytes()) / static_cast<double>(n);
   st.counters["entries"] = static_cast<double>(list.entries()) / static_cast<double>(n);
@@ -207,7 +217,7 @@ void BM_VerletStep(benchmark::State& st) {
   const long K = static_cast<long>(st.range(1));
   // A copy, so that the moves leave the shared set alone.
   sph::Particles p = particle_set(n).p;
-  sph::CellList cells = bench::lattice_cells(n);
+  sph::CellList cells = lattice_bins(n);
   sph::VerletList list = lattice_list(n);
   rebuild(p, cells, list);
   // A fixed random direction per particle (by id: the sort reorders the particles).
@@ -338,9 +348,14 @@ void print_ratios(const bench::KeepingReporter& rep) {
     const std::string n = rest.substr(0, rest.find('/'));
     const std::string tail = rest.substr(rest.find('/') + 1);
     const std::string k = tail.substr(0, tail.find('/'));
-    const auto* kq = rep.find("Nanoflann/Query/" + n);
-    const auto* kb = rep.find("Nanoflann/BuildQuery/" + n);
-    const auto* vb = rep.find("Verlet/Build/" + n);
+    auto by_prefix = [&](const std::string& start) -> const bench::KeepingReporter::Result* {
+      for (const auto& [other, res] : rep.results)
+        if (other.rfind(start, 0) == 0) return &res;
+      return nullptr;
+    };
+    const auto* kq = by_prefix("Nanoflann/Query/" + n + "/");
+    const auto* kb = by_prefix("Nanoflann/BuildQuery/" + n + "/");
+    const auto* vb = by_prefix("Verlet/Build/" + n + "/");
     if (!kq || !kb || !vb) continue;
     const double a = r.counters.at("ns_per_particle");
     const double b = kq->counters.at("ns_per_particle"), d = kb->counters.at("ns_per_particle");

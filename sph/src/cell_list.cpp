@@ -28,15 +28,20 @@ void CellList::compute_cells(const Particles& p) {
   }
 }
 
+void counting_sort(const std::vector<uint32_t>& key, size_t nkeys, std::vector<uint32_t>& start,
+                   std::vector<uint32_t>& order, std::vector<uint32_t>& count) {
+  const size_t n = key.size();
+  count.assign(nkeys + 1, 0);
+  for (size_t i = 0; i < n; ++i) ++count[key[i] + 1];
+  for (size_t c = 0; c < nkeys; ++c) count[c + 1] += count[c];
+  start = count;
+  order.resize(n);
+  for (size_t i = 0; i < n; ++i) order[count[key[i]]++] = static_cast<uint32_t>(i);
+}
+
 void CellList::sort(Particles& p) {
   compute_cells(p);
-  const size_t n = p.size(), ncell = static_cast<size_t>(nx_) * ny_;
-  count_.assign(ncell + 1, 0);
-  for (size_t i = 0; i < n; ++i) ++count_[cell_of_[i] + 1];
-  for (size_t c = 0; c < ncell; ++c) count_[c + 1] += count_[c];
-  start_ = count_;
-  order_.resize(n);
-  for (size_t i = 0; i < n; ++i) order_[count_[cell_of_[i]]++] = static_cast<uint32_t>(i);
+  counting_sort(cell_of_, static_cast<size_t>(nx_) * ny_, start_, order_, count_);
   p.permute(order_);
 }
 

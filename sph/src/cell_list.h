@@ -65,6 +65,11 @@ private:
   void compute_cells(const Particles& p);
 };
 
+// Stable counting sort of the indices 0..n-1 by key[i] < nkeys: start (size nkeys + 1) gets the
+// first position of each key, order the indices in key order; count is scratch.
+void counting_sort(const std::vector<uint32_t>& key, size_t nkeys, std::vector<uint32_t>& start,
+                   std::vector<uint32_t>& order, std::vector<uint32_t>& count);
+
 // All j != i with |x_i - x_j| < radius, by testing every pair: the reference for tests.
 std::vector<std::vector<uint32_t>> brute_force_neighbours(const Particles& p, double radius);
 

@@ -95,28 +95,32 @@ void compute_kinematics(Particles& p, const VerletList& list, const PairGradient
     double mxx = 0, mxy = 0, myx = 0, myy = 0;
     double dxx = 0, dxy = 0, dyx = 0, dyy = 0;
     const uint32_t b = list.begin(i), e = list.end(i);
-    if constexpr (Corrected) {
-#pragma omp simd reduction(+ : lxx, lxy, lyx, lyy, mxx, mxy, myx, myy, dxx, dxy, dyx, dyy)
-      for (uint32_t k = b; k < e; ++k) {
-        const uint32_t j = nb[k];
-        const double gxw = gx[k], gyw = gy[k];
+#pragma omp simd reduction(+ : lxx, lxy, lyx, lyy, drho, mxx, mxy, myx, myy, dxx, dxy, dyx, dyy)
+    for (uint32_t k = b; k < e; ++k) {
+      const uint32_t j = nb[k];
+      const double gxw = gx[k], gyw = gy[k];
+      const double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
+      const double vol = vl[j];
+      lxx += vol * dvx * gxw;
+      lxy += vol * dvx * gyw;
+      lyx += vol * dvy * gxw;
+      lyy += vol * dvy * gyw;
+      const double mj = (plastic_i && cr[j]) ? 0.0 : ms[j];  // plastic factor
+      if constexpr (Corrected) {
         const double rx = xi - x[j], ry = yi - y[j];
-        const double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
-        const double vol = vl[j];
-        lxx += vol * dvx * gxw;
-        lxy += vol * dvx * gyw;
-        lyx += vol * dvy * gxw;
-        lyy += vol * dvy * gyw;
         mxx -= vol * rx * gxw;  // (x_j - x_i) = -(rx, ry)
         mxy -= vol * rx * gyw;
         myx -= vol * ry * gxw;
         myy -= vol * ry * gyw;
-        const double mj = (plastic_i && cr[j]) ? 0.0 : ms[j];  // plastic factor
         dxx += mj * dvx * gxw;
         dxy += mj * dvx * gyw;
         dyx += mj * dvy * gxw;
         dyy += mj * dvy * gyw;
+      } else {
+        drho -= mj * (dvx * gxw + dvy * gyw);
       }
+    }
+    if constexpr (Corrected) {
       const Matrix2 c = correction_matrix(Matrix2{mxx, mxy, myx, myy});
       p.cxx[i] = c.xx;
       p.cxy[i] = c.xy;
@@ -130,19 +134,6 @@ void compute_kinematics(Particles& p, const VerletList& list, const PairGradient
       p.lyy[i] = lyx * c.yx + lyy * c.yy;
       p.drho[i] = -(c.xx * dxx + c.xy * dxy + c.yx * dyx + c.yy * dyy);
     } else {
-#pragma omp simd reduction(+ : lxx, lxy, lyx, lyy, drho)
-      for (uint32_t k = b; k < e; ++k) {
-        const uint32_t j = nb[k];
-        const double gxw = gx[k], gyw = gy[k];
-        const double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
-        const double vol = vl[j];
-        lxx += vol * dvx * gxw;
-        lxy += vol * dvx * gyw;
-        lyx += vol * dvy * gxw;
-        lyy += vol * dvy * gyw;
-        const double mj = (plastic_i && cr[j]) ? 0.0 : ms[j];  // plastic factor
-        drho -= mj * (dvx * gxw + dvy * gyw);
-      }
       p.lxx[i] = lxx;
       p.lxy[i] = lxy;
       p.lyx[i] = lyx;

@@ -65,15 +65,18 @@ void SphSolver::setup() {
   }
   const double support = 2.0 * h_;
   const double margin = scene_.sph.ghost_range * h_ + kDummyLayers * dx_ + 2.0 * support;
+  // The sort's cells are the Verlet list's bins (side (support + skin) / 2), so that the
+  // candidates of a row lie in a few contiguous runs of memory.
+  const double skin = kSkinOverSupport * support;
   cells_.emplace(xmin - margin, xmax + margin, ymin - margin,
-                 ymax + margin + 0.5 * scene_.height(), 0.5 * support, 2);
+                 ymax + margin + 0.5 * scene_.height(), 0.5 * (support + skin), 2);
   dummies_.emplace(scene_.sph.boundary, scene_.gravity, dx_, scene_.height());
   params_.wall_repulsion = !dummies_->treated();
   params_.repulsion_D = dummies_->repulsion_strength();
   params_.repulsion_r0 = dummies_->repulsion_range();
   ghosts_.emplace(scene_, scene_.sph.ghost_range * h_, kDummyLayers * dx_ + support);
   verlet_.emplace(xmin - margin, xmax + margin, ymin - margin,
-                  ymax + margin + 0.5 * scene_.height(), support, kSkinOverSupport * support);
+                  ymax + margin + 0.5 * scene_.height(), support, skin);
 
   // The feature particle: the real particle nearest the scene's feature point.
   double best = INFINITY;

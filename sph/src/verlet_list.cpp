@@ -16,19 +16,14 @@ VerletList::VerletList(double xmin, double xmax, double ymin, double ymax, doubl
 }
 
 void VerletList::bin(const std::vector<double>& x, const std::vector<double>& y) {
-  const size_t n = x.size(), ncell = static_cast<size_t>(nx_) * ny_;
+  const size_t n = x.size();
   bin_of_.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const int cx = std::clamp(static_cast<int>((x[i] - xmin_) * inv_cell_), 0, nx_ - 1);
     const int cy = std::clamp(static_cast<int>((y[i] - ymin_) * inv_cell_), 0, ny_ - 1);
     bin_of_[i] = static_cast<uint32_t>(cy * nx_ + cx);
   }
-  count_.assign(ncell + 1, 0);
-  for (size_t i = 0; i < n; ++i) ++count_[bin_of_[i] + 1];
-  for (size_t c = 0; c < ncell; ++c) count_[c + 1] += count_[c];
-  bin_start_ = count_;
-  binned_.resize(n);
-  for (size_t i = 0; i < n; ++i) binned_[count_[bin_of_[i]]++] = static_cast<uint32_t>(i);
+  counting_sort(bin_of_, static_cast<size_t>(nx_) * ny_, bin_start_, binned_, count_);
 }
 
 template <typename F>
@@ -49,24 +44,31 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
   bin(x, y);
   const double r2max = radius() * radius();
   row_count_.assign(n, 0);
+  own_count_.assign(n, 0);
   auto fluid_like = [&](uint32_t j) {
     return p.kind[j] == Kind::real ||
            (p.kind[j] == Kind::ghost && p.kind[static_cast<size_t>(p.source[j])] == Kind::real);
   };
-  // Pass 1: the length of every row (zero for ghosts and unreachable dummies).
+  auto mirrored = [&](size_t i, uint32_t j) {
+    return j < i && p.kind[i] == Kind::real && p.kind[j] == Kind::real;
+  };
+  // Pass 1: the length of every row (zero for ghosts and unreachable dummies) and of its own
+  // (not mirrored) part.
 #pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
   for (size_t i = 0; i < n; ++i) {
     if (p.kind[i] == Kind::ghost) continue;
     const double xi = x[i], yi = y[i];
-    uint32_t count = 0;
+    uint32_t count = 0, own = 0;
     bool reachable = p.kind[i] == Kind::real || all_dummies;
     for_each_candidate(xi, yi, [&](uint32_t j) {
       const double rx = xi - x[j], ry = yi - y[j];
       if (j == i || rx * rx + ry * ry >= r2max) return;
       ++count;
+      own += !mirrored(i, j);
       if (!reachable && fluid_like(j)) reachable = true;
     });
     row_count_[i] = reachable ? count : 0;
+    own_count_[i] = reachable ? own : 0;
   }
   start_.resize(n + 1);
   start_[0] = 0;
@@ -78,22 +80,13 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
   nbr_.resize(start_[n]);
   mirror_.resize(n);
   partner_.resize(start_[n]);
-  auto mirrored = [&](size_t i, uint32_t j) {
-    return j < i && p.kind[i] == Kind::real && p.kind[j] == Kind::real;
-  };
   // Pass 2: the rows, own entries then mirrored ones, each in the order of the candidates.
 #pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
   for (size_t i = 0; i < n; ++i) {
-    mirror_[i] = start_[i];
+    uint32_t k = start_[i], m = start_[i] + own_count_[i];
+    mirror_[i] = m;
     if (row_count_[i] == 0) continue;
     const double xi = x[i], yi = y[i];
-    uint32_t own = 0;
-    for_each_candidate(xi, yi, [&](uint32_t j) {
-      const double rx = xi - x[j], ry = yi - y[j];
-      own += j != i && rx * rx + ry * ry < r2max && !mirrored(i, j);
-    });
-    uint32_t k = start_[i], m = start_[i] + own;
-    mirror_[i] = m;
     for_each_candidate(xi, yi, [&](uint32_t j) {
       const double rx = xi - x[j], ry = yi - y[j];
       if (j == i || rx * rx + ry * ry >= r2max) return;
@@ -133,7 +126,8 @@ bool VerletList::needs_rebuild(const Particles& p) const {
 
 size_t VerletList::bytes() const {
   return 4 * (start_.capacity() + nbr_.capacity() + mirror_.capacity() + partner_.capacity() + bin_start_.capacity() + binned_.capacity() +
-              bin_of_.capacity() + count_.capacity() + row_count_.capacity());
+              bin_of_.capacity() + count_.capacity() + row_count_.capacity() +
+              own_count_.capacity());
 }
 
 VerletList list_within_support(const Particles& p, const CellList& cells, double support) {

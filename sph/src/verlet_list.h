@@ -73,7 +73,7 @@ private:
   int nx_, ny_;
   std::vector<uint32_t> start_, nbr_, mirror_, partner_;
   std::vector<uint32_t> bin_start_, binned_, bin_of_, count_;
-  std::vector<uint32_t> row_count_;
+  std::vector<uint32_t> row_count_, own_count_;
   size_t builds_ = 0, reachable_dummies_ = 0, unreachable_dummies_ = 0;
   void bin(const std::vector<double>& x, const std::vector<double>& y);
   // Visits the candidates of a point: particles in the 5 x 5 cells around it.
