@@ -38,7 +38,7 @@ if [ $quick = 1 ]; then
   scene_time=(--set "sph.geostatic_time = 0.01" --set "sph.end_time = 0.02")
 else
   filter='Step/(elastic|yielding)/(10000|100000)/threads:[12]/'
-  scene_time=(--set "sph.geostatic_time = 0.02" --set "sph.end_time = 0.06")
+  scene_time=(--set "sph.geostatic_time = 0.05" --set "sph.end_time = 0.15")
 fi
 scene="$src/verification/scenes/slope_three_cracks.toml"
 busy=""
@@ -95,8 +95,9 @@ for name in ("idle", "busy", "busy_fixed"):
     for t in (1, 2):
         t0, t1 = map(float, open(f"{out}/{name}.scene{t}.time").read().split())
         summary = json.load(open(f"{out}/{name}.scene{t}/summary.json"))
-        wall[t] = t1 - t0
+        wall[t] = summary["wall_time_s"]  # the run loop (geostatic stage and run)
         ph["scene"][f"wall_s_{t}"] = wall[t]
+        ph["scene"][f"process_s_{t}"] = t1 - t0
         ph["scene"][f"steps_{t}"] = summary.get("steps")
     ph["scene"]["speedup"] = wall[1] / wall[2]
     record["phases"][name] = ph

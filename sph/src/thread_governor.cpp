@@ -15,7 +15,9 @@ ThreadGovernor::ThreadGovernor() {
 
 int ThreadGovernor::preferred() const {
   if (avg_one_ < 0.0 || avg_full_ < 0.0) return 0;
-  return avg_one_ <= avg_full_ ? 1 : full_;
+  // One thread unless the full team is clearly faster: a wrong full team costs far more
+  // (threads waiting at every loop's end) than a wrong single thread (the other core idle).
+  return avg_full_ < kMargin * avg_one_ ? full_ : 1;
 }
 
 int ThreadGovernor::begin_step() {
@@ -35,7 +37,7 @@ int ThreadGovernor::begin_step() {
 void ThreadGovernor::end_step(double seconds) {
   if (!adaptive_ || full_ <= 1) return;
   double& avg = team_ == 1 ? avg_one_ : avg_full_;
-  avg = avg < 0.0 ? seconds : 0.75 * avg + 0.25 * seconds;
+  avg = avg < 0.0 ? seconds : 0.5 * avg + 0.5 * seconds;
   ++steps_;
   if (probing_ > 0) {
     if (--probing_ == 0) {

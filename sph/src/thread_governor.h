@@ -4,7 +4,8 @@
 // a second thread than a barrier costs.
 //
 // Owns the rule. It keeps a moving average of the wall time per step on one thread and on the
-// full team (omp_get_max_threads()), t_avg <- t (first sample), then 0.75 t_avg + 0.25 t:
+// full team (omp_get_max_threads()), t_avg <- t (first sample), then (t_avg + t) / 2, and
+// prefers the full team only when its average is below kMargin times one thread's:
 //  - the first 2 kProbe steps measure both (one thread first);
 //  - after that every step runs on the team with the smaller average, except kProbe steps
 //    after every `period` steps, which run on the other team to keep its average fresh. The
@@ -24,6 +25,7 @@ public:
   static constexpr long kPeriod = 50;
   static constexpr long kMaxPeriod = 800;
   static constexpr long kProbe = 2;
+  static constexpr double kMargin = 0.85;
 
   ThreadGovernor();
   // The team size of the next step (call set_team_size with it).
