@@ -159,6 +159,12 @@ public:
     auto it = results.find(name);
     return it == results.end() ? nullptr : &it->second;
   }
+  // The first result whose name starts with `prefix` (names carry /repeats:N and the like).
+  const Result* find_prefix(const std::string& prefix) const {
+    for (const auto& [name, r] : results)
+      if (name.rfind(prefix, 0) == 0) return &r;
+    return nullptr;
+  }
 };
 
 // Runs the registered benchmarks with `reporter` as the display; the JSON file reporter comes

@@ -348,14 +348,9 @@ void print_ratios(const bench::KeepingReporter& rep) {
     const std::string n = rest.substr(0, rest.find('/'));
     const std::string tail = rest.substr(rest.find('/') + 1);
     const std::string k = tail.substr(0, tail.find('/'));
-    auto by_prefix = [&](const std::string& start) -> const bench::KeepingReporter::Result* {
-      for (const auto& [other, res] : rep.results)
-        if (other.rfind(start, 0) == 0) return &res;
-      return nullptr;
-    };
-    const auto* kq = by_prefix("Nanoflann/Query/" + n + "/");
-    const auto* kb = by_prefix("Nanoflann/BuildQuery/" + n + "/");
-    const auto* vb = by_prefix("Verlet/Build/" + n + "/");
+    const auto* kq = rep.find_prefix("Nanoflann/Query/" + n + "/");
+    const auto* kb = rep.find_prefix("Nanoflann/BuildQuery/" + n + "/");
+    const auto* vb = rep.find_prefix("Verlet/Build/" + n + "/");
     if (!kq || !kb || !vb) continue;
     const double a = r.counters.at("ns_per_particle");
     const double b = kq->counters.at("ns_per_particle"), d = kb->counters.at("ns_per_particle");

@@ -204,13 +204,8 @@ void print_table(const bench::KeepingReporter& rep) {
   std::printf("%-22s %10s %10s %8s %10s\n", "dummies", "1 thread", "2 threads", "speedup",
               "1-thr CPU");
   for (const char* v : {"skip", "all"}) {
-    auto by_prefix = [&](const std::string& prefix) -> const bench::KeepingReporter::Result* {
-      for (const auto& [name, r] : rep.results)
-        if (name.rfind(prefix, 0) == 0) return &r;
-      return nullptr;
-    };
-    const auto* one = by_prefix(std::string("ThreeCracks/") + v + "/threads:1/");
-    const auto* two = by_prefix(std::string("ThreeCracks/") + v + "/threads:2/");
+    const auto* one = rep.find_prefix(std::string("ThreeCracks/") + v + "/threads:1/");
+    const auto* two = rep.find_prefix(std::string("ThreeCracks/") + v + "/threads:2/");
     if (!one || !two) continue;
     const double a = one->counters.at("ns_per_particle"), b = two->counters.at("ns_per_particle");
     std::printf("%-22s %10.0f %10.0f %7.2fx %10.0f\n",

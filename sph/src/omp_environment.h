@@ -7,7 +7,8 @@
 // libgomp reads its environment once, before main, so limit_omp_spin() sets
 // GOMP_SPINCOUNT = kOmpSpinCount (some tens of microseconds: long enough to carry a thread from
 // one loop of a step to the next) and executes the program again, unless the environment
-// already sets OMP_WAIT_POLICY or GOMP_SPINCOUNT. Call it first thing in main, before any
+// already sets OMP_WAIT_POLICY or GOMP_SPINCOUNT (or the program runs under valgrind, whose
+// launcher /proc/self/exe then is). Call it first thing in main, before any
 // OpenMP call and before MPI_Init; if the re-execution fails the program goes on unchanged.
 #pragma once
 
