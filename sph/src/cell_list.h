@@ -35,6 +35,10 @@ public:
   int cell_x(double x) const { return static_cast<int>((x - xmin_) * inv_cell_); }
   int cell_y(double y) const { return static_cast<int>((y - ymin_) * inv_cell_); }
   int nx() const { return nx_; }
+  double xmin() const { return xmin_; }
+  double ymin() const { return ymin_; }
+  double xmax() const { return xmin_ + nx_ * cell_; }
+  double ymax() const { return ymin_ + ny_ * cell_; }
   int ny() const { return ny_; }
 
   // Calls f(j) for every particle j in the cells within `reach` of (px, py)'s cell; j may be
@@ -60,6 +64,11 @@ private:
   std::vector<uint32_t> cell_of_, order_, count_;
   void compute_cells(const Particles& p);
 };
+
+// Stable counting sort of the indices 0..n-1 by key[i] < nkeys: start (size nkeys + 1) gets the
+// first position of each key, order the indices in key order; count is scratch.
+void counting_sort(const std::vector<uint32_t>& key, size_t nkeys, std::vector<uint32_t>& start,
+                   std::vector<uint32_t>& order, std::vector<uint32_t>& count);
 
 // All j != i with |x_i - x_j| < radius, by testing every pair: the reference for tests.
 std::vector<std::vector<uint32_t>> brute_force_neighbours(const Particles& p, double radius);
