@@ -133,6 +133,12 @@ for dx in "${col_dx[@]}"; do
   step "column_sph_treated_dx$dx" column_sph -- "${S[@]}" "$scenes/gravity_column.toml" --out @OUT \
     --set "sph.dx = $dx"
 done
+# The corrected scheme (sph.kernel_correction = "bonet_lok") at every dx, for the
+# accuracy-against-cost figure.
+for dx in "${col_dx[@]}"; do
+  step "column_sph_bonetlok_dx$dx" column_sph -- "${S[@]}" "$scenes/gravity_column.toml" --out @OUT \
+    --set "sph.dx = $dx" --set 'sph.kernel_correction = "bonet_lok"'
+done
 step "column_sph_untreated_dx$col_fine" column_sph -- "${S[@]}" "$scenes/gravity_column.toml" \
   --out @OUT --set "sph.dx = $col_fine" --set 'sph.boundary_treatment = "untreated"'
 for h in "${fem_h[@]}"; do
@@ -163,6 +169,10 @@ if [ -n "$fos_launch" ]; then F=("$sph" fos --quiet); else F=("$sph" fos --paral
 for dx in "${gl_sph_dx[@]}"; do
   step "gl_sph_fos_dx$dx" fos_sph -- "${F[@]}" "$scenes/griffiths_lane_ex1.toml" --out @OUT \
     --set "sph.dx = $dx"
+done
+for dx in "${gl_sph_dx[@]}"; do
+  step "glbonetlok_sph_fos_dx$dx" fos_sph -- "${F[@]}" "$scenes/griffiths_lane_ex1.toml" --out @OUT \
+    --set "sph.dx = $dx" --set 'sph.kernel_correction = "bonet_lok"'
 done
 step "one_crack_sph_fos_dx$one_sph_dx" fos_sph -- "${F[@]}" "$scenes/slope_one_crack.toml" \
   --out @OUT --set "sph.dx = $one_sph_dx"

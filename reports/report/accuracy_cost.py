@@ -15,8 +15,10 @@ def threads_text(runs):
 
 def fig_accuracy_cost(ctx):
     col_s = column_runs(ctx, "treated")
+    col_c = column_runs(ctx, "bonetlok")
     col_f = fem_column_runs(ctx)
     gl_f, gl_s, _ = fos_inputs(ctx, "gl")
+    gl_c = fos_inputs(ctx, "glbonetlok")[1]
     pub = published(ctx)
     chart = pub.get(P.GL_CHART)
     cap = ["Accuracy against cost."]
@@ -33,12 +35,20 @@ def fig_accuracy_cost(ctx):
         if col_s:
             w = [s["wall_time_s"] for _, _, s in col_s]
             e = [s["verification"]["sigma_yy_rel_l2"] for _, _, s in col_s]
-            ax.plot(w, e, "o-", color="tab:blue", label="SPH (treated walls)")
+            ax.plot(w, e, "o-", color="tab:blue", label="SPH, uncorrected (treated walls)")
             for (dx, _, s), wi, ei in zip(col_s, w, e):
                 ax.annotate(f"dx = {dx:g}", (wi, ei), textcoords="offset points", xytext=(5, 5), fontsize=8)
             cap.append(f"Column, SPH: relative L2 error of &sigma;<sub>yy</sub> from {e[0]:.4f} "
                        f"(dx = {col_s[0][0]:g} m) to {e[-1]:.4f} (dx = {col_s[-1][0]:g} m), dominated by the "
                        "kernel-gradient deficit (docs/sph_method.md).")
+        if col_c:
+            w = [s["wall_time_s"] for _, _, s in col_c]
+            e = [s["verification"]["sigma_yy_rel_l2"] for _, _, s in col_c]
+            ax.plot(w, e, "s--", color="tab:purple", label="SPH, Bonet-Lok corrected")
+            for (dx, _, s), wi, ei in zip(col_c, w, e):
+                ax.annotate(f"dx = {dx:g}", (wi, ei), textcoords="offset points", xytext=(5, -12), fontsize=8)
+            cap.append(f"Corrected SPH (kernel_correction = bonet_lok): from {e[0]:.4f} to {e[-1]:.4f}, "
+                       "without the uncorrected scheme's floor.")
         if col_f:
             w = [s["run"]["wall_time_s"] for _, _, s in col_f]
             e = [max(s["verification"]["sigma_yy_rel_l2"], 1e-16) for _, _, s in col_f]
@@ -57,7 +67,8 @@ def fig_accuracy_cost(ctx):
         ax.margins(x=0.25, y=0.15)
     if gl_f or gl_s:
         ax = axs.pop(0)
-        for runs, lab, mk, col in ((gl_f, "FEM Q8", "^-", "tab:green"), (gl_s, "SPH", "o-", "tab:blue")):
+        for runs, lab, mk, col in ((gl_f, "FEM Q8", "^-", "tab:green"), (gl_s, "SPH", "o-", "tab:blue"),
+                                   (gl_c, "SPH, Bonet-Lok corrected", "s--", "tab:purple")):
             pts = [r for r in runs if r.fos is not None]
             if not pts:
                 continue
