@@ -152,6 +152,9 @@ void FieldWriter::write(const Particles& p, double time) {
   }
   H5Gclose(group);
   H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL);
+  // HDF5 keeps freed blocks on its own free lists; hand them back, so that a long run's memory
+  // does not grow with its snapshots (the endurance test bounds it).
+  H5garbage_collect();
   field_names_ = names;
   times_.push_back(time);
   counts_.push_back(count);
