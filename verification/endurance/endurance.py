@@ -4,7 +4,7 @@ The slope (ctest: Griffiths & Lane Example 1 at its own dx = 0.5 m, strength red
 below its factor of safety of about 1.33) is brought to equilibrium by the damped geostatic stage;
 the undamped run stage then steps it on for --steps steps. Nothing in the physics changes over
 that time, so whatever the program does differently at the end than at the start is a defect:
-  memory   resident set size (VmRSS of /proc/PID/status) sampled at every progress line; the
+  memory   private resident memory (RssAnon of /proc/PID/status) sampled at every progress line; the
            growth from the first sample of the run stage to the last must stay below
            --rss-growth-mib (default 4 MiB: a leak of 4 bytes per step over 1e6 steps);
   stress   relative L2 change of the stress of the real particles between the first snapshot of
@@ -34,10 +34,12 @@ PROGRESS = re.compile(r"^\[(\w+)\] step\s+(\d+)\s+t =\s+([0-9.eE+-]+) s")
 
 
 def rss_kib(pid):
+    """RssAnon of the process, KiB: its private memory (heap, stacks). VmRSS also counts pages of
+    the executable and the shared libraries, which the kernel may drop and read back at will."""
     try:
         with open(f"/proc/{pid}/status") as f:
             for line in f:
-                if line.startswith("VmRSS:"):
+                if line.startswith("RssAnon:"):
                     return int(line.split()[1])
     except OSError:
         return None
@@ -59,6 +61,8 @@ def main():
     ap.add_argument("work")
     ap.add_argument("--steps", type=int, default=1_000_000)
     ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--snapshots", type=int, default=20,
+                    help="snapshots of the run stage in fields.h5 (0: the first and the last only)")
     ap.add_argument("--rss-growth-mib", type=float, default=4.0)
     ap.add_argument("--stress-drift", type=float, default=0.01)
     ap.add_argument("--displacement-over-dx", type=float, default=0.05)
@@ -85,7 +89,8 @@ def main():
     # 2. The long run, its memory sampled at every progress line.
     out = os.path.join(a.work, "run")
     cmd = [a.exe, "run", a.scene, "--out", out, "--threads", "1"] + sets + [
-        "--set", f"sph.end_time = {end_time!r}", "--set", f"sph.output_interval = {end_time / 20!r}",
+        "--set", f"sph.end_time = {end_time!r}",
+        "--set", f"sph.output_interval = {end_time / a.snapshots if a.snapshots > 0 else 0.0!r}",
         "--set", f"sph.progress_every = {max(1, a.steps // 200)}"]
     t0 = time.monotonic()
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
