@@ -16,9 +16,16 @@ option(SLOPE_WITH_MPI "Use MPI where found (slope-sph fos over MPI ranks); witho
 option(SLOPE_SANITIZE "Instrument every target with AddressSanitizer and UndefinedBehaviorSanitizer (./test.sh sanitize)" OFF)
 
 # Sanitizers: every error is fatal (-fno-sanitize-recover), so a finding fails its test.
+# Programs run under mpiexec keep AddressSanitizer and UndefinedBehaviorSanitizer but not
+# LeakSanitizer: OpenMPI's components are unloaded before exit and leave start-up allocations
+# whose stacks end in "<unknown module>" frames that no suppression can name
+# (docs/verification.md, Sanitizers). Tests that launch MPI take SLOPE_SANITIZE_MPI_ENVIRONMENT.
+set(SLOPE_SANITIZE_MPI_ENVIRONMENT "")
 if(SLOPE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
+  set(SLOPE_SANITIZE_MPI_ENVIRONMENT
+      "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1")
 endif()
 
 set(SLOPE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)

@@ -64,4 +64,8 @@ if(MPIEXEC_EXECUTABLE)
   set_tests_properties(fem_mpi_griffiths_lane PROPERTIES LABELS quick TIMEOUT 600)
   add_test(NAME fem_mpi_one_crack COMMAND test_fem_mpi --gtest_filter=FemMpiFull.*)
   set_tests_properties(fem_mpi_one_crack PROPERTIES LABELS full TIMEOUT 3600)
+  if(SLOPE_SANITIZE)
+    set_tests_properties(fem_mpi_griffiths_lane fem_mpi_one_crack PROPERTIES
+                         ENVIRONMENT "${SLOPE_SANITIZE_MPI_ENVIRONMENT}")
+  endif()
 endif()

@@ -95,6 +95,10 @@ if(SLOPE_HAVE_MPI AND MPIEXEC_EXECUTABLE)
                    $<TARGET_FILE:slope-sph> ${SLOPE_SCENES}/griffiths_lane_ex1.toml
                    ${CMAKE_CURRENT_BINARY_DIR}/fos_mpi_two_ranks_warm_start --set "sph.dx = 1.0" --warm-start)
   set_tests_properties(fos_mpi_two_ranks_warm_start PROPERTIES LABELS "quick;mpi" TIMEOUT 300)
+  if(SLOPE_SANITIZE)
+    set_tests_properties(fos_mpi_two_ranks fos_mpi_two_ranks_warm_start PROPERTIES
+                         ENVIRONMENT "${SLOPE_SANITIZE_MPI_ENVIRONMENT}")
+  endif()
 endif()
 
 # Endurance: Griffiths & Lane's slope at its own resolution (dx = 0.5 m), settled by the
