@@ -59,8 +59,9 @@ lem::SearchResult timed_search(const lem::Slope& s, const char* label, const lem
   const auto t0 = std::chrono::steady_clock::now();
   lem::SearchResult r = lem::search(s, o, srf);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  // Printed, not asserted: a test must not fail because the machine is slow (or instrumented);
+  // the search's speed is a benchmark's business.
   print_result(label, r, ms);
-  EXPECT_LT(ms, 1000.0) << "the search must be well under a second per scene";
   return r;
 }
 
