@@ -20,11 +20,6 @@ std::string temp_path(const std::string& name) {
   return (dir / name).string();
 }
 
-template <typename T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
-}
-
 sph::Checkpoint moving_slope_checkpoint() {
   const slope::Scene scene = slope::read_scene(std::string(SLOPE_SCENES) + "/slope_one_crack.toml",
                                                {"sph.dx = 0.16", "strength_reduction.srf = 4.0"});
@@ -104,7 +99,6 @@ TEST(Checkpoint, RoundTripIsBitwise) {
   EXPECT_TRUE(compare_all([&](auto f) { a.for_each_double_field(f); }, [&](auto f) { b.for_each_double_field(f); }));
   EXPECT_TRUE(compare_all([&](auto f) { a.for_each_integer_field(f); }, [&](auto f) { b.for_each_integer_field(f); }));
   EXPECT_GT(fields, 10);
-  EXPECT_TRUE(same_bits(a.sxx, b.sxx));
 }
 
 TEST(Checkpoint, DamagedOrForeignFilesAreRefusedByPath) {
