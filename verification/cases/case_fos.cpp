@@ -2,7 +2,12 @@
 //   - Griffiths & Lane (1999) Example 1: SPH FOS within the published FE band [1.36, 1.42]
 //     widened by 0.06 below (SPH converges from below with refinement: docs/fos.md) and 0.03
 //     above, i.e. [1.30, 1.45].
-//   - The same slope by SPH and by the FEM reference (run here): FOS differ by at most 0.1.
+//   - The same slope by SPH (dx = 0.5 m) and by the FEM reference (run here, h = 0.5 m): FOS
+//     differ by at most 0.03, the accuracy goal at the suite's resolutions. A comparison of two
+//     solvers is only as tight as the sum of their discretisation errors: against their own
+//     Richardson-extrapolated FOS (docs/fos.md, Solution verification) SPH at dx = 0.5 m is
+//     0.005 low and the FEM 0.025 high at h = 0.5 m but 0.050 high at h = 1 m, so h = 1 m
+//     could not meet 0.03 even against an exact SPH.
 //   - The one-crack slope: SPH FOS within 10 % of Bishop's simplified method (run here, the
 //     project's LEM) — the spread that separates the methods on this slope (docs/fos.md).
 #include "bishop.h"
@@ -115,9 +120,9 @@ double fem_fos(const std::string& file, double element_size) {
 
 TEST(FactorOfSafety, SphAgreesWithFemOnGriffithsLane) {
   const double sph = sph_fos("griffiths_lane_ex1.toml", 0.5)["fos"].get<double>();
-  const double fem = fem_fos("griffiths_lane_ex1.toml", 1.0);
+  const double fem = fem_fos("griffiths_lane_ex1.toml", 0.5);
   verification::expect_record({"griffiths_lane_ex1_sph_vs_fem", "abs_fos_difference", std::abs(sph - fem), "max", 0,
-                               0.1, "the other solver: FEM reference (h = 1 m)", resolution(0.5), 0.0});
+                               0.03, "the other solver: FEM reference (h = 0.5 m)", resolution(0.5), 0.0});
 }
 
 // Both solvers at the scene's own resolution: SPH dx = 0.04 m, FEM h = 0.05 m. (At h = 0.1 m
