@@ -87,8 +87,9 @@ inline size_t cell_list_bytes(const sph::CellList& c, size_t n) {
 
 // The gravity column scene (verification/scenes/gravity_column.toml) at spacing dx; `yielding`
 // switches to Drucker-Prager with c = 1 kPa, phi = 20 deg.
-inline slope::Scene column_scene(double dx, bool yielding) {
+inline slope::Scene column_scene(double dx, bool yielding, bool corrected = false) {
   std::vector<std::string> ov = {"sph.dx = " + std::to_string(dx)};
+  if (corrected) ov.push_back("sph.kernel_correction = \"bonet_lok\"");
   if (yielding) {
     ov.push_back("material.model = \"drucker_prager\"");
     ov.push_back("material.cohesion = 1.0e3");

@@ -4,6 +4,8 @@
 //
 //   Step/elastic/N/threads     the elastic column
 //   Step/yielding/N/threads    the same with Drucker-Prager, c = 1 kPa, phi = 20 deg
+//   Step/corrected/N/threads   the yielding column with the Bonet-Lok kernel-gradient correction
+//                              (sph.kernel_correction = "bonet_lok")
 //   ThreeCracks/{skip,all}/threads  one step of the three-crack slope at the paper's dx = 0.04
 //                              (verification/scenes/slope_three_cracks.toml: 4345 real, 2250
 //                              dummy particles) from its stress-free start, settling under
@@ -33,6 +35,7 @@
 #include <cstdlib>
 #include <malloc.h>
 #include <new>
+#include <tuple>
 
 // ---- heap accounting: live and peak bytes of everything allocated through operator new ----
 namespace {
@@ -70,12 +73,12 @@ struct Column {
 
 double dx_for(size_t n_real) { return std::sqrt(8.0 / static_cast<double>(n_real)); }
 
-Column& column(bool yielding, size_t n_target) {
-  static std::map<std::pair<bool, size_t>, std::unique_ptr<Column>> cache;
-  auto& c = cache[{yielding, n_target}];
+Column& column(bool yielding, bool corrected, size_t n_target) {
+  static std::map<std::tuple<bool, bool, size_t>, std::unique_ptr<Column>> cache;
+  auto& c = cache[{yielding, corrected, n_target}];
   if (!c) {
     c.reset(new Column);
-    const slope::Scene scene = bench::column_scene(dx_for(n_target), yielding);
+    const slope::Scene scene = bench::column_scene(dx_for(n_target), yielding, corrected);
     const size_t before = g_live.load();
     c->solver.reset(new sph::SphSolver(scene));
     c->solver->setup();
@@ -95,10 +98,10 @@ Column& column(bool yielding, size_t n_target) {
   return *c;
 }
 
-void BM_Step(benchmark::State& st, bool yielding) {
+void BM_Step(benchmark::State& st, bool yielding, bool corrected) {
   const size_t n_target = static_cast<size_t>(st.range(0));
   omp_set_num_threads(static_cast<int>(st.range(1)));
-  Column& c = column(yielding, n_target);
+  Column& c = column(yielding, corrected, n_target);
   sph::SphSolver& s = *c.solver;
   try {
     for (auto _ : st) benchmark::DoNotOptimize(s.step());
@@ -155,10 +158,15 @@ void register_all(bool quick) {
   const std::vector<Size> sizes =
       quick ? std::vector<Size>{{1000, 50, 2}, {10000, 10, 2}}
             : std::vector<Size>{{1000, 200, 3}, {10000, 40, 3}, {100000, 6, 3}, {1000000, 2, 2}};
-  for (const auto& [name, yielding] : {std::pair{"Step/elastic", false}, std::pair{"Step/yielding", true}})
+  struct Variant {
+    const char* name;
+    bool yielding, corrected;
+  };
+  for (const Variant& v : {Variant{"Step/elastic", false, false}, Variant{"Step/yielding", true, false},
+                           Variant{"Step/corrected", true, true}})
     for (const Size& sz : sizes)
       for (int64_t t : {1, 2})
-        benchmark::RegisterBenchmark(name, BM_Step, yielding)
+        benchmark::RegisterBenchmark(v.name, BM_Step, v.yielding, v.corrected)
             ->Args({sz.n, t})
             ->ArgNames({"", "threads"})
             ->UseRealTime()

@@ -77,6 +77,7 @@ struct SphSettings {
   double cfl = 0.3;                // dt = cfl * h / (c_p + max |v|)
   double viscosity_alpha = 0.1;    // Monaghan artificial viscosity, linear term
   double viscosity_beta = 0.0;     // quadratic term
+  double wall_viscosity_alpha = 1.0;  // linear term between a real particle and a wall dummy
   double artificial_stress = 0.0;  // Monaghan/Gray epsilon; 0 switches it off
   bool plastic_factor = true;      // eqs. (16)-(17)
   double plastic_factor_strain = 0.0;  // >0: plastic for f_Plastic once eps_p exceeds it

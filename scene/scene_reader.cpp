@@ -302,6 +302,7 @@ void read_sph(TableReader& r, SphSettings& s) {
   s.cfl = r.number("cfl", s.cfl);
   s.viscosity_alpha = r.number("viscosity_alpha", s.viscosity_alpha);
   s.viscosity_beta = r.number("viscosity_beta", s.viscosity_beta);
+  s.wall_viscosity_alpha = r.number("wall_viscosity_alpha", s.wall_viscosity_alpha);
   s.artificial_stress = r.number("artificial_stress", s.artificial_stress);
   s.plastic_factor = r.boolean("plastic_factor", s.plastic_factor);
   s.plastic_factor_strain = r.number("plastic_factor_strain", s.plastic_factor_strain);
@@ -325,6 +326,7 @@ void read_sph(TableReader& r, SphSettings& s) {
   if (!(s.cfl > 0 && s.cfl <= 1.0)) r.fail("cfl", "must be in (0, 1] (got " + format_number(s.cfl) + ")");
   if (!(s.viscosity_alpha >= 0)) r.fail("viscosity_alpha", "must be >= 0");
   if (!(s.viscosity_beta >= 0)) r.fail("viscosity_beta", "must be >= 0");
+  if (!(s.wall_viscosity_alpha >= 0)) r.fail("wall_viscosity_alpha", "must be >= 0");
   if (!(s.artificial_stress >= 0 && s.artificial_stress < 1)) r.fail("artificial_stress", "must be in [0, 1)");
   if (!(s.ghost_range >= 1.0 && s.ghost_range <= 3.0)) r.fail("ghost_range", "must be in [1, 3] (in h)");
   if (!(s.end_time >= 0 && s.end_time <= kMaxSimulatedTime))

@@ -4,7 +4,7 @@
 
 namespace sph {
 
-void StressOverRho2::compute(const Particles& p, double eps) {
+void StressOverRho2::compute(const Particles& p, double eps, bool corrected) {
   const size_t n = p.size();
   xx.resize(n);
   yy.resize(n);
@@ -19,6 +19,12 @@ void StressOverRho2::compute(const Particles& p, double eps) {
     ryy.clear();
     rxy.clear();
   }
+  for (auto* v : {&sxx, &sxy, &syx, &syy}) {
+    if (corrected)
+      v->resize(n);
+    else
+      v->clear();
+  }
 #pragma omp parallel for schedule(static) num_threads(team_size()) if (parallel(n))
   for (size_t i = 0; i < n; ++i) {
     const double inv = 1.0 / (p.rho[i] * p.rho[i]);
@@ -26,6 +32,13 @@ void StressOverRho2::compute(const Particles& p, double eps) {
     yy[i] = p.syy[i] * inv;
     xy[i] = p.sxy[i] * inv;
     compressed[i] = p.sxx[i] + p.syy[i] < 0.0;
+    if (corrected) {
+      // S = (sigma / rho^2) C with sigma / rho^2 = [[xx, xy], [xy, yy]].
+      sxx[i] = xx[i] * p.cxx[i] + xy[i] * p.cyx[i];
+      sxy[i] = xx[i] * p.cxy[i] + xy[i] * p.cyy[i];
+      syx[i] = xy[i] * p.cxx[i] + yy[i] * p.cyx[i];
+      syy[i] = xy[i] * p.cxy[i] + yy[i] * p.cyy[i];
+    }
     if (eps > 0) {
       // Gray et al. (2001): in the principal frame R' = -eps sigma' / rho^2 where sigma' > 0.
       const double c = 0.5 * (p.sxx[i] + p.syy[i]);

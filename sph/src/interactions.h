@@ -18,7 +18,8 @@
 // with grad_i W_ij = F(r_ij) (x_i - x_j), the plastic factor f_ij = 0 when both particles are
 // plastic (Particles::cracked) and the scene switches the factor on (1 otherwise), Monaghan's artificial viscosity
 //   Pi_ij = (-alpha c mu_ij + beta mu_ij^2) / rho_ij,  mu_ij = h v_ij . x_ij / (r_ij^2 + 0.01 h^2)
-// for approaching pairs (v_ij . x_ij < 0), and the Monaghan/Gray artificial stress R (only
+// for approaching pairs (v_ij . x_ij < 0), with alpha = prm.alpha_wall when j is a wall dummy
+// (a dashpot at the wall: docs/sph_method.md, Stability at rest), and the Monaghan/Gray artificial stress R (only
 // where a scene asks for it), phi_ij = W(r_ij) / W(dx).
 //
 // Kernel-gradient correction (prm.kernel_correction, scene key sph.kernel_correction =
@@ -49,6 +50,7 @@
 #include "verlet_list.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace sph {
@@ -58,6 +60,7 @@ struct InteractionParams {
   double dx = 0.0;
   double sound_speed = 0.0;
   double alpha = 0.0, beta = 0.0;   // artificial viscosity
+  double alpha_wall = 0.0;          // its linear term in the pairs of a real particle and a dummy
   double art_stress_eps = 0.0;      // 0: off
   double art_stress_n = 2.55;
   bool plastic_factor = false;
@@ -156,12 +159,16 @@ inline void compute_kinematics(Particles& p, const VerletList& list, const PairG
     detail::compute_kinematics<false>(p, list, g, prm);
 }
 
-// Scratch arrays of pass 2: sigma / rho^2 and the artificial stress of every particle.
+// Scratch arrays of pass 2: sigma / rho^2 and the artificial stress of every particle, and
+// with the kernel-gradient correction the product S = (sigma / rho^2) C, so that the stress
+// term (sigma_i/rho_i^2) C_i g + (sigma_j/rho_j^2) C_j g = (S_i + S_j) g reads four numbers of
+// the neighbour instead of seven.
 struct StressOverRho2 {
   std::vector<double> xx, yy, xy;
   std::vector<uint8_t> compressed;    // in-plane mean stress < 0
   std::vector<double> rxx, ryy, rxy;  // artificial stress R (empty when off)
-  void compute(const Particles& p, double art_stress_eps);
+  std::vector<double> sxx, sxy, syx, syy;  // S = (sigma / rho^2) C (empty without the correction)
+  void compute(const Particles& p, double art_stress_eps, bool corrected = false);
 };
 
 namespace detail {
@@ -176,14 +183,15 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
   const double inv_w_dx = 1.0 / kernel.W(prm.dx);
   const double h = prm.h, eta2 = 0.01 * h * h;
   const double alpha_c = -prm.alpha * prm.sound_speed, beta = prm.beta;
+  const double alpha_wall_c = -prm.alpha_wall * prm.sound_speed;
   const double art_n = prm.art_stress_n;
   const double rep_D = prm.repulsion_D, rep_r0 = prm.repulsion_r0;
   const uint32_t* nb = list.neighbours();
   const double *gx = g.gx.data(), *gy = g.gy.data();
   const double *x = p.x.data(), *y = p.y.data(), *vx = p.vx.data(), *vy = p.vy.data();
   const double *rho = p.rho.data(), *ms = p.mass.data();
-  const double *cxx = p.cxx.data(), *cxy = p.cxy.data(), *cyx = p.cyx.data(), *cyy = p.cyy.data();
   const double *Axx = A.xx.data(), *Ayy = A.yy.data(), *Axy = A.xy.data();
+  const double *Sxx = A.sxx.data(), *Sxy = A.sxy.data(), *Syx = A.syx.data(), *Syy = A.syy.data();
   const double *Rxx = A.rxx.data(), *Ryy = A.ryy.data(), *Rxy = A.rxy.data();
   const uint8_t *cr = p.cracked.data(), *comp = A.compressed.data();
   const Kind* kd = p.kind.data();
@@ -194,12 +202,12 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
     const double axx = Axx[i], ayy = Ayy[i], axy = Axy[i];
     const bool plastic_i = pf && cr[i];
     const bool comp_i = comp[i];
-    double cixx = 1, cixy = 0, ciyx = 0, ciyy = 1;
+    double sixx = 0, sixy = 0, siyx = 0, siyy = 0;
     if constexpr (Corrected) {
-      cixx = cxx[i];
-      cixy = cxy[i];
-      ciyx = cyx[i];
-      ciyy = cyy[i];
+      sixx = Sxx[i];
+      sixy = Sxy[i];
+      siyx = Syx[i];
+      siyy = Syy[i];
     }
     double rixx = 0, riyy = 0, rixy = 0;
     if constexpr (Art) {
@@ -219,16 +227,13 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
       const bool exchange = !(plastic_i && cr[j]) || (comp_i && comp[j]);
       const double ex = exchange ? 1.0 : 0.0;
       double txx, tyy, txy;
-      // Corrected: the stress term (sigma_i/rho_i^2) C_i g + (sigma_j/rho_j^2) C_j g, kept in
-      // (sx, sy); t then holds only the artificial stress and viscosity (plain gradient).
+      // Corrected: the stress term (S_i + S_j) g, S = (sigma/rho^2) C, kept in (sx, sy); t
+      // then holds only the artificial stress and viscosity (plain gradient).
       double sx = 0, sy = 0;
       if constexpr (Corrected) {
         txx = tyy = txy = 0.0;
-        const double gix = cixx * gxw + cixy * gyw, giy = ciyx * gxw + ciyy * gyw;
-        const double gjx = cxx[j] * gxw + cxy[j] * gyw;
-        const double gjy = cyx[j] * gxw + cyy[j] * gyw;
-        sx = ex * (axx * gix + axy * giy + Axx[j] * gjx + Axy[j] * gjy);
-        sy = ex * (axy * gix + ayy * giy + Axy[j] * gjx + Ayy[j] * gjy);
+        sx = ex * ((sixx + Sxx[j]) * gxw + (sixy + Sxy[j]) * gyw);
+        sy = ex * ((siyx + Syx[j]) * gxw + (siyy + Syy[j]) * gyw);
       } else {
         txx = ex * (axx + Axx[j]);
         tyy = ex * (ayy + Ayy[j]);
@@ -241,10 +246,11 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
         tyy += fn * (riyy + Ryy[j]);
         txy += fn * (rixy + Rxy[j]);
       }
-      // Monaghan's viscosity, approaching pairs only.
+      // Monaghan's viscosity, approaching pairs only; with a dummy its linear term is the wall's.
       const double vr = (vxi - vx[j]) * rx + (vyi - vy[j]) * ry;
       const double mu = h * vr / (r2 + eta2);
-      const double pi_ij = (alpha_c * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
+      const double alpha_ij = kd[j] == Kind::dummy ? alpha_wall_c : alpha_c;
+      const double pi_ij = (alpha_ij * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
       const double pi = vr < 0.0 ? pi_ij : 0.0;
       txx -= pi;
       tyy -= pi;
@@ -296,11 +302,13 @@ void compute_acceleration_art(Particles& p, const VerletList& list, const PairGr
 
 // Pass 2, over the rows of `list` with the step's gradients `g`. With prm.kernel_correction
 // the C of every particle must be set (compute_kinematics, then FreeSlipGhosts::refresh for
-// the ghosts).
+// the ghosts) before A is computed with `corrected`.
 template <typename Kernel>
 void compute_acceleration(Particles& p, const VerletList& list, const PairGradients& g,
                           const Kernel& kernel, const InteractionParams& prm,
                           const StressOverRho2& A) {
+  if (prm.kernel_correction && A.sxx.size() != p.size())
+    throw std::logic_error("compute_acceleration: StressOverRho2 computed without the correction");
   if (prm.kernel_correction)
     detail::compute_acceleration_art<true>(p, list, g, kernel, prm, A);
   else

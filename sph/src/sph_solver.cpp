@@ -26,6 +26,7 @@ SphSolver::SphSolver(const slope::Scene& scene)
   params_.sound_speed = sound_speed_;
   params_.alpha = scene.sph.viscosity_alpha;
   params_.beta = scene.sph.viscosity_beta;
+  params_.alpha_wall = scene.sph.wall_viscosity_alpha;
   params_.art_stress_eps = scene.sph.artificial_stress;
   params_.plastic_factor = scene.sph.plastic_factor && plastic();
   params_.kernel_correction = scene.sph.kernel_correction == slope::KernelCorrection::bonet_lok;
@@ -197,7 +198,7 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
   dummies_->update_stress(p_, *verlet_, kernel);
   if (!ghosts_->empty()) ghosts_->refresh(p_);
   // 5. momentum
-  stress_over_rho2_.compute(p_, params_.art_stress_eps);
+  stress_over_rho2_.compute(p_, params_.art_stress_eps, params_.kernel_correction);
   compute_acceleration(p_, *verlet_, gradients_, kernel, params_, stress_over_rho2_);
   // 6. integrate (symplectic Euler: kick with the new stress, then drift)
   const size_t n = p_.size();

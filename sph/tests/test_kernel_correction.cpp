@@ -148,7 +148,7 @@ TEST(KernelCorrection, CorrectedPairForcesConserveLinearMomentum) {
   }
   EXPECT_GT(corrected, p.size() * 9 / 10);  // corner particles may fall back to C = I
   sph::StressOverRho2 A;
-  A.compute(p, prm.art_stress_eps);
+  A.compute(p, prm.art_stress_eps, prm.kernel_correction);
   sph::compute_acceleration(p, cells, k, prm, A);
   double px = 0, py = 0, scale = 0;
   for (size_t i = 0; i < p.size(); ++i) {

@@ -184,7 +184,7 @@ Errors momentum_errors(int n, double jitter, bool corrected, const StressField& 
   const sph::InteractionParams prm = b.params(corrected);
   sph::compute_kinematics(p, b.cells, k, prm);  // sets C
   sph::StressOverRho2 A;
-  A.compute(p, 0.0);
+  A.compute(p, 0.0, prm.kernel_correction);
   sph::compute_acceleration(p, b.cells, k, prm, A);
   double num = 0, den = 0, worst = 0;
   size_t count = 0;
