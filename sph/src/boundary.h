@@ -6,7 +6,9 @@
 //      sigma_d = sum_f W_df [sigma_f + rho_f (g . (x_f - x_d)) n n] / sum_f W_df
 //      rho_d   = sum_f W_df rho_f / sum_f W_df
 //    over the real particles f near dummy d, n the wall's outward normal; the correction adds
-//    the weight of the material between f and d to the normal stress on the wall. The density
+//    the weight of the material between f and d to the normal stress on the wall. Where the
+//    solver carries a body force b(X) besides gravity (SphSolver::set_body_force), g is the
+//    local load g + b(X_f) of particle f (a ghost's mirrored from its source's). The density
 //    follows the material's compression as the stress does (Adami et al. derive the wall
 //    density from the extrapolated pressure for the same reason): with the rest density the
 //    dummy's sigma_d / rho_d^2 term is weighted as if the material at the wall were
@@ -54,8 +56,15 @@ public:
 
   // Sets the stress of every dummy particle (velocity stays zero) from the real particles
   // (and their ghosts) in its row of `list`.
+  // `body_x`, `body_y`: the body force b(X) besides gravity, indexed by particle id, or null.
   template <typename Kernel>
-  void update_stress(Particles& p, const VerletList& list, const Kernel& kernel) const;
+  void update_stress(Particles& p, const VerletList& list, const Kernel& kernel,
+                     const double* body_x = nullptr, const double* body_y = nullptr) const {
+    if (body_x)
+      update_stress_with<true>(p, list, kernel, body_x, body_y);
+    else
+      update_stress_with<false>(p, list, kernel, nullptr, nullptr);
+  }
   // The same with the neighbours of a cell list (tests).
   template <typename Kernel>
   void update_stress(Particles& p, const CellList& cells, const Kernel& kernel) const {
@@ -63,6 +72,10 @@ public:
   }
 
 private:
+  template <bool BodyForce, typename Kernel>
+  void update_stress_with(Particles& p, const VerletList& list, const Kernel& kernel,
+                          const double* body_x, const double* body_y) const;
+
   slope::BoundaryTreatment treatment_;
   double gx_, gy_, r0_, repulsion_D_;
 };
@@ -97,9 +110,10 @@ private:
 
 // ---- implementation of the template ----
 
-template <typename Kernel>
-void DummyWallBoundary::update_stress(Particles& p, const VerletList& list,
-                                      const Kernel& kernel) const {
+template <bool BodyForce, typename Kernel>
+void DummyWallBoundary::update_stress_with(Particles& p, const VerletList& list,
+                                           const Kernel& kernel, const double* body_x,
+                                           const double* body_y) const {
   const size_t n = p.size();
   const double support2 = kernel.support() * kernel.support();
   const uint32_t* nb = list.neighbours();
@@ -119,7 +133,22 @@ void DummyWallBoundary::update_stress(Particles& p, const VerletList& list,
         const double r2 = rx * rx + ry * ry;
         if (r2 >= support2) continue;
         const double w = kernel.W(std::sqrt(r2));
-        const double weight = p.rho[f] * (gx_ * rx + gy_ * ry);  // rho_f g . (x_f - x_d)
+        double gfx = gx_, gfy = gy_;  // the load of f
+        if constexpr (BodyForce) {
+          double bx = body_x[p.id[f]], by = body_y[p.id[f]];
+          if (p.kind[f] == Kind::ghost) {
+            // Mirrored: b - 2 (b . m) m, m the unit normal of the mirror line, along source - ghost.
+            const size_t s = static_cast<size_t>(p.source[f]);
+            const double mx = p.x[s] - p.x[f], my = p.y[s] - p.y[f];
+            const double m2 = mx * mx + my * my;
+            const double bm = m2 > 0.0 ? (bx * mx + by * my) / m2 : 0.0;
+            bx -= 2.0 * bm * mx;
+            by -= 2.0 * bm * my;
+          }
+          gfx += bx;
+          gfy += by;
+        }
+        const double weight = p.rho[f] * (gfx * rx + gfy * ry);  // rho_f g . (x_f - x_d)
         sxx += w * (p.sxx[f] + weight * nnx * nnx);
         syy += w * (p.syy[f] + weight * nny * nny);
         sxy += w * (p.sxy[f] + weight * nnx * nny);

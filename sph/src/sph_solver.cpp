@@ -43,6 +43,37 @@ void SphSolver::set_strength_reduction(double srf) {
     dp_.reset();
 }
 
+void SphSolver::set_body_force(BodyForce b) {
+  body_force_ = std::move(b);
+  evaluate_body_force();
+}
+
+void SphSolver::evaluate_body_force() {
+  body_x_.clear();
+  body_y_.clear();
+  if (!body_force_ || p_.size() == 0) return;
+  // Real and dummy particles have the ids 0 .. n_real + n_dummy - 1 (Particles::add at setup);
+  // ghosts repeat their source's.
+  body_x_.assign(n_real_ + n_dummy_, 0.0);
+  body_y_.assign(n_real_ + n_dummy_, 0.0);
+  for (size_t i = 0; i < p_.size(); ++i) {
+    if (p_.kind[i] != Kind::real) continue;
+    const slope::Vec2 b = body_force_(p_.x0[i], p_.y0[i]);
+    body_x_[p_.id[i]] = b[0];
+    body_y_[p_.id[i]] = b[1];
+  }
+}
+
+void SphSolver::add_body_force() {
+  const size_t n = p_.size();
+#pragma omp parallel for schedule(static) num_threads(team_size()) if (parallel(n))
+  for (size_t i = 0; i < n; ++i) {
+    if (p_.kind[i] != Kind::real) continue;
+    p_.ax[i] += body_x_[p_.id[i]];
+    p_.ay[i] += body_y_[p_.id[i]];
+  }
+}
+
 double SphSolver::critical_damping() const {
   return 2.0 * M_PI * sound_speed_ / (2.0 * scene_.height());
 }
@@ -92,6 +123,7 @@ void SphSolver::setup() {
   steps_ = 0;
   last_ = {};
   rebuild_neighbours();
+  evaluate_body_force();
   dt_initial_ = next_time_step();
 }
 
@@ -194,11 +226,15 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
   // 3. stress
   update_stress(dt);
   // 4. boundaries
-  dummies_->update_stress(p_, *verlet_, kernel);
+  if (body_x_.empty())
+    dummies_->update_stress(p_, *verlet_, kernel);
+  else
+    dummies_->update_stress(p_, *verlet_, kernel, body_x_.data(), body_y_.data());
   if (!ghosts_->empty()) ghosts_->refresh(p_);
   // 5. momentum
   stress_over_rho2_.compute(p_, params_.art_stress_eps);
   compute_acceleration(p_, *verlet_, gradients_, kernel, params_, stress_over_rho2_);
+  if (!body_x_.empty()) add_body_force();
   // 6. integrate (symplectic Euler: kick with the new stress, then drift)
   const size_t n = p_.size();
   double vmax2 = 0.0, amax2 = 0.0;

@@ -9,7 +9,8 @@
 //   2. compute_kinematics     velocity gradient L and density rate (eqs. 9, 17)
 //   3. update_stress          Jaumann elastic trial + Drucker-Prager return (eqs. 10-15)
 //   4. update_boundaries      dummy stress by kernel interpolation, ghost state mirrored
-//   5. compute_acceleration   momentum with plastic factor, viscosity, gravity (eq. 16)
+//   5. compute_acceleration   momentum with plastic factor, viscosity, gravity (eq. 16),
+//                             plus the body force b(X) where one is set (set_body_force)
 //   6. integrate              v += dt a, x += dt v, rho += dt drho
 // The time step follows the CFL condition on the elastic wave speed. The team size of each
 // step is chosen by a ThreadGovernor (thread_governor.h). The Verlet list is rebuilt from the
@@ -27,6 +28,7 @@
 #include "thread_governor.h"
 #include "verlet_list.h"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -63,6 +65,17 @@ public:
   double critical_damping() const;
   // Strength reduction: c / srf, tan(phi) / srf (no effect on an elastic scene).
   void set_strength_reduction(double srf);
+  // A body force per unit mass b(X) (m/s^2), a function of the reference position
+  // X = (x0, y0), added to the scene's gravity in the momentum equation of the real particles:
+  //   d v_i / dt = (pair sums) + g + b(X_i) - zeta v_i.
+  // For loads that no scene key describes (the manufactured-solution tests,
+  // docs/verification.md). Evaluated once per real particle, at setup() and at this call if
+  // the solver is set up, into arrays indexed by the persistent id (the cell sort reorders the
+  // particles, not the ids); without it the step is unchanged. The weight term of the dummy
+  // stress takes the local load g + b too (boundary.h). Not part of State nor of
+  // checkpoints: a new solver restored from either needs it set again.
+  using BodyForce = std::function<slope::Vec2(double x0, double y0)>;
+  void set_body_force(BodyForce b);
 
   double time() const { return time_; }
   long steps() const { return steps_; }
@@ -103,6 +116,8 @@ private:
   void update_neighbours();
   void rebuild_neighbours();
   void update_stress(double dt);
+  void evaluate_body_force();
+  void add_body_force();
   double next_time_step() const;
 
   slope::Scene scene_;
@@ -119,6 +134,8 @@ private:
   bool all_dummies_ = false;
   InteractionParams params_;
   StressOverRho2 stress_over_rho2_;
+  BodyForce body_force_;
+  std::vector<double> body_x_, body_y_;  // b(X) by particle id; empty without a body force
   size_t n_real_ = 0, n_dummy_ = 0;
   uint32_t feature_id_ = 0;
   double time_ = 0.0;
