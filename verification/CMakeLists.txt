@@ -104,15 +104,15 @@ endif()
 # Endurance: Griffiths & Lane's slope at its own resolution (dx = 0.5 m), settled by the
 # geostatic stage, stepped on 1e6 times undamped; memory (RSS) growth below 4 MiB, stress drift
 # below 1 %, no particle moving more than 0.05 dx (verification/endurance/endurance.py). About
-# 10-15 minutes on 2 cores. Artificial viscosity alpha = 0.2: at the default 0.1 a slow
-# oscillation grows on a slope at rest over some 1e5 steps (docs/sph_method.md, Stability at
-# rest, an open defect); this test holds the program, not that defect, to its bounds. Only the
+# 10-15 minutes on 2 cores. The scene's defaults (alpha 0.1 and the wall's dashpot,
+# sph.wall_viscosity_alpha = 1.0): without the wall viscosity a slow oscillation grew on a slope
+# at rest over some 1e5 steps, which this test found (docs/sph_method.md, Stability at rest). Only the
 # first and the last snapshot are written: HDF5's caches grow over the first ~70 snapshots of a
 # run and then stay (docs/verification.md), which is not what this test looks for.
 add_test(NAME endurance_settled_slope
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/endurance/endurance.py $<TARGET_FILE:slope-sph>
                  ${SLOPE_SCENES}/griffiths_lane_ex1.toml ${CMAKE_CURRENT_BINARY_DIR}/endurance --steps 1000000
-                 --set "sph.viscosity_alpha = 0.2" --snapshots 0)
+                 --snapshots 0)
 set_tests_properties(endurance_settled_slope PROPERTIES LABELS "full;endurance" TIMEOUT 3600)
 
 # The scene reader under libFuzzer with ASan + UBSan (clang, built by the script): 30 s in the

@@ -22,7 +22,10 @@ study() {  # slope scene solver values...
 }
 study gl griffiths_lane_ex1.toml sph 1.0 0.7 0.5
 study gl griffiths_lane_ex1.toml fem 2.0 1.0 0.5
-study one_crack slope_one_crack.toml sph 0.16 0.08 0.04
+# One crack: refinement ratio sqrt(2) from dx 0.08 m (at 0.16 and 0.113 m the crack, one particle
+# column wide, is too coarse: 3.539 and 3.304, no monotone sequence), searched to tolerance 0.01
+# (the scene's 0.05 leaves +-0.0125 of bisection noise, as large as the differences).
+study one_crack slope_one_crack.toml sph 0.08 0.0566 0.04 --set "strength_reduction.tolerance = 0.01"
 study one_crack slope_one_crack.toml fem 0.2 0.1 0.05
 status=0
 for slope in gl one_crack; do
