@@ -35,11 +35,12 @@ SCENES = os.path.join(SRC, "verification", "scenes")
 # section Solution verification) and its source.
 CONVERGED = {
     ("griffiths_lane_ex1", "sph", "threshold"): (1.3416, "Richardson extrapolation, SPH dx 1, 0.7, 0.5 m (GCI 0.60 %)"),
-    ("griffiths_lane_ex1", "sph", "creep"): (1.3351, "Richardson extrapolation, SPH dx 1, 0.7, 0.5 m (GCI 0.42 %)"),
+    ("griffiths_lane_ex1", "sph", "creep"): (1.3341, "Richardson extrapolation, SPH dx 1, 0.7, 0.5 m (GCI 0.41 %; "
+                                                      "with the wall viscosity)"),
     ("griffiths_lane_ex1", "fem", ""): (1.3344, "Richardson extrapolation, FEM h 2, 1, 0.5 m (GCI 2.30 %)"),
     ("slope_one_crack", "sph", "threshold"): (3.4537, "finest search, SPH dx 0.04 m (oscillatory sequence: no extrapolation)"),
-    ("slope_one_crack", "sph", "creep"): (3.4944, "finest search, SPH dx 0.04 m at tolerance 0.01, bracket [3.4900, "
-                                                   "3.4988] (oscillatory sequence 3.5386, 3.4581, 3.4944: no extrapolation)"),
+    ("slope_one_crack", "sph", "creep"): (3.5409, "Richardson extrapolation, SPH dx 0.08, 0.0566, 0.04 m at tolerance "
+                                                   "0.01 (GCI 1.66 %; with the wall viscosity)"),
     ("slope_one_crack", "fem", ""): (3.4531, "Richardson extrapolation, FEM h 0.2, 0.1, 0.05 m (GCI 2.22 %)"),
 }
 
