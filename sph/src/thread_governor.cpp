@@ -36,8 +36,10 @@ int ThreadGovernor::begin_step() {
 
 void ThreadGovernor::end_step(double seconds) {
   if (!adaptive_ || full_ <= 1) return;
+  const bool team_changed = team_ != last_team_;
+  last_team_ = team_;
   double& avg = team_ == 1 ? avg_one_ : avg_full_;
-  avg = avg < 0.0 ? seconds : 0.5 * avg + 0.5 * seconds;
+  if (!team_changed) avg = avg < 0.0 ? seconds : 0.5 * avg + 0.5 * seconds;
   ++steps_;
   if (probing_ > 0) {
     if (--probing_ == 0) {
