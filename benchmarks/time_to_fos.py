@@ -12,11 +12,16 @@ wall times noisy: compare only runs made back to back).
 
   benchmarks/time_to_fos.py --build BUILD --out OUT_DIR [--quick] [--label NAME]
                             [--variant NAME=ARGS ...] [--only SCENE] [--case SCENE:SOLVER:SPACING ...]
+                            [--studies DIR]
 
 --quick: coarse resolutions (seconds; for the report fixture; not within the tolerance).
 --variant NAME=ARGS: run `slope-sph fos` once more per variant with these extra arguments (e.g.
 "before=--criterion threshold --equal-spacing"), in the same invocation; the ratio uses the
 first SPH case of each scene (the default, without extra arguments).
+--studies DIR: take the converged FOS from the GCI studies in DIR (the output of
+verification/convergence/run_studies.sh: <slope>_<solver>.json, SPH with its default creep
+criterion) wherever they extrapolate, instead of the values recorded below from the last run of
+those studies.
 Writes OUT_DIR/time_to_fos.json (schema slope-time-to-fos/1) and prints a table.
 Standard library only.
 """
@@ -67,7 +72,27 @@ def load():
         return None
 
 
-def run_case(build, out_dir, scene_file, solver, key, value, sets, sph_args, tolerance, variant=""):
+def studies_converged(directory):
+    """The extrapolated FOS of each GCI study in `directory`, keyed as CONVERGED."""
+    found = {}
+    for name in sorted(os.listdir(directory)):
+        if not name.endswith(("_sph.json", "_fem.json")):
+            continue
+        with open(os.path.join(directory, name)) as f:
+            study = json.load(f)
+        g = study.get("gci") or {}
+        if g.get("extrapolated") is None:
+            continue
+        scene = os.path.splitext(study["scene"])[0]
+        crit = "creep" if study["solver"] == "sph" else ""
+        spacings = ", ".join(f"{h:g}" for h in sorted(g["h"], reverse=True))
+        found[(scene, study["solver"], crit)] = (
+            g["extrapolated"], f"Richardson extrapolation of the GCI study {name}, {study['parameter']} {spacings} "
+                               f"(GCI {100 * g['gci_fine']:.2f} %)")
+    return found
+
+
+def run_case(build, out_dir, scene_file, solver, key, value, sets, sph_args, tolerance, variant="", converged=None):
     name = f"{os.path.splitext(scene_file)[0]}_{solver}_{key.split('.')[-1]}{value:g}" + (f"_{variant}" if variant else "")
     out = os.path.join(out_dir, name)
     os.makedirs(out, exist_ok=True)
@@ -109,7 +134,7 @@ def run_case(build, out_dir, scene_file, solver, key, value, sets, sph_args, tol
         rec["newton_iterations"] = j.get("details", {}).get("total_newton_iterations")
     crit = (j.get("criterion") or {}).get("name", "threshold") if solver == "sph" else ""
     rec["criterion_name"] = crit
-    conv = CONVERGED.get((scene, solver, crit))
+    conv = (converged or CONVERGED).get((scene, solver, crit))
     if conv and j["fos"] is not None:
         rec["converged_fos"], rec["converged_source"] = conv
         rec["error"] = j["fos"] - conv[0]
@@ -126,10 +151,14 @@ def main():
     ap.add_argument("--variant", action="append", default=[], help="NAME=ARGS, extra slope-sph fos arguments")
     ap.add_argument("--only", help="scene name prefix, e.g. griffiths or slope_one")
     ap.add_argument("--tolerance", type=float, default=0.01)
+    ap.add_argument("--studies", help="directory of GCI studies (run_studies.sh output) for the converged FOS")
     ap.add_argument("--case", action="append", default=[],
                     help="SCENE_FILE:SOLVER:SPACING instead of the built-in cases, e.g. griffiths_lane_ex1.toml:fem:0.2")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
+    converged = dict(CONVERGED)
+    if a.studies:
+        converged.update(studies_converged(a.studies))
     cases = QUICK if a.quick else FULL
     if a.case:
         cases = []
@@ -146,7 +175,7 @@ def main():
     records = []
     for c in cases:
         for vname, vargs in (variants if c[1] == "sph" else [("", [])]):
-            r = run_case(a.build, a.out, *c, vargs, a.tolerance, vname)
+            r = run_case(a.build, a.out, *c, vargs, a.tolerance, vname, converged)
             records.append(r)
             print(f"time_to_fos: {r['case']}: FOS {r.get('fos')} ({r.get('srf_runs')} SRF runs) in {r['wall_time_s']:.1f} s,"
                   f" exit {r['exit_code']}", flush=True)

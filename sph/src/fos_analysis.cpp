@@ -76,15 +76,18 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
   solver.set_strength_reduction(srf);
   solver.set_damping(c.damping);
   const double t_start = solver.time();
-  auto delta = [&]() {
+  // The feature point's position (one search of the particles by id per sample).
+  auto feature = [&]() {
     const size_t i = solver.feature_index();
-    return std::hypot(solver.particles().x[i] - ux0, solver.particles().y[i] - uy0) / c.u_ref;
+    return std::array<double, 2>{solver.particles().x[i], solver.particles().y[i]};
   };
-  std::vector<std::array<double, 2>> history{{0.0, delta()}};
-  // The creep criterion judges the displacement since the run's own start (for a run from the
-  // geostatic state the same as delta).
-  const size_t fs = solver.feature_index();
-  const double xs = solver.particles().x[fs], ys = solver.particles().y[fs];
+  // delta: since the geostatic state; u: since the run's own start, which the creep criterion
+  // judges (for a run from the geostatic state the same as delta).
+  const std::array<double, 2> s = feature();
+  auto normalised_distance = [&](const std::array<double, 2>& p, double x0, double y0) {
+    return std::hypot(p[0] - x0, p[1] - y0) / c.u_ref;
+  };
+  std::vector<std::array<double, 2>> history{{0.0, normalised_distance(s, ux0, uy0)}};
   std::vector<std::array<double, 2>> u_history{{0.0, 0.0}};
   const double sample = std::max(c.t_settle / 50.0, 1e-4);
   double next_sample = sample;
@@ -98,12 +101,10 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
       const double t = solver.time() - t_start;
       if (t < next_sample) continue;
       next_sample += sample;
-      const double d = delta();
+      const std::array<double, 2> pos = feature();
+      const double d = normalised_distance(pos, ux0, uy0);
       history.push_back({t, d});
-      {
-        const size_t k = solver.feature_index();
-        u_history.push_back({t, std::hypot(solver.particles().x[k] - xs, solver.particles().y[k] - ys) / c.u_ref});
-      }
+      u_history.push_back({t, normalised_distance(pos, s[0], s[1])});
       if (d > c.delta_fail) {
         verdict = "failed";
         reason = "E|du|/(gamma H^2) exceeded delta_fail";

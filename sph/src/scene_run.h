@@ -5,7 +5,7 @@
 //   fields.h5 / fields.xdmf  particle fields at the scene's output times (as they go)
 //   summary.json             scene, particle counts, steps, wall time, final state and, for
 //                            verification scenes, the measured error figures
-//   checkpoint.h5           the state to continue from (checkpoint.h), every
+//   checkpoint.h5            the state to continue from (checkpoint.h), every
 //                            sph.checkpoint_interval s of wall time, on SIGINT/SIGTERM and at the end
 // A diverging run stops with a message; what was written stays, summary.json says "diverged".
 // SIGINT or SIGTERM (while run_scene runs with an output directory): the run stops after the
