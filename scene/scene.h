@@ -36,6 +36,9 @@ enum class KernelType { cubic_spline, wendland_c2 };
 // Kernel-gradient correction of the SPH passes: none, or Bonet & Lok (1999) (docs/sph_method.md).
 enum class KernelCorrection { none, bonet_lok };
 enum class BoundaryTreatment { treated, untreated };
+// SPH faces of a pre-crack: interacting through the kernel's tail (the paper: only the particles
+// inside the slot are removed) or cut (no pair across the crack's centre line).
+enum class CrackFaceModel { kernel, cut };
 enum class SrfPlan { bisect, paper };
 enum class VerificationCase { none, gravity_column };
 enum class FemIntegration { full, reduced };
@@ -82,6 +85,7 @@ struct SphSettings {
   bool plastic_factor = true;      // eqs. (16)-(17)
   double plastic_factor_strain = 0.0;  // >0: plastic for f_Plastic once eps_p exceeds it
   BoundaryTreatment boundary = BoundaryTreatment::treated;
+  CrackFaceModel crack_faces = CrackFaceModel::cut;
   double ghost_range = 2.0;        // ghosts mirror particles within ghost_range * h of a wall
   double end_time = 1.0;           // s, simulated time of the run (after the geostatic stage)
   double geostatic_time = 0.0;     // s, damped gravity loading before the run
@@ -158,6 +162,7 @@ const char* to_string(PlaneMode m);
 const char* to_string(MaterialModel m);
 const char* to_string(KernelType k);
 const char* to_string(KernelCorrection k);
+const char* to_string(CrackFaceModel m);
 const char* to_string(BoundaryTreatment b);
 const char* to_string(MohrCoulombFit f);
 

@@ -310,6 +310,8 @@ void read_sph(TableReader& r, SphSettings& s) {
   s.boundary = r.choice<BoundaryTreatment>("boundary_treatment", s.boundary,
                                            {{"treated", BoundaryTreatment::treated},
                                             {"untreated", BoundaryTreatment::untreated}});
+  s.crack_faces = r.choice<CrackFaceModel>("crack_faces", s.crack_faces,
+                                           {{"kernel", CrackFaceModel::kernel}, {"cut", CrackFaceModel::cut}});
   s.ghost_range = r.number("ghost_range", s.ghost_range);
   s.end_time = r.number("end_time", s.end_time);
   s.geostatic_time = r.number("geostatic_time", s.geostatic_time);
@@ -656,6 +658,7 @@ const char* to_string(MaterialModel m) {
 const char* to_string(KernelType k) {
   return k == KernelType::cubic_spline ? "cubic_spline" : "wendland_c2";
 }
+const char* to_string(CrackFaceModel m) { return m == CrackFaceModel::kernel ? "kernel" : "cut"; }
 const char* to_string(KernelCorrection k) {
   return k == KernelCorrection::none ? "none" : "bonet_lok";
 }

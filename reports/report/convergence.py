@@ -27,7 +27,8 @@ def studies(ctx):
         for solver, runs in (("SPH", sph), ("FEM", fem)):
             done = sorted((r for r in runs if r.bracketed), key=lambda r: r.size)[:3]
             if len(done) == 3:
-                out[(key, solver)] = (done, gci([r.size for r in done], [r.fos for r in done]))
+                out[(key, solver)] = (done, gci([r.size for r in done], [r.fos for r in done],
+                                                u=[0.5 * (r.bracket[1] - r.bracket[0]) for r in done]))
     return out
 
 
@@ -70,8 +71,10 @@ def build(ctx, sec):
     found = studies(ctx)
     sec.intro("Solution verification of the factor of safety by Roache's grid convergence index: three "
               "resolutions per solver, the observed order p, the extrapolated FOS "
-              "(r<sup>p</sup> f<sub>1</sub> &minus; f<sub>2</sub>) / (r<sup>p</sup> &minus; 1) and "
-              "GCI = 1.25 |f<sub>1</sub> &minus; f<sub>2</sub>| / |f<sub>1</sub>| / (r<sup>p</sup> &minus; 1) "
+              "(r<sup>q</sup> f<sub>1</sub> &minus; f<sub>2</sub>) / (r<sup>q</sup> &minus; 1) and "
+              "GCI = F<sub>s</sub> |f<sub>1</sub> &minus; f<sub>2</sub>| / |f<sub>1</sub>| / (r<sup>q</sup> &minus; 1), "
+              "with q = p and F<sub>s</sub> = 1.25 where 0.5 &le; p &le; 2, else q = min(p, 2) and F<sub>s</sub> = 3; "
+              "the uncertainty of the finest FOS adds its bisection half-width to the GCI "
               "(verification/convergence/gci.py).")
     if not found:
         sec.not_available("no slope has three bracketed searches of one solver")
@@ -79,17 +82,19 @@ def build(ctx, sec):
     for (key, solver), (runs, g) in sorted(found.items()):
         rows.append([dict(SLOPES)[key], solver, ", ".join(f"{r.size:g}" for r in runs),
                      ", ".join(f"{r.fos:.4f}" for r in runs), fmt(g["observed_order"], ".2f"), g["convergence"],
-                     fmt(g["extrapolated"]), fmt(None if g["gci_fine"] is None else 100 * g["gci_fine"], ".2f")])
+                     fmt(g["order_used"], ".2f"), fmt(g["extrapolated"]),
+                     fmt(None if g["gci_fine"] is None else 100 * g["gci_fine"], ".2f"), fmt(g["uncertainty"])])
         ctx.quote(f"gci_{key}_{solver.lower()}", g)
     if rows:
-        sec.table(["slope", "solver", "spacings (m)", "FOS", "order", "convergence", "extrapolated FOS", "GCI (%)"],
+        sec.table(["slope", "solver", "spacings (m)", "FOS", "order", "convergence", "order used", "extrapolated FOS",
+                   "GCI (%)", "&plusmn; (GCI + search)"],
                   rows)
     for key, name in SLOPES:
         a, b = found.get((key, "SPH")), found.get((key, "FEM"))
         if a and b and a[1]["extrapolated"] is not None and b[1]["extrapolated"] is not None:
             d = abs(a[1]["extrapolated"] - b[1]["extrapolated"])
-            comb = a[1]["gci_fine"] * a[1]["f"][0] + b[1]["gci_fine"] * b[1]["f"][0]
+            comb = a[1]["uncertainty"] + b[1]["uncertainty"]
             ctx.quote(f"gci_{key}_difference", d)
             sec.para(f"{esc(name)}: extrapolated SPH {a[1]['extrapolated']:.4f} and FEM {b[1]['extrapolated']:.4f} "
-                     f"differ by {d:.4f}, {'within' if d <= comb else 'outside'} their combined GCI {comb:.4f}.")
+                     f"differ by {d:.4f}, {'within' if d <= comb else 'outside'} their combined uncertainty {comb:.4f}.")
     sec.figure("convergence", "Factor of safety against resolution", lambda: fig_convergence(ctx, found))

@@ -11,6 +11,7 @@
 #include "fos_analysis.h"
 #include "mpi_context.h"
 #include "omp_environment.h"
+#include "particle_generator.h"
 #include "scene.h"
 #include "scene_rules.h"
 #include "scene_run.h"
@@ -122,6 +123,11 @@ int run_main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", one_line(e.what()).c_str());
     return 2;
   }
+  if (const sph::LatticeCover c = sph::lattice_cover(scene, scene.sph.dx); !c.fits() && sph::mpi::rank() == 0)
+    std::fprintf(stderr,
+                 "slope-sph: note: %s: sph.dx = %g m does not divide the domain's %g m x %g m box: the particles "
+                 "cover %.4g m x %.4g m\n",
+                 scene.file.c_str(), scene.sph.dx, c.length_x, c.length_y, c.cover_x, c.cover_y);
   if (fos->parsed()) {
     sph::FosOptions fo;
     fo.out_dir = out_dir;

@@ -4,6 +4,7 @@
 #include "fos_result.h"
 #include "geostatic_stage.h"
 #include "mpi_context.h"
+#include "particle_generator.h"
 #include "sph_solver.h"
 #include "srf_search.h"
 #include "state_io.h"
@@ -276,7 +277,9 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   slope::srm::SolverInfo info;
   info.solver = "sph";
   info.batch = workers;
-  info.resolution = {{"dx", scene.sph.dx}, {"h", geo.smoothing_length()}, {"particles", geo.real_count()}};
+  const LatticeCover cover = lattice_cover(scene, scene.sph.dx);
+  info.resolution = {{"dx", scene.sph.dx}, {"h", geo.smoothing_length()}, {"particles", geo.real_count()},
+                     {"lattice_cover_m", {cover.cover_x, cover.cover_y}}, {"lattice_fits", cover.fits()}};
   // The criterion's own fields first, then those both criteria share.
   if (c.kind == FosCriterion::creep)
     info.criterion = {

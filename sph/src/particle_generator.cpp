@@ -5,6 +5,16 @@
 
 namespace sph {
 
+bool LatticeCover::fits() const {
+  return std::abs(cover_x - length_x) <= 1e-9 * length_x && std::abs(cover_y - length_y) <= 1e-9 * length_y;
+}
+
+LatticeCover lattice_cover(const slope::Scene& scene, double dx) {
+  const auto [xmin, xmax, ymin, ymax] = slope::bounding_box(scene.polygon);
+  const double lx = xmax - xmin, ly = ymax - ymin;
+  return {lx, ly, std::round(lx / dx) * dx, std::round(ly / dx) * dx};
+}
+
 size_t generate_real_particles(const slope::Scene& scene, double dx, Particles& p) {
   const auto [xmin, xmax, ymin, ymax] = slope::bounding_box(scene.polygon);
   const double rho0 = scene.material.density, m = rho0 * dx * dx;

@@ -13,6 +13,18 @@ namespace sph {
 
 constexpr int kDummyLayers = 3;  // section 3.1: three layers of dummy particles on fixed walls
 
+// The lattice's cover of the domain's bounding box L_x x L_y: n_x dx x n_y dx with
+// n = round(L / dx). Where dx does not divide L the material the particles carry differs from
+// the scene's (the 2 m slope at dx 0.0566 m is 1.981 m high, at 0.0283 m 2.009 m), which
+// changes a factor of safety by more than the step from one resolution to the next: a
+// resolution study needs spacings that divide the box (docs/verification.md).
+struct LatticeCover {
+  double length_x, length_y;  // the box, m
+  double cover_x, cover_y;    // n dx, m
+  bool fits() const;          // both within 1e-9 of the box
+};
+LatticeCover lattice_cover(const slope::Scene& scene, double dx);
+
 // Adds the real particles; returns how many.
 size_t generate_real_particles(const slope::Scene& scene, double dx, Particles& p);
 // Adds kDummyLayers layers of dummy particles behind every fixed wall (and its run-out

@@ -6,6 +6,7 @@
 #include "field_writer.h"
 #include "fos_result.h"
 #include "geostatic_stage.h"
+#include "particle_generator.h"
 #include "sph_solver.h"
 
 #include <algorithm>
@@ -233,6 +234,8 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
                          {"kernel", slope::to_string(cfg.kernel)},
                          {"kernel_correction", slope::to_string(cfg.kernel_correction)},
                          {"boundary_treatment", slope::to_string(cfg.boundary)},
+                         {"crack_faces", slope::to_string(cfg.crack_faces)},
+                         {"lattice_fits", lattice_cover(scene, cfg.dx).fits()},
                          {"plane", slope::to_string(scene.plane)},
                          {"material", slope::to_string(scene.material.model)},
                          {"srf", scene.strength_reduction.srf},

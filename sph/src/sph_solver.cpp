@@ -109,6 +109,8 @@ void SphSolver::setup() {
   ghosts_.emplace(scene_, scene_.sph.ghost_range * h_, kDummyLayers * dx_ + support);
   verlet_.emplace(xmin - margin, xmax + margin, ymin - margin,
                   ymax + margin + 0.5 * scene_.height(), support, skin);
+  if (scene_.sph.crack_faces == slope::CrackFaceModel::cut)
+    verlet_->set_crack_faces(CrackFaces(scene_.cracks, verlet_->radius()));
 
   // The feature particle: the real particle nearest the scene's feature point.
   double best = INFINITY;

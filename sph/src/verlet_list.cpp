@@ -52,9 +52,19 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
   auto mirrored = [&](size_t i, uint32_t j) {
     return j < i && p.kind[i] == Kind::real && p.kind[j] == Kind::real;
   };
+  // Pre-cracks: the particles near a centre line, and the test of a pair (from the reference
+  // positions, so both rows of a pair give the same answer).
+  near_crack_.assign(n, 0);
+  if (!faces_.empty())
+    for (size_t i = 0; i < n; ++i)
+      near_crack_[i] = p.kind[i] != Kind::ghost && faces_.near(p.x0[i], p.y0[i]);
+  auto cut = [&](size_t i, uint32_t j) {
+    return near_crack_[i] && near_crack_[j] && faces_.separates(p.x0[i], p.y0[i], p.x0[j], p.y0[j]);
+  };
+  size_t cut_entries = 0;
   // Pass 1: the length of every row (zero for ghosts and unreachable dummies) and of its own
   // (not mirrored) part.
-#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
+#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n)) reduction(+ : cut_entries)
   for (size_t i = 0; i < n; ++i) {
     if (p.kind[i] == Kind::ghost) continue;
     const double xi = x[i], yi = y[i];
@@ -63,6 +73,10 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
     for_each_candidate(xi, yi, [&](uint32_t j) {
       const double rx = xi - x[j], ry = yi - y[j];
       if (j == i || rx * rx + ry * ry >= r2max) return;
+      if (cut(i, j)) {
+        ++cut_entries;
+        return;
+      }
       ++count;
       own += !mirrored(i, j);
       if (!reachable && fluid_like(j)) reachable = true;
@@ -89,7 +103,7 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
     const double xi = x[i], yi = y[i];
     for_each_candidate(xi, yi, [&](uint32_t j) {
       const double rx = xi - x[j], ry = yi - y[j];
-      if (j == i || rx * rx + ry * ry >= r2max) return;
+      if (j == i || rx * rx + ry * ry >= r2max || cut(i, j)) return;
       if (mirrored(i, j))
         nbr_[m++] = j;
       else
@@ -107,6 +121,7 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
       partner_[k] = q;
     }
   }
+  cut_entries_ = cut_entries;
   ++builds_;
 }
 
@@ -127,7 +142,7 @@ bool VerletList::needs_rebuild(const Particles& p) const {
 size_t VerletList::bytes() const {
   return 4 * (start_.capacity() + nbr_.capacity() + mirror_.capacity() + partner_.capacity() + bin_start_.capacity() + binned_.capacity() +
               bin_of_.capacity() + count_.capacity() + row_count_.capacity() +
-              own_count_.capacity());
+              own_count_.capacity()) + near_crack_.capacity();
 }
 
 VerletList list_within_support(const Particles& p, const CellList& cells, double support) {

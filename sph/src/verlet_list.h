@@ -18,6 +18,8 @@
 //    read (nor its ghost's: mirroring does not bring a point closer to the material): its row
 //    is left empty, which skips both (boundary.h, interactions.h);
 //  - ghosts: no row (they only appear as neighbours).
+// Pre-cracks (set_crack_faces, crack_faces.h): a pair that a pre-crack separates in the
+// reference configuration is left out of both rows, as if it were beyond the radius.
 // Mirrored entries: where i and j are both real, the pair appears in both rows, and
 // grad_j W_ji = -grad_i W_ij bit for bit (x_j - x_i = -(x_i - x_j) exactly in floating point, and
 // so is everything after it). A row therefore lists first its own entries (candidate order),
@@ -29,10 +31,12 @@
 #pragma once
 
 #include "cell_list.h"
+#include "crack_faces.h"
 #include "particles.h"
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace sph {
@@ -50,6 +54,12 @@ public:
   // dummy a row, reachable or not (tests, and the measurement of what the skip saves).
   void build(const Particles& p, const std::vector<double>& x, const std::vector<double>& y,
              bool all_dummies = false);
+
+  // The pre-cracks whose faces do not interact (empty: none); takes effect at the next build.
+  void set_crack_faces(CrackFaces faces) { faces_ = std::move(faces); }
+  // Pairs (entries, both rows counted) left out at the last build because a pre-crack
+  // separates them.
+  size_t cut_entries() const { return cut_entries_; }
 
   // True when a real particle has moved more than skin / 2 from (xr, yr) or is not finite.
   bool needs_rebuild(const Particles& p) const;
@@ -74,7 +84,9 @@ private:
   std::vector<uint32_t> start_, nbr_, mirror_, partner_;
   std::vector<uint32_t> bin_start_, binned_, bin_of_, count_;
   std::vector<uint32_t> row_count_, own_count_;
-  size_t builds_ = 0, reachable_dummies_ = 0, unreachable_dummies_ = 0;
+  size_t builds_ = 0, reachable_dummies_ = 0, unreachable_dummies_ = 0, cut_entries_ = 0;
+  CrackFaces faces_;
+  std::vector<uint8_t> near_crack_;  // by particle: X within the radius of a centre line
   void bin(const std::vector<double>& x, const std::vector<double>& y);
   // Visits the candidates of a point: particles in the 5 x 5 cells around it.
   template <typename F>

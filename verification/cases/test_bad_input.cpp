@@ -165,6 +165,7 @@ const std::vector<SceneFault> kSceneFaults = {
     {"checkpoint_interval_negative", {"sph.checkpoint_interval = -1"}, "sph.checkpoint_interval"},
     {"max_particles_zero", {"sph.max_particles = 0"}, "sph.max_particles"},
     {"wall_viscosity_negative", {"sph.wall_viscosity_alpha = -0.5"}, "sph.wall_viscosity_alpha"},
+    {"crack_faces_unknown", {"sph.crack_faces = \"glued\""}, "sph.crack_faces"},
     {"fem_degree_int64", {"fem.degree = 4294967298"}, "fem.degree"},
     {"fem_max_iterations_int64_min", {"fem.max_iterations = -9223372036854775808"}, "fem.max_iterations"},
     {"fem_load_steps_int32_overflow", {"fem.load_steps = 2147483648"}, "fem.load_steps"},

@@ -6,13 +6,23 @@ discretization in CFD applications", J. Fluids Eng. 130):
     e21 = f2 - f1,  e32 = f3 - f2,  s = sign(e32 / e21)
     observed order p:  p = |ln|e32/e21| + q(p)| / ln r21,  q(p) = ln((r21^p - s) / (r32^p - s))
                        (fixed-point iteration; q = 0 for a constant ratio)
-    extrapolated:      f_ext = (r21^p f1 - f2) / (r21^p - 1)
-    GCI (fine):        GCI21 = Fs |(f1 - f2) / f1| / (r21^p - 1),  Fs = 1.25 for three grids
+    extrapolated:      f_ext = (r21^q f1 - f2) / (r21^q - 1),  q = min(p, P_MAX)
+    GCI (fine):        GCI21 = Fs |(f1 - f2) / f1| / (r21^q - 1)
+Fs = 1.25 when the observed order is plausible (0.5 <= p <= P_MAX + 0.05), else 3 with the
+order capped at P_MAX = 2 (Roache's factor of safety for a study whose order is not the
+expected one: a fine pair that agrees far better than the coarse pair, as when the coarsest
+grid is outside the asymptotic range or the fine difference is search noise, does not earn the
+extrapolation of a seventh-order method).
+A factor of safety also carries the uncertainty of its search: the half-width u_i of its
+bisection bracket. It is added to the discretisation band of the fine solution:
+    band = f1 -/+ (GCI21 |f1| + u1),   uncertainty = GCI21 |f1| + u1.
 s < 0 is oscillatory convergence: the order is reported, but there is no extrapolation and no
 GCI (the three-grid estimate assumes the asymptotic, monotonic range); e21 = 0 or e32 = 0 means
-two solutions agree to the digit, and no order can be observed.
+two solutions agree to the digit, and no order can be observed (then q = P_MAX, Fs = 3).
 """
 import math
+
+P_MAX = 2.0
 
 
 def observed_order(f1, f2, f3, r21, r32, iterations=200):
@@ -31,18 +41,26 @@ def observed_order(f1, f2, f3, r21, r32, iterations=200):
     return p, s
 
 
-def gci(h, f, fs=1.25):
-    """h, f: three spacings and values in any order. Returns a dict of the study's figures."""
-    (h1, f1), (h2, f2), (h3, f3) = sorted(zip(h, f))
+def gci(h, f, u=None, p_max=P_MAX):
+    """h, f: three spacings and values in any order; u: the search half-width of each value
+    (same order; None: 0). Returns a dict of the study's figures."""
+    u = [0.0] * 3 if u is None else list(u)
+    (h1, f1, u1), (h2, f2, _), (h3, f3, _) = sorted(zip(h, f, u))
     r21, r32 = h2 / h1, h3 / h2
     p, s = observed_order(f1, f2, f3, r21, r32)
+    exact_pair = f1 == f2 or f2 == f3
     out = {"h": [h1, h2, h3], "f": [f1, f2, f3], "r21": r21, "r32": r32, "observed_order": p,
-           "convergence": "none" if math.isnan(p) else ("monotonic" if s > 0 else "oscillatory")}
-    if math.isnan(p) or p <= 0 or s < 0:
-        out.update(extrapolated=None, gci_fine=None, band=None)
+           "convergence": "none" if exact_pair else ("monotonic" if s > 0 else "oscillatory"),
+           "search_uncertainty": u1}
+    if (not exact_pair and (p <= 0 or s < 0)) or (exact_pair and f1 != f2 and f2 == f3):
+        out.update(order_used=None, fs=None, extrapolated=None, gci_fine=None, uncertainty=None, band=None)
         return out
-    rp = r21 ** p
-    ext = (rp * f1 - f2) / (rp - 1)
-    g = fs * abs((f1 - f2) / f1) / (rp - 1)
-    out.update(extrapolated=ext, gci_fine=g, band=[f1 * (1 - g), f1 * (1 + g)])
+    plausible = not math.isnan(p) and 0.5 <= p <= p_max + 0.05
+    q = p if plausible else (p_max if math.isnan(p) or p > p_max else p)
+    fs = 1.25 if plausible else 3.0
+    rq = r21 ** q
+    ext = (rq * f1 - f2) / (rq - 1)
+    g = fs * abs((f1 - f2) / f1) / (rq - 1)
+    unc = g * abs(f1) + u1
+    out.update(order_used=q, fs=fs, extrapolated=ext, gci_fine=g, uncertainty=unc, band=[f1 - unc, f1 + unc])
     return out

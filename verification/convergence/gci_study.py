@@ -7,9 +7,10 @@
 A study runs `slope-sph fos` (sph.dx = V) or `slope-fem fos` (fem.element_size = V) at each
 value, unless DIR/<solver>_<V>/fos.json exists already (a rerun is cheap; delete it to redo),
 and writes the FOS per resolution, the observed order, the Richardson-extrapolated FOS and the
-GCI band of the finest solution, with each run's wall time. A comparison states the two
-solvers' extrapolated FOS, their difference and whether it lies within the combined GCI
-(the sum of the two bands' half-widths). Exit 0 when written; 1 when a run failed.
+GCI band of the finest solution (discretisation plus the half-width of its bisection bracket,
+gci.py), with each run's wall time. A comparison states the two solvers' extrapolated FOS,
+their difference and whether it lies within the combined uncertainty (the sum of the two
+bands' half-widths). Exit 0 when written; 1 when a run failed.
 """
 import argparse
 import json
@@ -48,7 +49,8 @@ def study(a):
             return None
         rows.append({"value": float(v), "fos": j["fos"], "bracket": j["bracket"], "srf_runs": j["srf_runs"],
                      "wall_time_s": j["wall_time_s"]})
-    g = gci([r["value"] for r in rows], [r["fos"] for r in rows])
+    g = gci([r["value"] for r in rows], [r["fos"] for r in rows],
+            u=[0.5 * (r["bracket"][1] - r["bracket"][0]) for r in rows])
     return {"scene": os.path.basename(a.scene), "solver": a.solver, "parameter": key, "runs": rows, "gci": g,
             "wall_time_s": sum(r["wall_time_s"] for r in rows)}
 
@@ -60,7 +62,7 @@ def compare(sph, fem):
         out["verdict"] = "no extrapolation (a study did not converge monotonically)"
         return out
     diff = abs(gs["extrapolated"] - gf["extrapolated"])
-    combined = gs["gci_fine"] * gs["f"][0] + gf["gci_fine"] * gf["f"][0]
+    combined = gs["uncertainty"] + gf["uncertainty"]
     out.update(extrapolated_difference=diff, combined_gci=combined, within_combined_gci=diff <= combined,
                within_0_02=diff <= 0.02)
     return out

@@ -20,13 +20,15 @@ study() {  # slope scene solver values...
     --work "$out/work/${slope}_$solver" --out "$out/${slope}_$solver.json" > /dev/null
   echo "gci_studies: $slope $solver ($*) in $((SECONDS - t0)) s"
 }
-study gl griffiths_lane_ex1.toml sph 1.0 0.7 0.5
+# Spacings that divide the domain's bounding box, so that every resolution carries the same
+# slope (docs/verification.md, Resolution studies): G&L 32 m x 10 m, one-crack 4 m x 2 m.
+study gl griffiths_lane_ex1.toml sph 1.0 0.5 0.25
 study gl griffiths_lane_ex1.toml fem 2.0 1.0 0.5
-# One crack: refinement ratio sqrt(2) from dx 0.08 m (at 0.16 and 0.113 m the crack, one particle
-# column wide, is too coarse: 3.539 and 3.304, no monotone sequence), searched to tolerance 0.01
-# (the scene's 0.05 leaves +-0.0125 of bisection noise, as large as the differences).
-study one_crack slope_one_crack.toml sph 0.08 0.0566 0.04 --set "strength_reduction.tolerance = 0.01"
-study one_crack slope_one_crack.toml fem 0.2 0.1 0.05
+# One crack: refinement ratio 1.5 from dx 0.1 m (0.1, 2/30, 2/45), searched to tolerance 0.01
+# (the scene's 0.05 leaves +-0.0125 of bisection noise, as large as the differences), both
+# solvers.
+study one_crack slope_one_crack.toml sph 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01"
+study one_crack slope_one_crack.toml fem 0.2 0.1 0.05 --set "strength_reduction.tolerance = 0.01"
 status=0
 for slope in gl one_crack; do
   "$py" "$here/gci_study.py" --compare "$out/${slope}_sph.json" "$out/${slope}_fem.json" \
@@ -38,13 +40,14 @@ c = json.load(open(os.path.join(out, f"{slope}_comparison.json")))
 for s in ("sph", "fem"):
     g = c[s]
     print(f"{slope} {s.upper()}: h {g['h']} FOS {[round(f, 4) for f in g['f']]} order {g['observed_order']:.2f} "
-          f"({g['convergence']}), extrapolated {g['extrapolated']}, GCI {g['gci_fine']}")
+          f"({g['convergence']}; used {g['order_used']}, Fs {g['fs']}), extrapolated {g['extrapolated']}, "
+          f"GCI {g['gci_fine']}, +- {g['uncertainty']} (GCI + search)")
 if "extrapolated_difference" not in c:
     print(f"{slope}: FAIL: {c['verdict']}")
     sys.exit(1)
 ok = c["within_0_02"] and c["within_combined_gci"]
 print(f"{slope}: |SPH - FEM| extrapolated = {c['extrapolated_difference']:.4f} (<= 0.02: {c['within_0_02']}; "
-      f"combined GCI {c['combined_gci']:.4f}: within {c['within_combined_gci']})  {'PASS' if ok else 'FAIL'}")
+      f"combined uncertainty {c['combined_gci']:.4f}: within {c['within_combined_gci']})  {'PASS' if ok else 'FAIL'}")
 sys.exit(0 if ok else 1)
 PY
 done

@@ -25,6 +25,25 @@ for f0, c, p, hs in [(1.4, 0.3, 2.0, (0.5, 1.0, 2.0)), (3.5, -0.2, 1.0, (0.04, 0
     # GCI is Fs times the relative error estimate of the fine solution: it must cover it.
     fine = f0 + c * min(hs) ** p
     check(f"GCI/(|f1-f0|/|f1|) = 1.25  {tag}", r["gci_fine"] / (abs(fine - f0) / abs(fine)), 1.25, 1e-9)
+# An order above P_MAX = 2 (here 4): extrapolated with order 2 and Fs = 3, and the band of the
+# fine solution must still cover the exact value.
+hs, f0, c = (0.5, 1.0, 2.0), 1.4, 0.3
+r = gci(hs, [f0 + c * h ** 4 for h in hs])
+f1, f2 = f0 + c * 0.5 ** 4, f0 + c * 1.0 ** 4
+check("order 4: observed order", r["observed_order"], 4.0, 1e-9)
+check("order 4: order used (capped)", r["order_used"], 2.0, 0)
+check("order 4: Fs", r["fs"], 3.0, 0)
+check("order 4: f_ext with order 2", r["extrapolated"], (4 * f1 - f2) / 3, 1e-12)
+failures += not (r["band"][0] <= f0 <= r["band"][1])
+print(f"order 4: band {r['band']} covers f0 = {f0}: {r['band'][0] <= f0 <= r['band'][1]}")
+# The search uncertainty of the fine solution widens the band by exactly its half-width.
+r0 = gci((0.5, 0.7071, 1.0), [1.35 + 0.05 * h ** 1.5 for h in (0.5, 0.7071, 1.0)])
+ru = gci((0.5, 0.7071, 1.0), [1.35 + 0.05 * h ** 1.5 for h in (0.5, 0.7071, 1.0)], u=(0.004, 0.004, 0.004))
+check("search half-width 0.004 adds to the uncertainty", ru["uncertainty"] - r0["uncertainty"], 0.004, 1e-12)
+# Fine pair equal to the digit: converged, no order observable, the band is the search's.
+r = gci((1, 2, 4), [1.3, 1.3, 1.32], u=(0.005, 0.005, 0.005))
+check("equal fine pair: extrapolated = f1", r["extrapolated"], 1.3, 0)
+check("equal fine pair: uncertainty = u1", r["uncertainty"], 0.005, 1e-15)
 osc = gci((1, 2, 4), [1.0, 1.1, 0.95])
 print(f"oscillatory sequence: {osc['convergence']}, order {osc['observed_order']:.3f}")
 failures += osc["convergence"] != "oscillatory" or osc["extrapolated"] is not None
