@@ -1,7 +1,7 @@
 """Grid-convergence study of a factor of safety: three resolutions per solver, GCI (gci.py).
 
     gci_study.py --build BUILD --scene SCENE --solver sph|fem --values V1 V2 V3 --work DIR
-                 [--set KEY=VALUE ...] [--out STUDY.json]
+                 [--set KEY=VALUE ...] [--check V4] [--out STUDY.json]
     gci_study.py --compare SPH_STUDY.json FEM_STUDY.json [--out COMPARISON.json]
 
 A study runs `slope-sph fos` (sph.dx = V) or `slope-fem fos` (fem.element_size = V) at each
@@ -10,7 +10,8 @@ and writes the FOS per resolution, the observed order, the Richardson-extrapolat
 GCI band of the finest solution (discretisation plus the half-width of its bisection bracket,
 gci.py), with each run's wall time. A comparison states the two solvers' extrapolated FOS,
 their difference and whether it lies within the combined uncertainty (the sum of the two
-bands' half-widths). Exit 0 when written; 1 when a run failed.
+bands' half-widths). --check V4 runs a fourth, finer resolution and records whether its FOS
+lies in the band of the finest of the three (a comparison fails when it does not). Exit 0 when written; 1 when a run failed.
 """
 import argparse
 import json
@@ -51,8 +52,21 @@ def study(a):
                      "wall_time_s": j["wall_time_s"]})
     g = gci([r["value"] for r in rows], [r["fos"] for r in rows],
             u=[0.5 * (r["bracket"][1] - r["bracket"][0]) for r in rows])
-    return {"scene": os.path.basename(a.scene), "solver": a.solver, "parameter": key, "runs": rows, "gci": g,
-            "wall_time_s": sum(r["wall_time_s"] for r in rows)}
+    out = {"scene": os.path.basename(a.scene), "solver": a.solver, "parameter": key, "runs": rows, "gci": g,
+           "wall_time_s": sum(r["wall_time_s"] for r in rows)}
+    if a.check is not None:
+        # A finer run tests the study's claim: its FOS must lie in the band of the finest of the
+        # three (widened by its own bisection half-width), or the three were not asymptotic.
+        j = run_fos(a.build, a.solver, a.scene, key, a.check, a.set, a.work)
+        if j is None or not j.get("bracketed"):
+            return None
+        u = 0.5 * (j["bracket"][1] - j["bracket"][0])
+        band = g["band"]
+        ok = band is not None and band[0] - u <= j["fos"] <= band[1] + u
+        out["check"] = {"value": float(a.check), "fos": j["fos"], "bracket": j["bracket"], "within_band": ok,
+                        "wall_time_s": j["wall_time_s"]}
+        out["wall_time_s"] += j["wall_time_s"]
+    return out
 
 
 def compare(sph, fem):
@@ -65,6 +79,9 @@ def compare(sph, fem):
     combined = gs["uncertainty"] + gf["uncertainty"]
     out.update(extrapolated_difference=diff, combined_gci=combined, within_combined_gci=diff <= combined,
                within_0_02=diff <= 0.02)
+    for name, st in (("sph", sph), ("fem", fem)):
+        if "check" in st:
+            out[f"{name}_check"] = st["check"]
     return out
 
 
@@ -72,7 +89,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build"); ap.add_argument("--scene"); ap.add_argument("--solver", choices=["sph", "fem"])
     ap.add_argument("--values", nargs=3); ap.add_argument("--work"); ap.add_argument("--set", action="append", default=[])
-    ap.add_argument("--compare", nargs=2); ap.add_argument("--out")
+    ap.add_argument("--check"); ap.add_argument("--compare", nargs=2); ap.add_argument("--out")
     a = ap.parse_args()
     if a.compare:
         res = compare(*[json.load(open(p)) for p in a.compare])

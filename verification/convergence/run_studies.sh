@@ -5,7 +5,8 @@
 # OUT/<slope>_comparison.json; reruns reuse finished runs in OUT/work.
 #   run_studies.sh BUILD_DIR OUT_DIR
 # Exit 1 when a run fails or when, on a slope, the extrapolated FOS of the two solvers differ
-# by more than 0.02 or by more than their combined GCI.
+# by more than 0.02 or by more than their combined uncertainty, or a finer check run falls
+# outside its study's band.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 scenes=$(cd "$here/../scenes" && pwd)
@@ -27,7 +28,8 @@ study gl griffiths_lane_ex1.toml fem 2.0 1.0 0.5
 # One crack: refinement ratio 1.5 from dx 0.1 m (0.1, 2/30, 2/45), searched to tolerance 0.01
 # (the scene's 0.05 leaves +-0.0125 of bisection noise, as large as the differences), both
 # solvers.
-study one_crack slope_one_crack.toml sph 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01"
+# SPH checks its band with a fourth, finer run at dx 0.02 m (2/100).
+study one_crack slope_one_crack.toml sph 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
 study one_crack slope_one_crack.toml fem 0.2 0.1 0.05 --set "strength_reduction.tolerance = 0.01"
 status=0
 for slope in gl one_crack; do
@@ -46,6 +48,11 @@ if "extrapolated_difference" not in c:
     print(f"{slope}: FAIL: {c['verdict']}")
     sys.exit(1)
 ok = c["within_0_02"] and c["within_combined_gci"]
+for s in ("sph", "fem"):
+    if f"{s}_check" in c:
+        k = c[f"{s}_check"]
+        ok = ok and k["within_band"]
+        print(f"{slope} {s.upper()} check at {k['value']}: FOS {k['fos']:.4f}, in the band of the three: {k['within_band']}")
 print(f"{slope}: |SPH - FEM| extrapolated = {c['extrapolated_difference']:.4f} (<= 0.02: {c['within_0_02']}; "
       f"combined uncertainty {c['combined_gci']:.4f}: within {c['within_combined_gci']})  {'PASS' if ok else 'FAIL'}")
 sys.exit(0 if ok else 1)
