@@ -2,10 +2,12 @@
 //
 // Owns the crack centre lines of a scene and one predicate. A pre-crack is an open slot
 // (scene.h, Crack); the particle generator leaves out the lattice points inside it. With
-// sph.crack_faces = "cut" the slot is also a cut: two particles interact only when the
-// segment between their reference (initial) positions X_i, X_j does not cross the crack's
-// centre line,
-//   pair (i, j) cut  <=>  [X_i, X_j] intersects [a_k, b_k] for some pre-crack k.
+// sph.crack_faces = "cut" the slot is also a cut between its faces, the particles whose
+// reference (initial) positions X lie within `reach` (the neighbour radius) of its centre
+// line [a_k, b_k] (bounding box test):
+//   pair (i, j) cut  <=>  X_i, X_j both near crack k  and  [X_i, X_j] intersects [a_k, b_k].
+// (A pair whose members began farther apart than that, debris that has travelled, is not a
+// pair of faces and interacts.)
 // Without it a slot one particle wide (the paper's 4 cm crack at dx = 4 cm) leaves its two
 // faces 2 dx apart, inside the kernel support 2h = 2.4 dx, and they still exchange stress
 // through the kernel's tail: the crack is partly bridged, by an amount that changes with dx.
