@@ -12,14 +12,15 @@ bool LatticeCover::fits() const {
 LatticeCover lattice_cover(const slope::Scene& scene, double dx) {
   const auto [xmin, xmax, ymin, ymax] = slope::bounding_box(scene.polygon);
   const double lx = xmax - xmin, ly = ymax - ymin;
-  return {lx, ly, std::round(lx / dx) * dx, std::round(ly / dx) * dx};
+  const int nx = static_cast<int>(std::round(lx / dx)), ny = static_cast<int>(std::round(ly / dx));
+  return {lx, ly, nx, ny, nx * dx, ny * dx};
 }
 
 size_t generate_real_particles(const slope::Scene& scene, double dx, Particles& p) {
   const auto [xmin, xmax, ymin, ymax] = slope::bounding_box(scene.polygon);
   const double rho0 = scene.material.density, m = rho0 * dx * dx;
-  const int ni = static_cast<int>(std::round((xmax - xmin) / dx));
-  const int nj = static_cast<int>(std::round((ymax - ymin) / dx));
+  const LatticeCover cover = lattice_cover(scene, dx);
+  const int ni = cover.n_x, nj = cover.n_y;
   size_t n = 0;
   for (int j = 0; j < nj; ++j)
     for (int i = 0; i < ni; ++i) {

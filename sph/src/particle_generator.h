@@ -20,6 +20,7 @@ constexpr int kDummyLayers = 3;  // section 3.1: three layers of dummy particles
 // resolution study needs spacings that divide the box (docs/verification.md).
 struct LatticeCover {
   double length_x, length_y;  // the box, m
+  int n_x, n_y;               // lattice columns and rows, round(L / dx)
   double cover_x, cover_y;    // n dx, m
   bool fits() const;          // both within 1e-9 of the box
 };

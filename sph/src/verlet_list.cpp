@@ -54,12 +54,15 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
   };
   // Pre-cracks: the particles near a centre line, and the test of a pair (from the reference
   // positions, so both rows of a pair give the same answer).
-  near_crack_.assign(n, 0);
-  if (!faces_.empty())
+  const bool cuts = !faces_.empty();
+  if (cuts) {
+    near_crack_.resize(n);
     for (size_t i = 0; i < n; ++i)
       near_crack_[i] = p.kind[i] != Kind::ghost && faces_.near(p.x0[i], p.y0[i]);
+  }
   auto cut = [&](size_t i, uint32_t j) {
-    return near_crack_[i] && near_crack_[j] && faces_.separates(p.x0[i], p.y0[i], p.x0[j], p.y0[j]);
+    return cuts && near_crack_[i] && near_crack_[j] &&
+           faces_.separates(p.x0[i], p.y0[i], p.x0[j], p.y0[j]);
   };
   size_t cut_entries = 0;
   // Pass 1: the length of every row (zero for ghosts and unreachable dummies) and of its own

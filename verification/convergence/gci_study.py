@@ -77,7 +77,8 @@ def compare(sph, fem):
         return out
     diff = abs(gs["extrapolated"] - gf["extrapolated"])
     combined = gs["uncertainty"] + gf["uncertainty"]
-    out.update(extrapolated_difference=diff, combined_gci=combined, within_combined_gci=diff <= combined,
+    out.update(extrapolated_difference=diff, combined_uncertainty=combined,
+               within_combined_uncertainty=diff <= combined,
                within_0_02=diff <= 0.02)
     for name, st in (("sph", sph), ("fem", fem)):
         if "check" in st:

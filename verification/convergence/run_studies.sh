@@ -47,14 +47,14 @@ for s in ("sph", "fem"):
 if "extrapolated_difference" not in c:
     print(f"{slope}: FAIL: {c['verdict']}")
     sys.exit(1)
-ok = c["within_0_02"] and c["within_combined_gci"]
+ok = c["within_0_02"] and c["within_combined_uncertainty"]
 for s in ("sph", "fem"):
     if f"{s}_check" in c:
         k = c[f"{s}_check"]
         ok = ok and k["within_band"]
         print(f"{slope} {s.upper()} check at {k['value']}: FOS {k['fos']:.4f}, in the band of the three: {k['within_band']}")
 print(f"{slope}: |SPH - FEM| extrapolated = {c['extrapolated_difference']:.4f} (<= 0.02: {c['within_0_02']}; "
-      f"combined uncertainty {c['combined_gci']:.4f}: within {c['within_combined_gci']})  {'PASS' if ok else 'FAIL'}")
+      f"combined uncertainty {c['combined_uncertainty']:.4f}: within {c['within_combined_uncertainty']})  {'PASS' if ok else 'FAIL'}")
 sys.exit(0 if ok else 1)
 PY
 done
