@@ -117,58 +117,59 @@ void DummyWallBoundary::update_stress_with(Particles& p, const VerletList& list,
   const size_t n = p.size();
   const double support2 = kernel.support() * kernel.support();
   const uint32_t* nb = list.neighbours();
-#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
-  for (size_t d = 0; d < n; ++d) {
-    if (p.kind[d] != Kind::dummy) continue;
-    double sxx = 0, syy = 0, sxy = 0, szz = 0, rho = 0, wsum = 0;
-    if (treated()) {
-      const double xd = p.x[d], yd = p.y[d], nnx = p.nx[d], nny = p.ny[d];
-      for (uint32_t k = list.begin(d); k < list.end(d); ++k) {
-        const uint32_t f = nb[k];
-        const bool fluid_like = p.kind[f] == Kind::real ||
-                                (p.kind[f] == Kind::ghost && p.kind[p.source[f]] == Kind::real &&
-                                 p.mass[f] > 0.0);
-        if (!fluid_like) continue;
-        const double rx = p.x[f] - xd, ry = p.y[f] - yd;
-        const double r2 = rx * rx + ry * ry;
-        if (r2 >= support2) continue;
-        const double w = kernel.W(std::sqrt(r2));
-        double gfx = gx_, gfy = gy_;  // the load of f
-        if constexpr (BodyForce) {
-          double bx = body_x[p.id[f]], by = body_y[p.id[f]];
-          if (p.kind[f] == Kind::ghost) {
-            // Mirrored: b - 2 (b . m) m, m the unit normal of the mirror line, along source - ghost.
-            const size_t s = static_cast<size_t>(p.source[f]);
-            const double mx = p.x[s] - p.x[f], my = p.y[s] - p.y[f];
-            const double m2 = mx * mx + my * my;
-            const double bm = m2 > 0.0 ? (bx * mx + by * my) / m2 : 0.0;
-            bx -= 2.0 * bm * mx;
-            by -= 2.0 * bm * my;
+  for_each_block(list.dummy_work(), n, [&](size_t first, size_t last) {
+    for (size_t d = first; d < last; ++d) {
+      if (p.kind[d] != Kind::dummy) continue;
+      double sxx = 0, syy = 0, sxy = 0, szz = 0, rho = 0, wsum = 0;
+      if (treated()) {
+        const double xd = p.x[d], yd = p.y[d], nnx = p.nx[d], nny = p.ny[d];
+        for (uint32_t k = list.begin(d); k < list.end(d); ++k) {
+          const uint32_t f = nb[k];
+          const bool fluid_like = p.kind[f] == Kind::real ||
+                                  (p.kind[f] == Kind::ghost && p.kind[p.source[f]] == Kind::real &&
+                                   p.mass[f] > 0.0);
+          if (!fluid_like) continue;
+          const double rx = p.x[f] - xd, ry = p.y[f] - yd;
+          const double r2 = rx * rx + ry * ry;
+          if (r2 >= support2) continue;
+          const double w = kernel.W(std::sqrt(r2));
+          double gfx = gx_, gfy = gy_;  // the load of f
+          if constexpr (BodyForce) {
+            double bx = body_x[p.id[f]], by = body_y[p.id[f]];
+            if (p.kind[f] == Kind::ghost) {
+              // Mirrored: b - 2 (b . m) m, m the unit normal of the mirror line, along source - ghost.
+              const size_t s = static_cast<size_t>(p.source[f]);
+              const double mx = p.x[s] - p.x[f], my = p.y[s] - p.y[f];
+              const double m2 = mx * mx + my * my;
+              const double bm = m2 > 0.0 ? (bx * mx + by * my) / m2 : 0.0;
+              bx -= 2.0 * bm * mx;
+              by -= 2.0 * bm * my;
+            }
+            gfx += bx;
+            gfy += by;
           }
-          gfx += bx;
-          gfy += by;
+          const double weight = p.rho[f] * (gfx * rx + gfy * ry);  // rho_f g . (x_f - x_d)
+          sxx += w * (p.sxx[f] + weight * nnx * nnx);
+          syy += w * (p.syy[f] + weight * nny * nny);
+          sxy += w * (p.sxy[f] + weight * nnx * nny);
+          szz += w * p.szz[f];
+          rho += w * p.rho[f];
+          wsum += w;
         }
-        const double weight = p.rho[f] * (gfx * rx + gfy * ry);  // rho_f g . (x_f - x_d)
-        sxx += w * (p.sxx[f] + weight * nnx * nnx);
-        syy += w * (p.syy[f] + weight * nny * nny);
-        sxy += w * (p.sxy[f] + weight * nnx * nny);
-        szz += w * p.szz[f];
-        rho += w * p.rho[f];
-        wsum += w;
       }
+      if (wsum > 0) {
+        const double inv = 1.0 / wsum;
+        p.sxx[d] = sxx * inv;
+        p.syy[d] = syy * inv;
+        p.sxy[d] = sxy * inv;
+        p.szz[d] = szz * inv;
+        p.rho[d] = rho * inv;
+      } else {
+        p.sxx[d] = p.syy[d] = p.sxy[d] = p.szz[d] = 0.0;
+      }
+      p.vx[d] = p.vy[d] = 0.0;
     }
-    if (wsum > 0) {
-      const double inv = 1.0 / wsum;
-      p.sxx[d] = sxx * inv;
-      p.syy[d] = syy * inv;
-      p.sxy[d] = sxy * inv;
-      p.szz[d] = szz * inv;
-      p.rho[d] = rho * inv;
-    } else {
-      p.sxx[d] = p.syy[d] = p.sxy[d] = p.szz[d] = 0.0;
-    }
-    p.vx[d] = p.vy[d] = 0.0;
-  }
+  });
 }
 
 }  // namespace sph

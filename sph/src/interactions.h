@@ -80,70 +80,72 @@ void compute_kinematics(Particles& p, const VerletList& list, const PairGradient
   const size_t n = p.size();
   const bool pf = prm.plastic_factor;
   p.vol.resize(n);
+#pragma omp parallel for schedule(static) num_threads(team_size()) if (parallel(n))
   for (size_t i = 0; i < n; ++i) p.vol[i] = p.mass[i] / p.rho[i];
   const uint32_t* nb = list.neighbours();
   const double *gx = g.gx.data(), *gy = g.gy.data();
   const double *x = p.x.data(), *y = p.y.data(), *vx = p.vx.data(), *vy = p.vy.data();
   const double *vl = p.vol.data(), *ms = p.mass.data();
   const uint8_t* cr = p.cracked.data();
-#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
-  for (size_t i = 0; i < n; ++i) {
-    // With the correction the dummies get their C here too (their L is not needed); an
-    // unreachable dummy has an empty row, hence C = I (never read).
-    if (Corrected ? p.kind[i] == Kind::ghost : p.kind[i] != Kind::real) continue;
-    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i];
-    const bool plastic_i = pf && cr[i];
-    double lxx = 0, lxy = 0, lyx = 0, lyy = 0, drho = 0;
-    // Corrected: the moment matrix M and the density-rate tensor D_ab = sum m_j dv_a g_b.
-    double mxx = 0, mxy = 0, myx = 0, myy = 0;
-    double dxx = 0, dxy = 0, dyx = 0, dyy = 0;
-    const uint32_t b = list.begin(i), e = list.end(i);
+  for_each_block(list.pair_work(), n, [&](size_t first, size_t last) {
+    for (size_t i = first; i < last; ++i) {
+      // With the correction the dummies get their C here too (their L is not needed); an
+      // unreachable dummy has an empty row, hence C = I (never read).
+      if (Corrected ? p.kind[i] == Kind::ghost : p.kind[i] != Kind::real) continue;
+      const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i];
+      const bool plastic_i = pf && cr[i];
+      double lxx = 0, lxy = 0, lyx = 0, lyy = 0, drho = 0;
+      // Corrected: the moment matrix M and the density-rate tensor D_ab = sum m_j dv_a g_b.
+      double mxx = 0, mxy = 0, myx = 0, myy = 0;
+      double dxx = 0, dxy = 0, dyx = 0, dyy = 0;
+      const uint32_t b = list.begin(i), e = list.end(i);
 #pragma omp simd reduction(+ : lxx, lxy, lyx, lyy, drho, mxx, mxy, myx, myy, dxx, dxy, dyx, dyy)
-    for (uint32_t k = b; k < e; ++k) {
-      const uint32_t j = nb[k];
-      const double gxw = gx[k], gyw = gy[k];
-      const double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
-      const double vol = vl[j];
-      lxx += vol * dvx * gxw;
-      lxy += vol * dvx * gyw;
-      lyx += vol * dvy * gxw;
-      lyy += vol * dvy * gyw;
-      const double mj = (plastic_i && cr[j]) ? 0.0 : ms[j];  // plastic factor
+      for (uint32_t k = b; k < e; ++k) {
+        const uint32_t j = nb[k];
+        const double gxw = gx[k], gyw = gy[k];
+        const double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
+        const double vol = vl[j];
+        lxx += vol * dvx * gxw;
+        lxy += vol * dvx * gyw;
+        lyx += vol * dvy * gxw;
+        lyy += vol * dvy * gyw;
+        const double mj = (plastic_i && cr[j]) ? 0.0 : ms[j];  // plastic factor
+        if constexpr (Corrected) {
+          const double rx = xi - x[j], ry = yi - y[j];
+          mxx -= vol * rx * gxw;  // (x_j - x_i) = -(rx, ry)
+          mxy -= vol * rx * gyw;
+          myx -= vol * ry * gxw;
+          myy -= vol * ry * gyw;
+          dxx += mj * dvx * gxw;
+          dxy += mj * dvx * gyw;
+          dyx += mj * dvy * gxw;
+          dyy += mj * dvy * gyw;
+        } else {
+          drho -= mj * (dvx * gxw + dvy * gyw);
+        }
+      }
       if constexpr (Corrected) {
-        const double rx = xi - x[j], ry = yi - y[j];
-        mxx -= vol * rx * gxw;  // (x_j - x_i) = -(rx, ry)
-        mxy -= vol * rx * gyw;
-        myx -= vol * ry * gxw;
-        myy -= vol * ry * gyw;
-        dxx += mj * dvx * gxw;
-        dxy += mj * dvx * gyw;
-        dyx += mj * dvy * gxw;
-        dyy += mj * dvy * gyw;
+        const Matrix2 c = correction_matrix(Matrix2{mxx, mxy, myx, myy});
+        p.cxx[i] = c.xx;
+        p.cxy[i] = c.xy;
+        p.cyx[i] = c.yx;
+        p.cyy[i] = c.yy;
+        if (p.kind[i] != Kind::real) continue;
+        // L = L_raw C^T (sum_j V_j dv (x) C g), d rho/dt = -C : D.
+        p.lxx[i] = lxx * c.xx + lxy * c.xy;
+        p.lxy[i] = lxx * c.yx + lxy * c.yy;
+        p.lyx[i] = lyx * c.xx + lyy * c.xy;
+        p.lyy[i] = lyx * c.yx + lyy * c.yy;
+        p.drho[i] = -(c.xx * dxx + c.xy * dxy + c.yx * dyx + c.yy * dyy);
       } else {
-        drho -= mj * (dvx * gxw + dvy * gyw);
+        p.lxx[i] = lxx;
+        p.lxy[i] = lxy;
+        p.lyx[i] = lyx;
+        p.lyy[i] = lyy;
+        p.drho[i] = drho;
       }
     }
-    if constexpr (Corrected) {
-      const Matrix2 c = correction_matrix(Matrix2{mxx, mxy, myx, myy});
-      p.cxx[i] = c.xx;
-      p.cxy[i] = c.xy;
-      p.cyx[i] = c.yx;
-      p.cyy[i] = c.yy;
-      if (p.kind[i] != Kind::real) continue;
-      // L = L_raw C^T (sum_j V_j dv (x) C g), d rho/dt = -C : D.
-      p.lxx[i] = lxx * c.xx + lxy * c.xy;
-      p.lxy[i] = lxx * c.yx + lxy * c.yy;
-      p.lyx[i] = lyx * c.xx + lyy * c.xy;
-      p.lyy[i] = lyx * c.yx + lyy * c.yy;
-      p.drho[i] = -(c.xx * dxx + c.xy * dxy + c.yx * dyx + c.yy * dyy);
-    } else {
-      p.lxx[i] = lxx;
-      p.lxy[i] = lxy;
-      p.lyx[i] = lyx;
-      p.lyy[i] = lyy;
-      p.drho[i] = drho;
-    }
-  }
+  });
 }
 
 }  // namespace detail
@@ -195,87 +197,88 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
   const double *Rxx = A.rxx.data(), *Ryy = A.ryy.data(), *Rxy = A.rxy.data();
   const uint8_t *cr = p.cracked.data(), *comp = A.compressed.data();
   const Kind* kd = p.kind.data();
-#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
-  for (size_t i = 0; i < n; ++i) {
-    if (kd[i] != Kind::real) continue;
-    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], rhoi = rho[i];
-    const double axx = Axx[i], ayy = Ayy[i], axy = Axy[i];
-    const bool plastic_i = pf && cr[i];
-    const bool comp_i = comp[i];
-    double sixx = 0, sixy = 0, siyx = 0, siyy = 0;
-    if constexpr (Corrected) {
-      sixx = Sxx[i];
-      sixy = Sxy[i];
-      siyx = Syx[i];
-      siyy = Syy[i];
-    }
-    double rixx = 0, riyy = 0, rixy = 0;
-    if constexpr (Art) {
-      rixx = Rxx[i];
-      riyy = Ryy[i];
-      rixy = Rxy[i];
-    }
-    double ax = 0, ay = 0;
-    const uint32_t b = list.begin(i), e = list.end(i);
-#pragma omp simd reduction(+ : ax, ay)
-    for (uint32_t k = b; k < e; ++k) {
-      const uint32_t j = nb[k];
-      const double gxw = gx[k], gyw = gy[k];
-      const double rx = xi - x[j], ry = yi - y[j];
-      const double r2 = rx * rx + ry * ry;
-      // Plastic factor and contact: see the header comment.
-      const bool exchange = !(plastic_i && cr[j]) || (comp_i && comp[j]);
-      const double ex = exchange ? 1.0 : 0.0;
-      double txx, tyy, txy;
-      // Corrected: the stress term (S_i + S_j) g, S = (sigma/rho^2) C, kept in (sx, sy); t
-      // then holds only the artificial stress and viscosity (plain gradient).
-      double sx = 0, sy = 0;
+  for_each_block(list.pair_work(), n, [&](size_t first, size_t last) {
+    for (size_t i = first; i < last; ++i) {
+      if (kd[i] != Kind::real) continue;
+      const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], rhoi = rho[i];
+      const double axx = Axx[i], ayy = Ayy[i], axy = Axy[i];
+      const bool plastic_i = pf && cr[i];
+      const bool comp_i = comp[i];
+      double sixx = 0, sixy = 0, siyx = 0, siyy = 0;
       if constexpr (Corrected) {
-        txx = tyy = txy = 0.0;
-        sx = ex * ((sixx + Sxx[j]) * gxw + (sixy + Sxy[j]) * gyw);
-        sy = ex * ((siyx + Syx[j]) * gxw + (siyy + Syy[j]) * gyw);
-      } else {
-        txx = ex * (axx + Axx[j]);
-        tyy = ex * (ayy + Ayy[j]);
-        txy = ex * (axy + Axy[j]);
+        sixx = Sxx[i];
+        sixy = Sxy[i];
+        siyx = Syx[i];
+        siyy = Syy[i];
       }
+      double rixx = 0, riyy = 0, rixy = 0;
       if constexpr (Art) {
-        const double phi = kernel.W(std::sqrt(r2)) * inv_w_dx;
-        const double fn = std::pow(phi, art_n);
-        txx += fn * (rixx + Rxx[j]);
-        tyy += fn * (riyy + Ryy[j]);
-        txy += fn * (rixy + Rxy[j]);
+        rixx = Rxx[i];
+        riyy = Ryy[i];
+        rixy = Rxy[i];
       }
-      // Monaghan's viscosity, approaching pairs only; with a dummy its linear term is the wall's.
-      const double vr = (vxi - vx[j]) * rx + (vyi - vy[j]) * ry;
-      const double mu = h * vr / (r2 + eta2);
-      const double alpha_ij = kd[j] == Kind::dummy ? alpha_wall_c : alpha_c;
-      const double pi_ij = (alpha_ij * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
-      const double pi = vr < 0.0 ? pi_ij : 0.0;
-      txx -= pi;
-      tyy -= pi;
-      const double mj = ms[j];
-      if constexpr (Corrected) {
-        ax += mj * (sx + txx * gxw + txy * gyw);
-        ay += mj * (sy + txy * gxw + tyy * gyw);
-      } else {
-        ax += mj * (txx * gxw + txy * gyw);
-        ay += mj * (txy * gxw + tyy * gyw);
-      }
-      if constexpr (Repel) {
-        // Lennard-Jones repulsion (Monaghan 1994): D [(r0/r)^12 - (r0/r)^4] x_ij / r^2.
-        const double r = std::sqrt(r2);
-        if (kd[j] == Kind::dummy && r < rep_r0) {
-          const double q = rep_r0 / r, q2 = q * q, q4 = q2 * q2;
-          const double f = rep_D * (q4 * q4 * q4 - q4) / r2;
-          ax += f * rx;
-          ay += f * ry;
+      double ax = 0, ay = 0;
+      const uint32_t b = list.begin(i), e = list.end(i);
+#pragma omp simd reduction(+ : ax, ay)
+      for (uint32_t k = b; k < e; ++k) {
+        const uint32_t j = nb[k];
+        const double gxw = gx[k], gyw = gy[k];
+        const double rx = xi - x[j], ry = yi - y[j];
+        const double r2 = rx * rx + ry * ry;
+        // Plastic factor and contact: see the header comment.
+        const bool exchange = !(plastic_i && cr[j]) || (comp_i && comp[j]);
+        const double ex = exchange ? 1.0 : 0.0;
+        double txx, tyy, txy;
+        // Corrected: the stress term (S_i + S_j) g, S = (sigma/rho^2) C, kept in (sx, sy); t
+        // then holds only the artificial stress and viscosity (plain gradient).
+        double sx = 0, sy = 0;
+        if constexpr (Corrected) {
+          txx = tyy = txy = 0.0;
+          sx = ex * ((sixx + Sxx[j]) * gxw + (sixy + Sxy[j]) * gyw);
+          sy = ex * ((siyx + Syx[j]) * gxw + (siyy + Syy[j]) * gyw);
+        } else {
+          txx = ex * (axx + Axx[j]);
+          tyy = ex * (ayy + Ayy[j]);
+          txy = ex * (axy + Axy[j]);
+        }
+        if constexpr (Art) {
+          const double phi = kernel.W(std::sqrt(r2)) * inv_w_dx;
+          const double fn = std::pow(phi, art_n);
+          txx += fn * (rixx + Rxx[j]);
+          tyy += fn * (riyy + Ryy[j]);
+          txy += fn * (rixy + Rxy[j]);
+        }
+        // Monaghan's viscosity, approaching pairs only; with a dummy its linear term is the wall's.
+        const double vr = (vxi - vx[j]) * rx + (vyi - vy[j]) * ry;
+        const double mu = h * vr / (r2 + eta2);
+        const double alpha_ij = kd[j] == Kind::dummy ? alpha_wall_c : alpha_c;
+        const double pi_ij = (alpha_ij * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
+        const double pi = vr < 0.0 ? pi_ij : 0.0;
+        txx -= pi;
+        tyy -= pi;
+        const double mj = ms[j];
+        if constexpr (Corrected) {
+          ax += mj * (sx + txx * gxw + txy * gyw);
+          ay += mj * (sy + txy * gxw + tyy * gyw);
+        } else {
+          ax += mj * (txx * gxw + txy * gyw);
+          ay += mj * (txy * gxw + tyy * gyw);
+        }
+        if constexpr (Repel) {
+          // Lennard-Jones repulsion (Monaghan 1994): D [(r0/r)^12 - (r0/r)^4] x_ij / r^2.
+          const double r = std::sqrt(r2);
+          if (kd[j] == Kind::dummy && r < rep_r0) {
+            const double q = rep_r0 / r, q2 = q * q, q4 = q2 * q2;
+            const double f = rep_D * (q4 * q4 * q4 - q4) / r2;
+            ax += f * rx;
+            ay += f * ry;
+          }
         }
       }
+      p.ax[i] = ax + prm.gx - prm.damping * vxi;
+      p.ay[i] = ay + prm.gy - prm.damping * vyi;
     }
-    p.ax[i] = ax + prm.gx - prm.damping * vxi;
-    p.ay[i] = ay + prm.gy - prm.damping * vyi;
-  }
+  });
 }
 
 template <bool Corrected, bool Art, typename Kernel>

@@ -38,33 +38,35 @@ struct PairGradients {
     const double* y = p.y.data();
     double* gxe = gx.data();
     double* gye = gy.data();
-#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
-    for (size_t i = 0; i < n; ++i) {
-      if (p.kind[i] != Kind::real && !(rows_of_dummies && p.kind[i] == Kind::dummy)) continue;
-      const double xi = x[i], yi = y[i];
-      const uint32_t b = list.begin(i), e = list.mirror_begin(i);
+    for_each_block(list.pair_work(), n, [&](size_t first, size_t last) {
+      for (size_t i = first; i < last; ++i) {
+        if (p.kind[i] != Kind::real && !(rows_of_dummies && p.kind[i] == Kind::dummy)) continue;
+        const double xi = x[i], yi = y[i];
+        const uint32_t b = list.begin(i), e = list.mirror_begin(i);
 #pragma omp simd
-      for (uint32_t k = b; k < e; ++k) {
-        const uint32_t j = nb[k];
-        const double rx = xi - x[j], ry = yi - y[j];
-        const double r2 = rx * rx + ry * ry;
-        const double fr = kernel.F(std::sqrt(r2));
-        const double f = r2 < support2 ? fr : 0.0;
-        gxe[k] = f * rx;
-        gye[k] = f * ry;
+        for (uint32_t k = b; k < e; ++k) {
+          const uint32_t j = nb[k];
+          const double rx = xi - x[j], ry = yi - y[j];
+          const double r2 = rx * rx + ry * ry;
+          const double fr = kernel.F(std::sqrt(r2));
+          const double f = r2 < support2 ? fr : 0.0;
+          gxe[k] = f * rx;
+          gye[k] = f * ry;
+        }
       }
-    }
+    });
     // The mirrored entries (real pairs only, whose rows were all evaluated above).
     const uint32_t* partner = list.partners();
-#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
-    for (size_t i = 0; i < n; ++i) {
-      const uint32_t b = list.mirror_begin(i), e = list.end(i);
+    for_each_block(list.pair_work(), n, [&](size_t first, size_t last) {
+      for (size_t i = first; i < last; ++i) {
+        const uint32_t b = list.mirror_begin(i), e = list.end(i);
 #pragma omp simd
-      for (uint32_t k = b; k < e; ++k) {
-        gxe[k] = -gxe[partner[k]];
-        gye[k] = -gye[partner[k]];
+        for (uint32_t k = b; k < e; ++k) {
+          gxe[k] = -gxe[partner[k]];
+          gye[k] = -gye[partner[k]];
+        }
       }
-    }
+    });
   }
   size_t bytes() const { return 8 * (gx.capacity() + gy.capacity()); }
 };

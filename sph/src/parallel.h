@@ -1,20 +1,34 @@
 // When and how the particle loops run in parallel.
 //
 // Every particle loop is an OpenMP loop whose iterations write only their own particle (a
-// gather), so results do not depend on the number of threads nor on the schedule: the loops
-// take chunks of kParallelChunk particles dynamically, so that a thread slowed down by another
-// process on its core does not hold the others back at the end of the loop. Below
-// kMinParallelParticles the fork/join and barrier cost of a parallel region exceeds the work
-// and the loops run on one thread. The team size of the loops is team_size(): OpenMP's
-// default unless a solver's ThreadGovernor (thread_governor.h) has set it for its step.
+// gather), so results do not depend on the number of threads nor on how the particles are
+// split between them. Below kMinParallelParticles the fork/join and barrier cost of a parallel
+// region exceeds the work and the loops run on one thread. The team size of the loops is
+// team_size(): OpenMP's default unless a solver's ThreadGovernor (thread_governor.h) has set
+// it for its step.
+//
+// The split: a WorkPartition cuts the particle range [0, n) into one contiguous block per
+// thread, of equal work by a weight per particle (the Verlet list sets them at every build:
+// verlet_list.h). Thread t of a team of T takes the block
+//   [ lower_bound(P, t W / T), lower_bound(P, (t + 1) W / T) ),  P_i = w_0 + ... + w_{i-1},
+// W = P_n, in every loop of the step. The loops of a step therefore find the particles they
+// read in the cache of the core that wrote them in the loop before (the particles are sorted
+// by cell, so a block is a strip of the domain, and only the pairs across its edge read the
+// other core's data). Chunks handed out dynamically move most particles between the cores
+// from one loop to the next; on a 2-core machine that tripled the time of the light loops
+// (the stress update, the mirrored gradients) and cost a third of the speed-up.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include <omp.h>
 
 namespace sph {
 
 constexpr std::size_t kMinParallelParticles = 2048;
-constexpr int kParallelChunk = 128;
 
 // Team size of the particle loops (>= 1).
 int team_size();
@@ -22,5 +36,35 @@ int team_size();
 void set_team_size(int threads);
 // Whether a loop over n particles runs in parallel.
 inline bool parallel(std::size_t n) { return n >= kMinParallelParticles; }
+
+// Contiguous blocks of equal work over the particles, one per thread of a team.
+class WorkPartition {
+public:
+  // Weights w_i >= 0 of the particles 0 .. n - 1 (weight(i) returns w_i).
+  template <typename Weight>
+  void assign(std::size_t n, Weight&& weight) {
+    prefix_.resize(n + 1);
+    prefix_[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) prefix_[i + 1] = prefix_[i] + weight(i);
+  }
+  std::size_t size() const { return prefix_.empty() ? 0 : prefix_.size() - 1; }
+  // Block [first, second) of thread t (0 <= t < team) over n particles. Where the partition was
+  // assigned for another n (or all weights are zero), the blocks are of equal length.
+  std::pair<std::size_t, std::size_t> block(int t, int team, std::size_t n) const;
+
+private:
+  std::vector<std::uint64_t> prefix_;
+};
+
+// Calls body(first, last) once per thread of the team, over its block of [0, n), in parallel
+// when parallel(n) (else once, over all of it).
+template <typename Body>
+void for_each_block(const WorkPartition& part, std::size_t n, Body&& body) {
+#pragma omp parallel num_threads(team_size()) if (parallel(n))
+  {
+    const auto [first, last] = part.block(omp_get_thread_num(), omp_get_num_threads(), n);
+    body(first, last);
+  }
+}
 
 }  // namespace sph

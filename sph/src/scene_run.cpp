@@ -1,5 +1,7 @@
 #include "scene_run.h"
 
+#include <omp.h>
+
 #include "checkpoint.h"
 #include "column_verification.h"
 #include "failure_path.h"
@@ -248,6 +250,11 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
   summary["dt"] = {{"min", std::isfinite(dt_min) ? dt_min : 0.0}, {"max", dt_max}};
   summary["wall_time_s"] = wall;
   summary["ns_per_particle_step"] = particle_steps > 0 ? 1e9 * wall / particle_steps : 0.0;
+  // Steps of this process (a resumed run counts from the resume).
+  summary["threads"] = {{"team", omp_get_max_threads()},
+                        {"adaptive", solver.governor().adaptive()},
+                        {"steps_on_one_thread", solver.governor().steps_on_one()},
+                        {"steps_on_full_team", solver.governor().steps_on_full()}};
   summary["final"] = {{"max_velocity", last.vmax},
                       {"kinetic_energy", solver.kinetic_energy()},
                       {"feature_point", feature_record(solver)}};

@@ -67,12 +67,13 @@ void SphSolver::evaluate_body_force() {
 
 void SphSolver::add_body_force() {
   const size_t n = p_.size();
-#pragma omp parallel for schedule(static) num_threads(team_size()) if (parallel(n))
-  for (size_t i = 0; i < n; ++i) {
-    if (p_.kind[i] != Kind::real) continue;
-    p_.ax[i] += body_x_[p_.id[i]];
-    p_.ay[i] += body_y_[p_.id[i]];
-  }
+  for_each_block(verlet_->particle_work(), n, [&](size_t first, size_t last) {
+    for (size_t i = first; i < last; ++i) {
+      if (p_.kind[i] != Kind::real) continue;
+      p_.ax[i] += body_x_[p_.id[i]];
+      p_.ay[i] += body_y_[p_.id[i]];
+    }
+  });
 }
 
 double SphSolver::critical_damping() const {
@@ -187,28 +188,29 @@ void SphSolver::update_stress(double dt) {
   const DruckerPrager* dp = dp_.get();
   const ElasticModuli m = moduli_;
   const double crack_strain = scene_.sph.plastic_factor_strain;
-#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
-  for (size_t i = 0; i < n; ++i) {
-    if (p_.kind[i] != Kind::real) continue;
-    const Stress s{p_.sxx[i], p_.syy[i], p_.sxy[i], p_.szz[i]};
-    const VelocityGradient L{p_.lxx[i], p_.lxy[i], p_.lyx[i], p_.lyy[i]};
-    Stress out = jaumann_elastic_update(s, L, dt, m);
-    if (dp) {
-      const DruckerPragerResult r = dp->update(out);
-      out = r.stress;
-      p_.eps_p[i] += r.d_eq_plastic_strain;
-      p_.state[i] = static_cast<uint8_t>(r.state);
-      // Plastic for the plastic factor: yielding in this step (the paper), or, when the scene
-      // sets sph.plastic_factor_strain, accumulated plastic strain beyond it (a crack, once
-      // opened, stays open).
-      p_.cracked[i] = crack_strain > 0 ? (p_.eps_p[i] >= crack_strain) : (r.state != PlasticState::elastic);
+  for_each_block(verlet_->particle_work(), n, [&](size_t first, size_t last) {
+    for (size_t i = first; i < last; ++i) {
+      if (p_.kind[i] != Kind::real) continue;
+      const Stress s{p_.sxx[i], p_.syy[i], p_.sxy[i], p_.szz[i]};
+      const VelocityGradient L{p_.lxx[i], p_.lxy[i], p_.lyx[i], p_.lyy[i]};
+      Stress out = jaumann_elastic_update(s, L, dt, m);
+      if (dp) {
+        const DruckerPragerResult r = dp->update(out);
+        out = r.stress;
+        p_.eps_p[i] += r.d_eq_plastic_strain;
+        p_.state[i] = static_cast<uint8_t>(r.state);
+        // Plastic for the plastic factor: yielding in this step (the paper), or, when the scene
+        // sets sph.plastic_factor_strain, accumulated plastic strain beyond it (a crack, once
+        // opened, stays open).
+        p_.cracked[i] = crack_strain > 0 ? (p_.eps_p[i] >= crack_strain) : (r.state != PlasticState::elastic);
+      }
+      p_.sxx[i] = out.xx;
+      p_.syy[i] = out.yy;
+      p_.sxy[i] = out.xy;
+      p_.szz[i] = out.zz;
+      p_.rho[i] += dt * p_.drho[i];
     }
-    p_.sxx[i] = out.xx;
-    p_.syy[i] = out.yy;
-    p_.sxy[i] = out.xy;
-    p_.szz[i] = out.zz;
-    p_.rho[i] += dt * p_.drho[i];
-  }
+  });
 }
 
 template <typename Kernel>
@@ -242,18 +244,22 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
   const size_t n = p_.size();
   double vmax2 = 0.0, amax2 = 0.0;
   long bad = -1;
-#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2, bad) num_threads(team_size()) if (parallel(n))
-  for (size_t i = 0; i < n; ++i) {
-    if (p_.kind[i] != Kind::real) continue;
-    p_.vx[i] += dt * p_.ax[i];
-    p_.vy[i] += dt * p_.ay[i];
-    p_.x[i] += dt * p_.vx[i];
-    p_.y[i] += dt * p_.vy[i];
-    const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
-    const double a2 = p_.ax[i] * p_.ax[i] + p_.ay[i] * p_.ay[i];
-    if (!std::isfinite(v2) || !std::isfinite(p_.sxx[i] + p_.syy[i] + p_.sxy[i])) bad = static_cast<long>(i);
-    vmax2 = std::max(vmax2, v2);
-    amax2 = std::max(amax2, a2);
+#pragma omp parallel reduction(max : vmax2, amax2, bad) num_threads(team_size()) if (parallel(n))
+  {
+    const auto [first, last] =
+        verlet_->particle_work().block(omp_get_thread_num(), omp_get_num_threads(), n);
+    for (size_t i = first; i < last; ++i) {
+      if (p_.kind[i] != Kind::real) continue;
+      p_.vx[i] += dt * p_.ax[i];
+      p_.vy[i] += dt * p_.ay[i];
+      p_.x[i] += dt * p_.vx[i];
+      p_.y[i] += dt * p_.vy[i];
+      const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
+      const double a2 = p_.ax[i] * p_.ax[i] + p_.ay[i] * p_.ay[i];
+      if (!std::isfinite(v2) || !std::isfinite(p_.sxx[i] + p_.syy[i] + p_.sxy[i])) bad = static_cast<long>(i);
+      vmax2 = std::max(vmax2, v2);
+      amax2 = std::max(amax2, a2);
+    }
   }
   if (bad >= 0) {
     const size_t i = static_cast<size_t>(bad);
@@ -275,10 +281,11 @@ StepDiagnostics SphSolver::step() {
     ~Team() { set_team_size(0); }
   } team(governor_.begin_step());
   const double start = omp_get_wtime();
+  const size_t builds = verlet_->builds();
   const StepDiagnostics d = scene_.sph.kernel == slope::KernelType::cubic_spline
                                 ? step_with(CubicSpline(h_))
                                 : step_with(WendlandC2(h_));
-  governor_.end_step(omp_get_wtime() - start);
+  governor_.end_step(omp_get_wtime() - start, verlet_->builds() == builds);
   return d;
 }
 

@@ -79,6 +79,8 @@ public:
 
   double time() const { return time_; }
   long steps() const { return steps_; }
+  // The team-size rule of the steps, with its counts of steps on one thread and on the full team.
+  const ThreadGovernor& governor() const { return governor_; }
   double sound_speed() const { return sound_speed_; }
   double smoothing_length() const { return h_; }
   const slope::Scene& scene() const { return scene_; }

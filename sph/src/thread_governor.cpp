@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -13,42 +14,99 @@ ThreadGovernor::ThreadGovernor() {
   adaptive_ = !(env && std::strcmp(env, "0") == 0);
 }
 
+double ThreadGovernor::Samples::typical() const {
+  const int n = std::min(count, kSamples);
+  if (n == 0) return -1.0;
+  if (n == 1) return t[0];
+  if (n == 2) return 0.5 * (t[0] + t[1]);
+  return std::max(std::min(t[0], t[1]), std::min(std::max(t[0], t[1]), t[2]));  // median of 3
+}
+
 int ThreadGovernor::preferred() const {
-  if (avg_one_ < 0.0 || avg_full_ < 0.0) return 0;
+  const double one = one_.typical(), full = full_team_.typical();
+  if (one < 0.0 || full < 0.0) return 0;
   // One thread unless the full team is clearly faster: a wrong full team costs far more
   // (threads waiting at every loop's end) than a wrong single thread (the other core idle).
-  return avg_full_ < kMargin * avg_one_ ? full_ : 1;
+  return full < kMargin * one ? full_ : 1;
 }
 
 int ThreadGovernor::begin_step() {
   full_ = omp_get_max_threads();
   if (!adaptive_ || full_ <= 1) return team_ = full_;
-  if (steps_ < kProbe) return team_ = 1;
-  if (steps_ < 2 * kProbe) return team_ = full_;
-  const int best = preferred();
-  if (probing_ == 0 && since_probe_ >= period_) {
-    probing_ = kProbe;
-    before_probe_ = best;
+  int want = 1;
+  if (steps_ < kProbe) {
+    want = 1;
+  } else if (steps_ < 2 * kProbe) {
+    want = full_;
+  } else if (const int best = preferred(); best == 0) {
+    // A team without a measured step yet (its probe steps were all left out): measure it.
+    want = one_.count == 0 ? 1 : full_;
+  } else {
+    if (probing_ == 0 && since_probe_ >= period_) {
+      probing_ = kProbe;
+      before_probe_ = best;
+    }
+    want = probing_ > 0 ? (best == 1 ? full_ : 1) : best;
   }
-  if (probing_ > 0) return team_ = best == 1 ? full_ : 1;
-  return team_ = best;
+  // From one thread to the full team only where the machine has the cores free: a probe of
+  // the team while another process holds a core costs tens of steps (the busy core's thread
+  // waits for its time slice at every loop), more than the run would gain.
+  if (want > 1 && last_team_ == 1 && !room_for_team()) {
+    want = 1;
+    if (probing_ > 0) {
+      probing_ = 0;
+      since_probe_ = 0;
+    }
+  }
+  return team_ = want;
 }
 
-void ThreadGovernor::end_step(double seconds) {
+bool ThreadGovernor::room_for_team() {
+  if (steps_ < next_look_) return false;
+  const MachineLoad load = load_source_();
+  // Unknown (no /proc/stat): measure instead.
+  const bool room = load.cpus <= 0 || load.cpus - load.runnable >= full_ - 1;
+  if (!room) next_look_ = steps_ + kPeriod;
+  ++load_looks_;
+  return room;
+}
+
+MachineLoad read_machine_load() {
+  std::FILE* f = std::fopen("/proc/stat", "r");
+  if (!f) return {};
+  MachineLoad load;
+  char line[512];
+  while (std::fgets(line, sizeof line, f)) {
+    if (std::strncmp(line, "cpu", 3) == 0 && line[3] >= '0' && line[3] <= '9') ++load.cpus;
+    else if (std::strncmp(line, "procs_running ", 14) == 0) load.runnable = std::atoi(line + 14);
+  }
+  std::fclose(f);
+  if (load.runnable <= 0) return {};
+  return load;
+}
+
+void ThreadGovernor::end_step(double seconds, bool comparable) {
+  ++(team_ > 1 ? steps_on_full_ : steps_on_one_);
   if (!adaptive_ || full_ <= 1) return;
   const bool team_changed = team_ != last_team_;
   last_team_ = team_;
-  double& avg = team_ == 1 ? avg_one_ : avg_full_;
-  if (!team_changed) avg = avg < 0.0 ? seconds : 0.5 * avg + 0.5 * seconds;
+  if (!team_changed && comparable) (team_ == 1 ? one_ : full_team_).add(seconds);
   ++steps_;
+  const int now = preferred();
   if (probing_ > 0) {
     if (--probing_ == 0) {
       since_probe_ = 0;
-      period_ = preferred() == before_probe_ ? std::min(2 * period_, kMaxPeriod) : kPeriod;
+      period_ = now == before_probe_ ? std::min(2 * period_, kMaxPeriod) : kPeriod;
     }
   } else {
     ++since_probe_;
+    // The team in use became the slower one: probe the other again soon.
+    if (now != last_preferred_ && last_preferred_ != 0) {
+      period_ = kPeriod;
+      since_probe_ = 0;
+    }
   }
+  last_preferred_ = now;
 }
 
 }  // namespace sph

@@ -7,6 +7,11 @@
 
 namespace sph {
 
+namespace {
+// Rows of the list build handed out dynamically (their cost varies; the build is rare).
+constexpr int kBuildChunk = 128;
+}  // namespace
+
 VerletList::VerletList(double xmin, double xmax, double ymin, double ymax, double support,
                        double skin)
     : xmin_(xmin), ymin_(ymin), support_(support), skin_(skin),
@@ -67,7 +72,7 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
   size_t cut_entries = 0;
   // Pass 1: the length of every row (zero for ghosts and unreachable dummies) and of its own
   // (not mirrored) part.
-#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n)) reduction(+ : cut_entries)
+#pragma omp parallel for schedule(dynamic, kBuildChunk) num_threads(team_size()) if (parallel(n)) reduction(+ : cut_entries)
   for (size_t i = 0; i < n; ++i) {
     if (p.kind[i] == Kind::ghost) continue;
     const double xi = x[i], yi = y[i];
@@ -98,7 +103,7 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
   mirror_.resize(n);
   partner_.resize(start_[n]);
   // Pass 2: the rows, own entries then mirrored ones, each in the order of the candidates.
-#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
+#pragma omp parallel for schedule(dynamic, kBuildChunk) num_threads(team_size()) if (parallel(n))
   for (size_t i = 0; i < n; ++i) {
     uint32_t k = start_[i], m = start_[i] + own_count_[i];
     mirror_[i] = m;
@@ -115,7 +120,7 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
   }
   // Pass 3: the partner (j, i) of each mirrored entry, among the own entries of row j (the
   // distance test is symmetric, so it is there).
-#pragma omp parallel for schedule(dynamic, kParallelChunk) num_threads(team_size()) if (parallel(n))
+#pragma omp parallel for schedule(dynamic, kBuildChunk) num_threads(team_size()) if (parallel(n))
   for (size_t i = 0; i < n; ++i) {
     for (uint32_t k = mirror_[i]; k < start_[i + 1]; ++k) {
       const uint32_t j = nbr_[k];
@@ -125,6 +130,13 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
     }
   }
   cut_entries_ = cut_entries;
+  pair_work_.assign(n, [&](size_t i) -> uint64_t {
+    return p.kind[i] == Kind::real ? kParticleCost + row_count_[i] : 0;
+  });
+  particle_work_.assign(n, [&](size_t i) -> uint64_t { return p.kind[i] == Kind::real; });
+  dummy_work_.assign(n, [&](size_t i) -> uint64_t {
+    return p.kind[i] == Kind::dummy ? row_count_[i] : 0;
+  });
   ++builds_;
 }
 
@@ -132,12 +144,15 @@ bool VerletList::needs_rebuild(const Particles& p) const {
   const size_t n = p.size();
   const double limit2 = 0.25 * skin_ * skin_;
   int far = 0;
-#pragma omp parallel for schedule(static) reduction(max : far) num_threads(team_size()) if (parallel(n))
-  for (size_t i = 0; i < n; ++i) {
-    if (p.kind[i] != Kind::real) continue;
-    const double dx = p.x[i] - p.xr[i], dy = p.y[i] - p.yr[i];
-    // Written so that NaN asks for a rebuild too (whose cell sort then reports it).
-    if (!(dx * dx + dy * dy <= limit2)) far = 1;
+#pragma omp parallel reduction(max : far) num_threads(team_size()) if (parallel(n))
+  {
+    const auto [first, last] = particle_work_.block(omp_get_thread_num(), omp_get_num_threads(), n);
+    for (size_t i = first; i < last; ++i) {
+      if (p.kind[i] != Kind::real) continue;
+      const double dx = p.x[i] - p.xr[i], dy = p.y[i] - p.yr[i];
+      // Written so that NaN asks for a rebuild too (whose cell sort then reports it).
+      if (!(dx * dx + dy * dy <= limit2)) far = 1;
+    }
   }
   return far != 0;
 }

@@ -28,10 +28,19 @@
 // The candidates are binned in cells of side radius / 2 and searched two cells out, in a
 // stable counting sort, so a row depends only on the positions and the particle order, not on
 // the number of threads.
+// Work partitions (parallel.h), set at every build, by which the step's loops split the
+// particles between threads:
+//  - pair_work(): the pair passes over the real particles' rows, weight
+//    kParticleCost + the row's length of a real particle (the per-particle work of a pass,
+//    as many pair entries' worth), 0 for the others;
+//  - particle_work(): the per-particle loops over real particles (stress update, time
+//    integration), weight 1 per real particle;
+//  - dummy_work(): the dummies' stress interpolation, weight the row's length of a dummy.
 #pragma once
 
 #include "cell_list.h"
 #include "crack_faces.h"
+#include "parallel.h"
 #include "particles.h"
 
 #include <cstddef>
@@ -78,6 +87,12 @@ public:
   size_t unreachable_dummies() const { return unreachable_dummies_; }
   size_t bytes() const;
 
+  // Per-particle work of a pass over a real particle, in pair entries.
+  static constexpr std::uint64_t kParticleCost = 4;
+  const WorkPartition& pair_work() const { return pair_work_; }
+  const WorkPartition& particle_work() const { return particle_work_; }
+  const WorkPartition& dummy_work() const { return dummy_work_; }
+
 private:
   double xmin_, ymin_, support_, skin_, inv_cell_;
   int nx_, ny_;
@@ -86,7 +101,8 @@ private:
   std::vector<uint32_t> row_count_, own_count_;
   size_t builds_ = 0, reachable_dummies_ = 0, unreachable_dummies_ = 0, cut_entries_ = 0;
   CrackFaces faces_;
-  std::vector<uint8_t> near_crack_;  // by particle: X within the radius of a centre line
+  std::vector<uint8_t> near_crack_;
+  WorkPartition pair_work_, particle_work_, dummy_work_;  // by particle: X within the radius of a centre line
   void bin(const std::vector<double>& x, const std::vector<double>& y);
   // Visits the candidates of a point: particles in the 5 x 5 cells around it.
   template <typename F>

@@ -14,19 +14,27 @@
 
 namespace {
 
+sph::MachineLoad idle_machine() { return {1, 2}; }    // this thread alone on 2 CPUs
+sph::MachineLoad busy_machine() { return {2, 2}; }    // another process on the other CPU
+
 struct Model {
   double t1, t2, to_full, to_one;
+  long spike_every = 0;  // every spike_every-th step takes spike times as long (0: none)
+  double spike = 1.0;
+  sph::MachineLoad (*load)() = idle_machine;
 };
 
 // Runs `steps` steps; returns the fraction of them run on the full team after the first 200.
-double full_team_share(const Model& m, long steps) {
+double full_team_share(const Model& m, long steps, long* looks = nullptr) {
   sph::ThreadGovernor g;
+  g.set_load_source(m.load);
   int last = 0;
   long full = 0, counted = 0;
   for (long s = 0; s < steps; ++s) {
     const int team = g.begin_step();
     double t = team == 1 ? m.t1 : m.t2;
     if (team != last && last != 0) t *= team == 1 ? m.to_one : m.to_full;
+    if (m.spike_every > 0 && s % m.spike_every == m.spike_every - 1) t *= m.spike;
     last = team;
     g.end_step(t);
     if (s >= 200) {
@@ -34,6 +42,7 @@ double full_team_share(const Model& m, long steps) {
       full += team > 1;
     }
   }
+  if (looks) *looks = g.load_looks();
   return static_cast<double>(full) / static_cast<double>(counted);
 }
 
@@ -77,6 +86,44 @@ TEST_F(ThreadGovernorTest, MarginallyFasterTeamIsNotChosen) {
   const double share = full_team_share({1.0e-3, 0.95e-3, 1.0, 1.0}, 5000);
   std::printf("t2 = 0.95 t1: %.3f of the steps on 2 threads\n", share);
   EXPECT_LT(share, 0.01);
+}
+
+// A step now and then held up by the operating system (3 times as long, whichever team runs
+// it; seen on the three-crack slope) must not send the run to one thread: the rule takes the
+// median of a team's last steps. With the average (t_avg + t) / 2 used before, one such step
+// on 2 threads 1.7 times faster (3 x 0.59 = 1.76 t1, average 1.18 t1) chose one thread until
+// the next probe, up to 800 steps later: 0.70 of the steps on 2 threads here (measured).
+TEST_F(ThreadGovernorTest, SingleSlowStepsDoNotChangeTheTeam) {
+  Model m{1.0e-3, 1.0e-3 / 1.7, 1.0, 1.0};
+  m.spike_every = 997;
+  m.spike = 3.0;
+  const double share = full_team_share(m, 6000);
+  std::printf("t2 = t1 / 1.7, every 997th step 3x: %.3f of the steps on 2 threads\n", share);
+  EXPECT_GT(share, 0.99);
+}
+
+// Another process busy on the other CPU: the full team is never tried (before, every probe
+// ran it: 3 steps in 50 to 800), and the load is looked at once per kPeriod steps.
+TEST_F(ThreadGovernorTest, FullTeamIsNotTriedWhileTheMachineIsBusy) {
+  Model m{1.0e-3, 10.0e-3, 3.0, 3.0};
+  m.load = busy_machine;
+  long looks = 0;
+  const double share = full_team_share(m, 5000, &looks);
+  std::printf("busy machine: %.4f of the steps on 2 threads, %ld looks at the load\n", share, looks);
+  EXPECT_EQ(share, 0.0);
+  EXPECT_LE(looks, 5000 / sph::ThreadGovernor::kPeriod + 1);
+  // The same machine idle measures both teams and keeps the faster (one thread here).
+  m.load = idle_machine;
+  EXPECT_LT(full_team_share(m, 5000), 0.01);
+}
+
+// Reading the real machine's load gives a count that includes the caller.
+TEST_F(ThreadGovernorTest, MachineLoadCountsTheCaller) {
+  const sph::MachineLoad load = sph::read_machine_load();
+  if (load.cpus == 0) GTEST_SKIP() << "no /proc/stat";
+  std::printf("runnable %d on %d CPUs\n", load.runnable, load.cpus);
+  EXPECT_GE(load.runnable, 1);
+  EXPECT_GE(load.cpus, 1);
 }
 
 // SLOPE_ADAPTIVE_THREADS=0: always the full team.

@@ -10,7 +10,9 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -90,3 +92,43 @@ TEST(Threads, YieldingColumnIsBitwiseEqualOnOneAndTwoThreads) {
   for (size_t i = 0; i < one.size(); ++i) plastic += one.kind[i] == sph::Kind::real && one.state[i] != 0;
   EXPECT_GT(plastic, 0u);  // the plastic branches ran
 }
+
+namespace {
+
+// The blocks of a WorkPartition (parallel.h): contiguous, covering [0, n) in order, each of
+// about W / T work: a block's work differs from the share W / T by less than the largest
+// weight (the cut falls at a particle boundary).
+TEST(WorkPartition, BlocksAreContiguousAndOfEqualWork) {
+  const size_t n = 1000;
+  std::vector<uint64_t> w(n);
+  for (size_t i = 0; i < n; ++i) w[i] = (i % 7 == 0) ? 0 : 1 + (i * 37) % 29;  // zeros too
+  sph::WorkPartition part;
+  part.assign(n, [&](size_t i) { return w[i]; });
+  uint64_t total = 0, largest = 0;
+  for (uint64_t x : w) {
+    total += x;
+    largest = std::max(largest, x);
+  }
+  for (int team : {1, 2, 3, 7}) {
+    size_t expect_first = 0;
+    for (int t = 0; t < team; ++t) {
+      const auto [first, last] = part.block(t, team, n);
+      EXPECT_EQ(first, expect_first);
+      EXPECT_LE(first, last);
+      uint64_t work = 0;
+      for (size_t i = first; i < last; ++i) work += w[i];
+      const double share = static_cast<double>(total) / team;
+      EXPECT_LT(std::abs(static_cast<double>(work) - share), static_cast<double>(largest))
+          << "team " << team << " block " << t;
+      expect_first = last;
+    }
+    EXPECT_EQ(expect_first, n);
+  }
+  // Assigned for another n (or all zero): blocks of equal length.
+  EXPECT_EQ(part.block(1, 2, 10), (std::pair<size_t, size_t>{5, 10}));
+  sph::WorkPartition zeros;
+  zeros.assign(8, [](size_t) { return 0; });
+  EXPECT_EQ(zeros.block(0, 2, 8), (std::pair<size_t, size_t>{0, 4}));
+}
+
+}  // namespace
