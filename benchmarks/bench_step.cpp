@@ -17,7 +17,15 @@
 // timed loop: the solver of each (variant, N) is built once per process, given the K0
 // geostatic stress (bench_common.h; in the yielding variant about 3/4 of the particles are then
 // beyond yield), and stepped on by every repetition and thread count. Wall time; 1 or 2
-// OpenMP threads; a fixed number of steps per repetition.
+// OpenMP threads; a fixed number of steps per repetition. Where the thread count differs from
+// the column's last benchmark, untimed steps come first (settle_steps): the solver's thread
+// governor (thread_governor.h) spends its first 2 x 3 steps measuring both teams (the first
+// of them on one thread) and probes again after 50 steps, and the first steps on a new team
+// move the particle data between the cores' caches; a run of thousands of steps pays that
+// once, the 6 timed steps of a 1e5 repetition would be half of it. Up to 1e5 particles the
+// settling runs past the governor's first re-probe, so that one unlucky first measurement
+// (seen once in four runs at 1e5: 1.01x where the others gave 1.77-1.94x) does not decide the
+// repetitions.
 // Counters:
 //   ns_per_particle      wall ns per real particle per step (SPHinXsys' unit: per soil particle)
 //   ns_per_any_particle  the same per particle of any kind (real, dummy, ghost)
@@ -66,8 +74,11 @@ void operator delete[](void* p, size_t) noexcept { operator delete(p); }
 
 namespace {
 
+int settle_steps(size_t n_target) { return n_target <= 100000 ? 60 : 10; }
+
 struct Column {
   std::unique_ptr<sph::SphSolver> solver;
+  int threads = 0;  // thread count of the last benchmark on it
   double bytes_per_particle = 0, peak_bytes_per_particle = 0, soa_bytes_per_particle = 0;
 };
 
@@ -104,6 +115,10 @@ void BM_Step(benchmark::State& st, bool yielding, bool corrected) {
   Column& c = column(yielding, corrected, n_target);
   sph::SphSolver& s = *c.solver;
   try {
+    if (c.threads != static_cast<int>(st.range(1))) {
+      for (int k = 0; k < settle_steps(n_target); ++k) s.step();
+      c.threads = static_cast<int>(st.range(1));
+    }
     for (auto _ : st) benchmark::DoNotOptimize(s.step());
   } catch (const std::exception& e) {
     st.SkipWithError(e.what());
