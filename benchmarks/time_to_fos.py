@@ -10,11 +10,14 @@ none) and whether that error is within `tolerance`; per scene the ratio of SPH t
 The machine's load average is recorded before and after each command (a shared machine makes
 wall times noisy: compare only runs made back to back).
 
-  benchmarks/time_to_fos.py --build BUILD --out OUT_DIR [--quick] [--label NAME]
+  benchmarks/time_to_fos.py --build BUILD --out OUT_DIR [--quick | --report] [--label NAME]
                             [--variant NAME=ARGS ...] [--only SCENE] [--case SCENE:SOLVER:SPACING ...]
                             [--studies DIR]
 
---quick: coarse resolutions (seconds; for the report fixture; not within the tolerance).
+Default: the cases within 0.01 of each solver's converged FOS (about 40 minutes on 2 cores, the
+FEM's fine meshes nearly all of it). --report: the comparison campaign's cases (run.sh; a few
+minutes; the FEM there is not within the tolerance). --quick: coarse resolutions (seconds; for
+the report fixture; not within the tolerance).
 --variant NAME=ARGS: run `slope-sph fos` once more per variant with these extra arguments (e.g.
 "before=--criterion threshold --equal-spacing"), in the same invocation; the ratio uses the
 first SPH case of each scene (the default, without extra arguments).
@@ -40,21 +43,35 @@ SCENES = os.path.join(SRC, "verification", "scenes")
 # section Solution verification) and its source.
 CONVERGED = {
     ("griffiths_lane_ex1", "sph", "threshold"): (1.3416, "Richardson extrapolation, SPH dx 1, 0.7, 0.5 m (GCI 0.60 %)"),
-    ("griffiths_lane_ex1", "sph", "creep"): (1.3341, "Richardson extrapolation, SPH dx 1, 0.7, 0.5 m (GCI 0.41 %; "
-                                                      "with the wall viscosity)"),
-    ("griffiths_lane_ex1", "fem", ""): (1.3344, "Richardson extrapolation, FEM h 2, 1, 0.5 m (GCI 2.30 %)"),
+    ("griffiths_lane_ex1", "sph", "creep"): (1.3360, "Richardson extrapolation, SPH dx 1, 0.5, 0.25 m (GCI study of "
+                                                      "2026-12-14, docs/fos.md; band +-0.0075)"),
+    ("griffiths_lane_ex1", "fem", ""): (1.3344, "Richardson extrapolation, FEM h 2, 1, 0.5 m (band +-0.0344); FEM at h 0.4 "
+                                                "with 1000 Newton iterations gives 1.3344 too"),
     ("slope_one_crack", "sph", "threshold"): (3.4537, "finest search, SPH dx 0.04 m (oscillatory sequence: no extrapolation)"),
-    ("slope_one_crack", "sph", "creep"): (3.5409, "Richardson extrapolation, SPH dx 0.08, 0.0566, 0.04 m at tolerance "
-                                                   "0.01 (GCI 1.66 %; with the wall viscosity)"),
-    ("slope_one_crack", "fem", ""): (3.4531, "Richardson extrapolation, FEM h 0.2, 0.1, 0.05 m (GCI 2.22 %)"),
+    ("slope_one_crack", "sph", "creep"): (3.4946, "Richardson extrapolation, SPH dx 0.1, 2/30, 2/45 m at tolerance 0.01 "
+                                                   "(GCI study of 2026-12-14; band +-0.0097; dx 0.02 gives 3.4510, outside it)"),
+    ("slope_one_crack", "fem", ""): (3.4914, "Richardson extrapolation, FEM h 0.2, 0.1, 0.05 m at tolerance 0.01 (band "
+                                             "+-0.039; h 0.025 gives 3.4969)"),
 }
 
-# (scene file, solver, resolution key, value, extra --set). The one-crack slope is searched to a
-# bisection tolerance of 0.01 (the scene's 0.05 would leave +-0.0125 of bisection noise alone).
-FULL = [
+# (scene file, solver, resolution key, value, extra --set): for each solver the coarsest spacing
+# measured within 0.01 of its converged FOS (docs/fos.md). The FEM needs the 1000-iteration
+# Newton ceiling at h 0.4 on Griffiths & Lane (with the scene's 100 its failing runs stop at
+# the ceiling: 1.2906), and h 0.025 on the one-crack slope (h 0.05 gives 3.5195). The one-crack
+# slope is searched to a bisection tolerance of 0.01 (the scene's 0.05 would leave +-0.0125 of
+# bisection noise alone); SPH there at dx 2/30, a spacing that divides the domain.
+CONVERGED_CASES = [
+    ("griffiths_lane_ex1.toml", "sph", "sph.dx", 0.5, []),
+    ("griffiths_lane_ex1.toml", "fem", "fem.element_size", 0.4, ["fem.max_iterations = 1000"]),
+    ("slope_one_crack.toml", "sph", "sph.dx", 0.0666666666666667, ["strength_reduction.tolerance = 0.01"]),
+    ("slope_one_crack.toml", "fem", "fem.element_size", 0.025, ["strength_reduction.tolerance = 0.01"]),
+]
+# --report: the comparison campaign's cases (run.sh: minutes, not the 40 of the FEM above): the
+# FEM at h 0.5 and 0.1 with the scenes' Newton ceiling, 0.025 and 0.075 from its converged FOS.
+REPORT = [
     ("griffiths_lane_ex1.toml", "sph", "sph.dx", 0.5, []),
     ("griffiths_lane_ex1.toml", "fem", "fem.element_size", 0.5, []),
-    ("slope_one_crack.toml", "sph", "sph.dx", 0.08, ["strength_reduction.tolerance = 0.01"]),
+    ("slope_one_crack.toml", "sph", "sph.dx", 0.0666666666666667, ["strength_reduction.tolerance = 0.01"]),
     ("slope_one_crack.toml", "fem", "fem.element_size", 0.1, ["strength_reduction.tolerance = 0.01"]),
 ]
 QUICK = [
@@ -147,6 +164,7 @@ def main():
     ap.add_argument("--build", default=os.path.join(SRC, "build"))
     ap.add_argument("--out", required=True)
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--report", action="store_true", help="the comparison campaign's cheaper cases")
     ap.add_argument("--label", default="")
     ap.add_argument("--variant", action="append", default=[], help="NAME=ARGS, extra slope-sph fos arguments")
     ap.add_argument("--only", help="scene name prefix, e.g. griffiths or slope_one")
@@ -159,7 +177,7 @@ def main():
     converged = dict(CONVERGED)
     if a.studies:
         converged.update(studies_converged(a.studies))
-    cases = QUICK if a.quick else FULL
+    cases = QUICK if a.quick else REPORT if a.report else CONVERGED_CASES
     if a.case:
         cases = []
         for c in a.case:
@@ -185,7 +203,8 @@ def main():
              if r.get("scene") == scene and r["exit_code"] == 0 and not r["variant"]}
         if "sph" in w and "fem" in w:
             ratios[scene] = w["sph"] / w["fem"]
-    doc = {"schema": "slope-time-to-fos/1", "label": a.label, "quick": a.quick, "tolerance": a.tolerance,
+    doc = {"schema": "slope-time-to-fos/1", "label": a.label, "quick": a.quick,
+           "cases_set": "quick" if a.quick else "report" if a.report else "converged", "tolerance": a.tolerance,
            "cores": os.cpu_count(), "variants": a.variant,
            "note": "wall times of one invocation, solvers run back to back; slope-sph runs its SRF runs one "
                    "per core, slope-fem as it runs by default",

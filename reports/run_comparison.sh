@@ -184,7 +184,7 @@ finish_steps
 if [ $bench -eq 1 ]; then
   ttf=(/usr/bin/python3 "$src/benchmarks/time_to_fos.py" --build "$build" --out @OUT)
   # Full: also the search as it was before the creep criterion (docs/fos.md), for comparison.
-  if [ $quick -eq 1 ]; then ttf+=(--quick); else ttf+=(--variant "before=--criterion threshold --equal-spacing"); fi
+  if [ $quick -eq 1 ]; then ttf+=(--quick); else ttf+=(--report --variant "before=--criterion threshold --equal-spacing"); fi
   step time_to_fos bench -- "${ttf[@]}"
 fi
 
