@@ -58,48 +58,49 @@ void FreeSlipGhosts::generate(Particles& p, double skin) const {
   refresh(p);
 }
 
-void FreeSlipGhosts::refresh(Particles& p) const {
+void FreeSlipGhosts::refresh(Particles& p, const WorkPartition& part) const {
   const size_t n = p.size();
-#pragma omp parallel for schedule(static) num_threads(team_size()) if (parallel(n))
-  for (size_t g = 0; g < n; ++g) {
-    if (p.kind[g] != Kind::ghost) continue;
-    const size_t i = static_cast<size_t>(p.source[g]);
-    const MirrorLine& m = lines_[static_cast<size_t>(p.wall[g])];
-    const double rx = p.x[i] - m.ax, ry = p.y[i] - m.ay;
-    const double d = rx * m.nx + ry * m.ny;  // distance into the material
-    const double s = rx * m.tx + ry * m.ty;
-    p.x[g] = p.x[i] - 2.0 * d * m.nx;
-    p.y[g] = p.y[i] - 2.0 * d * m.ny;
-    const bool in_band = d >= 0.0 && d < range_ && s >= -margin_ && s <= m.length + margin_;
-    // Reflection M = I - 2 n n.
-    const double mxx = 1.0 - 2.0 * m.nx * m.nx, myy = 1.0 - 2.0 * m.ny * m.ny;
-    const double mxy = -2.0 * m.nx * m.ny;
-    const double vx = p.vx[i], vy = p.vy[i];
-    p.vx[g] = mxx * vx + mxy * vy;
-    p.vy[g] = mxy * vx + myy * vy;
-    // sigma' = M sigma M (M symmetric).
-    const double sxx = p.sxx[i], syy = p.syy[i], sxy = p.sxy[i];
-    const double axx = mxx * sxx + mxy * sxy, axy = mxx * sxy + mxy * syy;
-    const double ayx = mxy * sxx + myy * sxy, ayy = mxy * sxy + myy * syy;
-    p.sxx[g] = axx * mxx + axy * mxy;
-    p.sxy[g] = axx * mxy + axy * myy;
-    p.syy[g] = ayx * mxy + ayy * myy;
-    p.szz[g] = p.szz[i];
-    // Kernel-gradient correction C' = M C M (the mirrored support has M_G = M M_i M); C is not
-    // symmetric. Zero (unset) without the correction.
-    const double cxx = p.cxx[i], cxy = p.cxy[i], cyx = p.cyx[i], cyy = p.cyy[i];
-    const double bxx = mxx * cxx + mxy * cyx, bxy = mxx * cxy + mxy * cyy;
-    const double byx = mxy * cxx + myy * cyx, byy = mxy * cxy + myy * cyy;
-    p.cxx[g] = bxx * mxx + bxy * mxy;
-    p.cxy[g] = bxx * mxy + bxy * myy;
-    p.cyx[g] = byx * mxx + byy * mxy;
-    p.cyy[g] = byx * mxy + byy * myy;
-    p.rho[g] = p.rho[i];
-    p.mass[g] = in_band ? p.mass[i] : 0.0;
-    p.state[g] = p.state[i];
-    p.cracked[g] = p.cracked[i];
-    p.eps_p[g] = p.eps_p[i];
-  }
+  for_each_block(part, n, [&](size_t first, size_t last) {
+    for (size_t g = first; g < last; ++g) {
+      if (p.kind[g] != Kind::ghost) continue;
+      const size_t i = static_cast<size_t>(p.source[g]);
+      const MirrorLine& m = lines_[static_cast<size_t>(p.wall[g])];
+      const double rx = p.x[i] - m.ax, ry = p.y[i] - m.ay;
+      const double d = rx * m.nx + ry * m.ny;  // distance into the material
+      const double s = rx * m.tx + ry * m.ty;
+      p.x[g] = p.x[i] - 2.0 * d * m.nx;
+      p.y[g] = p.y[i] - 2.0 * d * m.ny;
+      const bool in_band = d >= 0.0 && d < range_ && s >= -margin_ && s <= m.length + margin_;
+      // Reflection M = I - 2 n n.
+      const double mxx = 1.0 - 2.0 * m.nx * m.nx, myy = 1.0 - 2.0 * m.ny * m.ny;
+      const double mxy = -2.0 * m.nx * m.ny;
+      const double vx = p.vx[i], vy = p.vy[i];
+      p.vx[g] = mxx * vx + mxy * vy;
+      p.vy[g] = mxy * vx + myy * vy;
+      // sigma' = M sigma M (M symmetric).
+      const double sxx = p.sxx[i], syy = p.syy[i], sxy = p.sxy[i];
+      const double axx = mxx * sxx + mxy * sxy, axy = mxx * sxy + mxy * syy;
+      const double ayx = mxy * sxx + myy * sxy, ayy = mxy * sxy + myy * syy;
+      p.sxx[g] = axx * mxx + axy * mxy;
+      p.sxy[g] = axx * mxy + axy * myy;
+      p.syy[g] = ayx * mxy + ayy * myy;
+      p.szz[g] = p.szz[i];
+      // Kernel-gradient correction C' = M C M (the mirrored support has M_G = M M_i M); C is not
+      // symmetric. Zero (unset) without the correction.
+      const double cxx = p.cxx[i], cxy = p.cxy[i], cyx = p.cyx[i], cyy = p.cyy[i];
+      const double bxx = mxx * cxx + mxy * cyx, bxy = mxx * cxy + mxy * cyy;
+      const double byx = mxy * cxx + myy * cyx, byy = mxy * cxy + myy * cyy;
+      p.cxx[g] = bxx * mxx + bxy * mxy;
+      p.cxy[g] = bxx * mxy + bxy * myy;
+      p.cyx[g] = byx * mxx + byy * mxy;
+      p.cyy[g] = byx * mxy + byy * myy;
+      p.rho[g] = p.rho[i];
+      p.mass[g] = in_band ? p.mass[i] : 0.0;
+      p.state[g] = p.state[i];
+      p.cracked[g] = p.cracked[i];
+      p.eps_p[g] = p.eps_p[i];
+    }
+  });
 }
 
 }  // namespace sph

@@ -100,7 +100,9 @@ public:
   // Mirrors the position and copies the mirrored state (velocity, stress, density, plastic
   // state, kernel-gradient correction) from the sources; a ghost whose source is outside the
   // unwidened band gets mass zero.
-  void refresh(Particles& p) const;
+  void refresh(Particles& p) const { refresh(p, WorkPartition{}); }
+  // The same over the blocks of `part` (the step's: VerletList::step_work()).
+  void refresh(Particles& p, const WorkPartition& part) const;
 
 private:
   std::vector<MirrorLine> lines_;

@@ -80,14 +80,15 @@ void compute_kinematics(Particles& p, const VerletList& list, const PairGradient
   const size_t n = p.size();
   const bool pf = prm.plastic_factor;
   p.vol.resize(n);
-#pragma omp parallel for schedule(static) num_threads(team_size()) if (parallel(n))
-  for (size_t i = 0; i < n; ++i) p.vol[i] = p.mass[i] / p.rho[i];
+  for_each_block(list.step_work(), n, [&](size_t first, size_t last) {
+    for (size_t i = first; i < last; ++i) p.vol[i] = p.mass[i] / p.rho[i];
+  });
   const uint32_t* nb = list.neighbours();
   const double *gx = g.gx.data(), *gy = g.gy.data();
   const double *x = p.x.data(), *y = p.y.data(), *vx = p.vx.data(), *vy = p.vy.data();
   const double *vl = p.vol.data(), *ms = p.mass.data();
   const uint8_t* cr = p.cracked.data();
-  for_each_block(list.pair_work(), n, [&](size_t first, size_t last) {
+  for_each_block(list.step_work(), n, [&](size_t first, size_t last) {
     for (size_t i = first; i < last; ++i) {
       // With the correction the dummies get their C here too (their L is not needed); an
       // unreachable dummy has an empty row, hence C = I (never read).
@@ -170,7 +171,11 @@ struct StressOverRho2 {
   std::vector<uint8_t> compressed;    // in-plane mean stress < 0
   std::vector<double> rxx, ryy, rxy;  // artificial stress R (empty when off)
   std::vector<double> sxx, sxy, syx, syy;  // S = (sigma / rho^2) C (empty without the correction)
-  void compute(const Particles& p, double art_stress_eps, bool corrected = false);
+  // Over the blocks of `part` (the step's: VerletList::step_work()), or over equal blocks.
+  void compute(const Particles& p, double art_stress_eps, bool corrected, const WorkPartition& part);
+  void compute(const Particles& p, double art_stress_eps, bool corrected = false) {
+    compute(p, art_stress_eps, corrected, WorkPartition{});
+  }
 };
 
 namespace detail {
@@ -197,7 +202,7 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
   const double *Rxx = A.rxx.data(), *Ryy = A.ryy.data(), *Rxy = A.rxy.data();
   const uint8_t *cr = p.cracked.data(), *comp = A.compressed.data();
   const Kind* kd = p.kind.data();
-  for_each_block(list.pair_work(), n, [&](size_t first, size_t last) {
+  for_each_block(list.step_work(), n, [&](size_t first, size_t last) {
     for (size_t i = first; i < last; ++i) {
       if (kd[i] != Kind::real) continue;
       const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], rhoi = rho[i];

@@ -38,7 +38,7 @@ struct PairGradients {
     const double* y = p.y.data();
     double* gxe = gx.data();
     double* gye = gy.data();
-    for_each_block(list.pair_work(), n, [&](size_t first, size_t last) {
+    for_each_block(list.step_work(), n, [&](size_t first, size_t last) {
       for (size_t i = first; i < last; ++i) {
         if (p.kind[i] != Kind::real && !(rows_of_dummies && p.kind[i] == Kind::dummy)) continue;
         const double xi = x[i], yi = y[i];
@@ -57,7 +57,7 @@ struct PairGradients {
     });
     // The mirrored entries (real pairs only, whose rows were all evaluated above).
     const uint32_t* partner = list.partners();
-    for_each_block(list.pair_work(), n, [&](size_t first, size_t last) {
+    for_each_block(list.step_work(), n, [&](size_t first, size_t last) {
       for (size_t i = first; i < last; ++i) {
         const uint32_t b = list.mirror_begin(i), e = list.end(i);
 #pragma omp simd

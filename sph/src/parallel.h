@@ -10,8 +10,10 @@
 // The split: a WorkPartition cuts the particle range [0, n) into one contiguous block per
 // thread, of equal work by a weight per particle (the Verlet list sets them at every build:
 // verlet_list.h). Thread t of a team of T takes the block
-//   [ lower_bound(P, t W / T), lower_bound(P, (t + 1) W / T) ),  P_i = w_0 + ... + w_{i-1},
-// W = P_n, in every loop of the step. The loops of a step therefore find the particles they
+//   [ lower_bound(P, S_t W), lower_bound(P, S_{t+1} W) ),  P_i = w_0 + ... + w_{i-1},
+// W = P_n, in every loop of the step, S_t = t / T corrected step by step by the threads'
+// measured speed (rebalance), so that the blocks take equal time where the weights do not
+// predict the cost exactly. The loops of a step therefore find the particles they
 // read in the cache of the core that wrote them in the loop before (the particles are sorted
 // by cell, so a block is a strip of the domain, and only the pairs across its edge read the
 // other core's data). Chunks handed out dynamically move most particles between the cores
@@ -37,10 +39,11 @@ void set_team_size(int threads);
 // Whether a loop over n particles runs in parallel.
 inline bool parallel(std::size_t n) { return n >= kMinParallelParticles; }
 
-// Contiguous blocks of equal work over the particles, one per thread of a team.
+// Contiguous blocks of equal work over the particles, one per thread of a team, the shares
+// corrected by the threads' measured speed.
 class WorkPartition {
 public:
-  // Weights w_i >= 0 of the particles 0 .. n - 1 (weight(i) returns w_i).
+  // Weights w_i >= 0 of the particles 0 .. n - 1 (weight(i) returns w_i). Keeps the shares.
   template <typename Weight>
   void assign(std::size_t n, Weight&& weight) {
     prefix_.resize(n + 1);
@@ -48,22 +51,45 @@ public:
     for (std::size_t i = 0; i < n; ++i) prefix_[i + 1] = prefix_[i] + weight(i);
   }
   std::size_t size() const { return prefix_.empty() ? 0 : prefix_.size() - 1; }
-  // Block [first, second) of thread t (0 <= t < team) over n particles. Where the partition was
+  // Block [first, second) of thread t (0 <= t < team) over n particles: the particles whose
+  // prefix of weight lies in [S_t W, S_{t+1} W), S_t the sum of the shares of threads before t
+  // (t / team until rebalance() has measured a team of this size). Where the partition was
   // assigned for another n (or all weights are zero), the blocks are of equal length.
   std::pair<std::size_t, std::size_t> block(int t, int team, std::size_t n) const;
 
+  // Measurement (for_each_block): thread t of `team` spent `seconds` on its block. Each thread
+  // writes only its own slot; begin_measurement(team) sizes the slots before the region.
+  void begin_measurement(int team) const;
+  void record(int t, double seconds, std::size_t first, std::size_t last) const;
+  // Moves the shares of the measured team towards equal times: thread t's speed is
+  // v_t = (work done) / (time taken) over the loops measured since the last call, the new share
+  // v_t / sum v, of which kGain is taken (the rest keeps the old share: one step's times carry
+  // the operating system's noise). Then clears the measurements.
+  void rebalance();
+  // The share of thread t of a team of `team` (t / team where not measured).
+  double share(int t, int team) const;
+  static constexpr double kGain = 0.25;
+
 private:
   std::vector<std::uint64_t> prefix_;
+  std::vector<double> share_;  // of a team of share_.size() threads; empty: equal blocks
+  mutable std::vector<double> seconds_, work_;
+  std::vector<double> speed_;  // scratch of rebalance()
 };
 
 // Calls body(first, last) once per thread of the team, over its block of [0, n), in parallel
-// when parallel(n) (else once, over all of it).
+// when parallel(n) (else once, over all of it), and records each thread's time in `part`.
 template <typename Body>
 void for_each_block(const WorkPartition& part, std::size_t n, Body&& body) {
-#pragma omp parallel num_threads(team_size()) if (parallel(n))
+  const int team = parallel(n) ? team_size() : 1;
+  part.begin_measurement(team);
+#pragma omp parallel num_threads(team) if (team > 1)
   {
-    const auto [first, last] = part.block(omp_get_thread_num(), omp_get_num_threads(), n);
+    const int t = omp_get_thread_num();
+    const auto [first, last] = part.block(t, omp_get_num_threads(), n);
+    const double start = omp_get_wtime();
     body(first, last);
+    part.record(t, omp_get_wtime() - start, first, last);
   }
 }
 

@@ -67,7 +67,7 @@ void SphSolver::evaluate_body_force() {
 
 void SphSolver::add_body_force() {
   const size_t n = p_.size();
-  for_each_block(verlet_->particle_work(), n, [&](size_t first, size_t last) {
+  for_each_block(verlet_->step_work(), n, [&](size_t first, size_t last) {
     for (size_t i = first; i < last; ++i) {
       if (p_.kind[i] != Kind::real) continue;
       p_.ax[i] += body_x_[p_.id[i]];
@@ -172,7 +172,7 @@ void SphSolver::update_neighbours() {
   if (verlet_->rows() != p_.size() || verlet_->needs_rebuild(p_))
     rebuild_neighbours();
   else if (!ghosts_->empty())
-    ghosts_->refresh(p_);
+    ghosts_->refresh(p_, verlet_->step_work());
 }
 
 double SphSolver::next_time_step() const {
@@ -188,7 +188,7 @@ void SphSolver::update_stress(double dt) {
   const DruckerPrager* dp = dp_.get();
   const ElasticModuli m = moduli_;
   const double crack_strain = scene_.sph.plastic_factor_strain;
-  for_each_block(verlet_->particle_work(), n, [&](size_t first, size_t last) {
+  for_each_block(verlet_->step_work(), n, [&](size_t first, size_t last) {
     for (size_t i = first; i < last; ++i) {
       if (p_.kind[i] != Kind::real) continue;
       const Stress s{p_.sxx[i], p_.syy[i], p_.sxy[i], p_.szz[i]};
@@ -235,9 +235,10 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
     dummies_->update_stress(p_, *verlet_, kernel);
   else
     dummies_->update_stress(p_, *verlet_, kernel, body_x_.data(), body_y_.data());
-  if (!ghosts_->empty()) ghosts_->refresh(p_);
+  if (!ghosts_->empty()) ghosts_->refresh(p_, verlet_->step_work());
   // 5. momentum
-  stress_over_rho2_.compute(p_, params_.art_stress_eps, params_.kernel_correction);
+  stress_over_rho2_.compute(p_, params_.art_stress_eps, params_.kernel_correction,
+                            verlet_->step_work());
   compute_acceleration(p_, *verlet_, gradients_, kernel, params_, stress_over_rho2_);
   if (!body_x_.empty()) add_body_force();
   // 6. integrate (symplectic Euler: kick with the new stress, then drift)
@@ -247,7 +248,7 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
 #pragma omp parallel reduction(max : vmax2, amax2, bad) num_threads(team_size()) if (parallel(n))
   {
     const auto [first, last] =
-        verlet_->particle_work().block(omp_get_thread_num(), omp_get_num_threads(), n);
+        verlet_->step_work().block(omp_get_thread_num(), omp_get_num_threads(), n);
     for (size_t i = first; i < last; ++i) {
       if (p_.kind[i] != Kind::real) continue;
       p_.vx[i] += dt * p_.ax[i];
@@ -268,6 +269,7 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
         << " at (" << p_.x[i] << ", " << p_.y[i] << ") has a non-finite velocity or stress";
     throw Diverged(msg.str());
   }
+  verlet_->rebalance_work();
   time_ += dt;
   ++steps_;
   last_ = {dt, std::sqrt(vmax2), std::sqrt(amax2)};

@@ -130,10 +130,9 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
     }
   }
   cut_entries_ = cut_entries;
-  pair_work_.assign(n, [&](size_t i) -> uint64_t {
+  step_work_.assign(n, [&](size_t i) -> uint64_t {
     return p.kind[i] == Kind::real ? kParticleCost + row_count_[i] : 0;
   });
-  particle_work_.assign(n, [&](size_t i) -> uint64_t { return p.kind[i] == Kind::real; });
   dummy_work_.assign(n, [&](size_t i) -> uint64_t {
     return p.kind[i] == Kind::dummy ? row_count_[i] : 0;
   });
@@ -146,7 +145,7 @@ bool VerletList::needs_rebuild(const Particles& p) const {
   int far = 0;
 #pragma omp parallel reduction(max : far) num_threads(team_size()) if (parallel(n))
   {
-    const auto [first, last] = particle_work_.block(omp_get_thread_num(), omp_get_num_threads(), n);
+    const auto [first, last] = step_work_.block(omp_get_thread_num(), omp_get_num_threads(), n);
     for (size_t i = first; i < last; ++i) {
       if (p.kind[i] != Kind::real) continue;
       const double dx = p.x[i] - p.xr[i], dy = p.y[i] - p.yr[i];

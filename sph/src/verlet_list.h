@@ -30,12 +30,15 @@
 // the number of threads.
 // Work partitions (parallel.h), set at every build, by which the step's loops split the
 // particles between threads:
-//  - pair_work(): the pair passes over the real particles' rows, weight
-//    kParticleCost + the row's length of a real particle (the per-particle work of a pass,
-//    as many pair entries' worth), 0 for the others;
-//  - particle_work(): the per-particle loops over real particles (stress update, time
-//    integration), weight 1 per real particle;
-//  - dummy_work(): the dummies' stress interpolation, weight the row's length of a dummy.
+//  - step_work(): every loop of the step but one (the pair passes, the stress update, the
+//    time integration, the ghosts' refresh), weight kParticleCost + the row's length of a
+//    real particle (its per-particle work, as many pair entries' worth), 0 for the others:
+//    one partition, so that each particle stays on one core through the step (separate
+//    blocks balanced for the per-particle loops moved the particles between the two split
+//    points from core to core twice a step);
+//  - dummy_work(): the dummies' stress interpolation, weight the row's length of a dummy;
+// their shares follow the threads' measured speed (rebalance_work), which the weights alone
+// do not predict (pairs with dummies and ghosts, plastic particles cost more).
 #pragma once
 
 #include "cell_list.h"
@@ -89,9 +92,14 @@ public:
 
   // Per-particle work of a pass over a real particle, in pair entries.
   static constexpr std::uint64_t kParticleCost = 4;
-  const WorkPartition& pair_work() const { return pair_work_; }
-  const WorkPartition& particle_work() const { return particle_work_; }
+  const WorkPartition& step_work() const { return step_work_; }
   const WorkPartition& dummy_work() const { return dummy_work_; }
+  // Corrects the two partitions' shares by the threads' times in the loops since the last
+  // call (WorkPartition::rebalance); the solver calls it once per step.
+  void rebalance_work() {
+    step_work_.rebalance();
+    dummy_work_.rebalance();
+  }
 
 private:
   double xmin_, ymin_, support_, skin_, inv_cell_;
@@ -102,7 +110,7 @@ private:
   size_t builds_ = 0, reachable_dummies_ = 0, unreachable_dummies_ = 0, cut_entries_ = 0;
   CrackFaces faces_;
   std::vector<uint8_t> near_crack_;
-  WorkPartition pair_work_, particle_work_, dummy_work_;  // by particle: X within the radius of a centre line
+  WorkPartition step_work_, dummy_work_;  // by particle: X within the radius of a centre line
   void bin(const std::vector<double>& x, const std::vector<double>& y);
   // Visits the candidates of a point: particles in the 5 x 5 cells around it.
   template <typename F>

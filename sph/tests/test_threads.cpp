@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -129,6 +130,36 @@ TEST(WorkPartition, BlocksAreContiguousAndOfEqualWork) {
   sph::WorkPartition zeros;
   zeros.assign(8, [](size_t) { return 0; });
   EXPECT_EQ(zeros.block(0, 2, 8), (std::pair<size_t, size_t>{0, 4}));
+}
+
+// rebalance(): a thread that needs twice the time per unit of work gets half the share of the
+// other, approached by the gain 1/4 per call (the model machine's times are exact here).
+TEST(WorkPartition, SharesFollowTheMeasuredSpeed) {
+  const size_t n = 10000;
+  sph::WorkPartition part;
+  part.assign(n, [](size_t) { return 1; });
+  EXPECT_DOUBLE_EQ(part.share(0, 2), 0.5);
+  for (int step = 0; step < 40; ++step) {
+    part.begin_measurement(2);
+    for (int t = 0; t < 2; ++t) {
+      const auto [first, last] = part.block(t, 2, n);
+      const double cost_per_particle = t == 0 ? 1e-9 : 2e-9;
+      part.record(t, cost_per_particle * static_cast<double>(last - first), first, last);
+    }
+    part.rebalance();
+  }
+  std::printf("shares after 40 steps: %.4f %.4f\n", part.share(0, 2), part.share(1, 2));
+  EXPECT_NEAR(part.share(0, 2), 2.0 / 3.0, 1e-3);
+  const auto [first, last] = part.block(0, 2, n);
+  EXPECT_EQ(first, 0u);
+  EXPECT_NEAR(static_cast<double>(last), 2.0 / 3.0 * n, 2.0);
+  // A team of another size is not affected: equal blocks until measured.
+  EXPECT_DOUBLE_EQ(part.share(1, 3), 1.0 / 3.0);
+  // A step on one thread leaves the shares of two as they were.
+  part.begin_measurement(1);
+  part.record(0, 1e-3, 0, n);
+  part.rebalance();
+  EXPECT_NEAR(part.share(0, 2), 2.0 / 3.0, 1e-3);
 }
 
 }  // namespace
