@@ -35,6 +35,9 @@
 //                        any kind (operator new/delete are counted in this binary)
 //   peak_bytes_per_particle  the heap's peak during one step, per particle
 //   soa_bytes_per_particle   the Particles arrays alone (capacity), per particle
+//   rebuilds             neighbour-list rebuilds in the timed steps of a repetition
+//   full_team            fraction of the timed steps that the thread governor ran on the full
+//                        team (0 on one thread)
 // At the end a table prints ns per particle-step against size and the 2-thread speed-up.
 #include "bench_common.h"
 #include "omp_environment.h"
@@ -119,7 +122,13 @@ void BM_Step(benchmark::State& st, bool yielding, bool corrected) {
       for (int k = 0; k < settle_steps(n_target); ++k) s.step();
       c.threads = static_cast<int>(st.range(1));
     }
+    const long full_before = s.governor().steps_on_full(), one_before = s.governor().steps_on_one();
+    const size_t builds_before = s.neighbour_list().builds();
     for (auto _ : st) benchmark::DoNotOptimize(s.step());
+    st.counters["rebuilds"] = static_cast<double>(s.neighbour_list().builds() - builds_before);
+    const double full = static_cast<double>(s.governor().steps_on_full() - full_before);
+    const double one = static_cast<double>(s.governor().steps_on_one() - one_before);
+    st.counters["full_team"] = full + one > 0 ? full / (full + one) : 0.0;
   } catch (const std::exception& e) {
     st.SkipWithError(e.what());
     return;
