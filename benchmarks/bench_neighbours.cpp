@@ -219,16 +219,25 @@ void BM_VerletStep(benchmark::State& st) {
   sph::Particles p = particle_set(n).p;
   sph::CellList cells = lattice_bins(n);
   sph::VerletList list = lattice_list(n);
-  rebuild(p, cells, list);
-  // A fixed random direction per particle (by id: the sort reorders the particles).
-  std::vector<double> ux(n), uy(n);
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI);
-  for (size_t i = 0; i < n; ++i) {
-    const double a = angle(rng);
-    ux[i] = std::cos(a);
-    uy[i] = std::sin(a);
+  // A fixed random direction per particle, held in its velocity field so that the sort at
+  // every rebuild carries it along and the move reads it in particle order (looking it up by
+  // id gathered from all over memory: at 1e6 particles that cost the step more than the
+  // list's own work).
+  {
+    std::vector<double> ux(n), uy(n);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI);
+    for (size_t i = 0; i < n; ++i) {
+      const double a = angle(rng);
+      ux[i] = std::cos(a);
+      uy[i] = std::sin(a);
+    }
+    for (size_t i = 0; i < n; ++i) {
+      p.vx[i] = ux[p.id[i]];
+      p.vy[i] = uy[p.id[i]];
+    }
   }
+  rebuild(p, cells, list);
   const double delta = 1.01 * 0.5 * kSkin / static_cast<double>(K);
   const size_t builds_before = list.builds();
   long step = 0;
@@ -236,8 +245,8 @@ void BM_VerletStep(benchmark::State& st) {
   for (auto _ : st) {
     const double sign = (step++ / K) % 2 == 0 ? 1.0 : -1.0;
     for (size_t i = 0; i < n; ++i) {
-      p.x[i] += sign * delta * ux[p.id[i]];
-      p.y[i] += sign * delta * uy[p.id[i]];
+      p.x[i] += sign * delta * p.vx[i];
+      p.y[i] += sign * delta * p.vy[i];
     }
     if (list.needs_rebuild(p)) rebuild(p, cells, list);
     pairs = verlet_count(p, list);
