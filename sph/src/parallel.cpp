@@ -59,7 +59,7 @@ void WorkPartition::rebalance() {
   const std::size_t T = seconds_.size();
   bool usable = T > 1;
   double speed_sum = 0.0;
-  std::vector<double>& speed = speed_;
+  std::vector<double>& speed = speed_;  // scratch kept between calls
   speed.assign(T, 0.0);
   for (std::size_t t = 0; usable && t < T; ++t) {
     if (!(seconds_[t] > 0.0) || !(work_[t] > 0.0)) usable = false;
@@ -70,8 +70,8 @@ void WorkPartition::rebalance() {
     if (share_.size() != T) share_.assign(T, 1.0 / static_cast<double>(T));
     double sum = 0.0;
     for (std::size_t t = 0; t < T; ++t) {
-      // Bounded to [1/(4T), 4/T] of the whole so that one bad measurement cannot starve a thread.
-      const double target = std::clamp(speed[t] / speed_sum, 0.25 / T, 4.0 / T);
+      // At least 1/(4T) of the whole, so that one bad measurement cannot starve a thread.
+      const double target = std::max(speed[t] / speed_sum, 0.25 / static_cast<double>(T));
       share_[t] = (1.0 - kGain) * share_[t] + kGain * target;
       sum += share_[t];
     }

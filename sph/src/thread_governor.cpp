@@ -15,10 +15,9 @@ ThreadGovernor::ThreadGovernor() {
 }
 
 double ThreadGovernor::Samples::typical() const {
-  const int n = std::min(count, kSamples);
-  if (n == 0) return -1.0;
-  if (n == 1) return t[0];
-  if (n == 2) return 0.5 * (t[0] + t[1]);
+  if (count == 0) return -1.0;
+  if (count == 1) return t[0];
+  if (count == 2) return 0.5 * (t[0] + t[1]);
   return std::max(std::min(t[0], t[1]), std::min(std::max(t[0], t[1]), t[2]));  // median of 3
 }
 
@@ -35,7 +34,7 @@ int ThreadGovernor::begin_step() {
   if (!adaptive_ || full_ <= 1) return team_ = full_;
   int want = 1;
   if (steps_ < kProbe) {
-    want = 1;
+    // the first probe: one thread
   } else if (steps_ < 2 * kProbe) {
     want = full_;
   } else if (const int best = preferred(); best == 0) {
@@ -48,9 +47,9 @@ int ThreadGovernor::begin_step() {
     }
     want = probing_ > 0 ? (best == 1 ? full_ : 1) : best;
   }
-  // From one thread to the full team only where the machine has the cores free: a probe of
-  // the team while another process holds a core costs tens of steps (the busy core's thread
-  // waits for its time slice at every loop), more than the run would gain.
+  // From one thread to the full team only where the machine has the cores free: while another
+  // process holds a core, the team's thread on it waits for its time slice at every loop, and
+  // the probes alone kept 2-thread runs of the three-crack slope at 0.95 of one thread.
   if (want > 1 && last_team_ == 1 && !room_for_team()) {
     want = 1;
     if (probing_ > 0) {

@@ -37,6 +37,8 @@
 // team), for measurements.
 #pragma once
 
+#include <algorithm>
+
 namespace sph {
 
 // Tasks runnable on the machine now, the caller included, and its CPUs; {0, 0}: unknown.
@@ -82,11 +84,16 @@ private:
   int team_ = 1;                  // team of the step in progress
   int last_team_ = 0;             // team of the step before it (0: none yet)
   int full_ = 1;                  // the full team of the step in progress
-  // The last kSamples step times of each team (s), newest at [count % kSamples].
+  // The last kSamples step times of each team (s), a ring.
   struct Samples {
     double t[kSamples] = {};
-    int count = 0;
-    void add(double seconds) { t[count++ % kSamples] = seconds; }
+    int count = 0;  // samples held, at most kSamples
+    int next = 0;   // slot of the next sample (the oldest once full)
+    void add(double seconds) {
+      t[next] = seconds;
+      next = (next + 1) % kSamples;
+      count = std::min(count + 1, kSamples);
+    }
     double typical() const;  // median (mean of two); < 0 when empty
   };
   Samples one_, full_team_;

@@ -109,8 +109,8 @@ private:
   std::vector<uint32_t> row_count_, own_count_;
   size_t builds_ = 0, reachable_dummies_ = 0, unreachable_dummies_ = 0, cut_entries_ = 0;
   CrackFaces faces_;
-  std::vector<uint8_t> near_crack_;
-  WorkPartition step_work_, dummy_work_;  // by particle: X within the radius of a centre line
+  std::vector<uint8_t> near_crack_;  // by particle: X within the radius of a centre line
+  WorkPartition step_work_, dummy_work_;
   void bin(const std::vector<double>& x, const std::vector<double>& y);
   // Visits the candidates of a point: particles in the 5 x 5 cells around it.
   template <typename F>

@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <unistd.h>
+
 namespace {
 
 sph::MachineLoad idle_machine() { return {1, 2}; }    // this thread alone on 2 CPUs
@@ -117,13 +119,15 @@ TEST_F(ThreadGovernorTest, FullTeamIsNotTriedWhileTheMachineIsBusy) {
   EXPECT_LT(full_team_share(m, 5000), 0.01);
 }
 
-// Reading the real machine's load gives a count that includes the caller.
+// Reading the real machine's load gives a count that includes the caller, on as many CPUs as
+// the system has online.
 TEST_F(ThreadGovernorTest, MachineLoadCountsTheCaller) {
+  if (std::FILE* f = std::fopen("/proc/stat", "r")) std::fclose(f);
+  else GTEST_SKIP() << "no /proc/stat";
   const sph::MachineLoad load = sph::read_machine_load();
-  if (load.cpus == 0) GTEST_SKIP() << "no /proc/stat";
   std::printf("runnable %d on %d CPUs\n", load.runnable, load.cpus);
   EXPECT_GE(load.runnable, 1);
-  EXPECT_GE(load.cpus, 1);
+  EXPECT_EQ(load.cpus, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
 }
 
 // SLOPE_ADAPTIVE_THREADS=0: always the full team.
