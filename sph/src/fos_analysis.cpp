@@ -38,7 +38,10 @@ struct Criterion {
   double settle_change;  // threshold criterion: delta change over a window that counts as converged
   double creep_exponent_fail;  // creep criterion: failed when n >= this
   double converged_change;     // creep criterion: u(t) - u(t/2) below this counts as n = 0
+  double arrest_from;          // arrest criterion: the convergence test from this time on (s)
+  double period;               // the fundamental period T1 (s)
   double t_settle, t_max, damping;
+  double local_damping;  // Cundall's alpha (SphSolver::set_local_damping)
 };
 
 // Linear interpolation of u at time t in the samples (t ascending).
@@ -76,6 +79,7 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
   solver.restore_state(*start.state);
   solver.set_strength_reduction(srf);
   solver.set_damping(c.damping);
+  solver.set_local_damping(c.local_damping);
   const double t_start = solver.time();
   // The feature point's position (one search of the particles by id per sample).
   auto feature = [&]() {
@@ -90,7 +94,10 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
   };
   std::vector<std::array<double, 2>> history{{0.0, normalised_distance(s, ux0, uy0)}};
   std::vector<std::array<double, 2>> u_history{{0.0, 0.0}};
-  const double sample = std::max(c.t_settle / 50.0, 1e-4);
+  // Samples of the feature point: 50 per t_settle; for the arrest criterion, whose t_settle
+  // is only a cap, 10 per period.
+  const double sample = std::max(
+      c.kind == FosCriterion::arrest ? 0.1 * c.period : c.t_settle / 50.0, 1e-4);
   double next_sample = sample;
   std::string verdict, reason;
   double exponent = NAN;
@@ -110,6 +117,22 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
         verdict = "failed";
         reason = "E|du|/(gamma H^2) exceeded delta_fail";
         break;
+      }
+      if (c.kind == FosCriterion::arrest) {
+        // Stable once the displacement has stopped: |u(t) - u(t/2)| below converged_change,
+        // from arrest_from on. At the cap t_settle, undecided: judged by the creep exponent.
+        const double change = u_history.back()[1] - value_at(u_history, 0.5 * t);
+        if (t >= c.arrest_from && std::abs(change) < c.converged_change) {
+          exponent = 0.0;
+          verdict = "stable";
+          reason = "displacement arrested";
+        } else if (t >= c.t_settle) {
+          exponent = creep_exponent(u_history, t, c.converged_change);
+          verdict = exponent >= c.creep_exponent_fail ? "failed" : "stable";
+          reason = verdict == "failed" ? "still moving at t_settle: creep exponent at or above creep_exponent_fail"
+                                       : "still moving at t_settle: creep exponent below creep_exponent_fail";
+        }
+        continue;
       }
       if (c.kind == FosCriterion::creep) {
         // Converged early (from t_settle / 2 on, |u(t) - u(t/2)| below converged_change):
@@ -167,16 +190,18 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
   }
   run.details = {{"reason", reason},
                  {"simulated_time", t_run},
-                 {"early_stop", t_run < (c.kind == FosCriterion::creep ? c.t_settle : c.t_max) - 1e-12},
+                 {"early_stop", t_run < (c.kind == FosCriterion::threshold ? c.t_max : c.t_settle) - 1e-12},
                  {"steps", steps},
                  {"final_displacement", {solver.particles().x[i] - ux0, solver.particles().y[i] - uy0}},
                  {"final_speed", std::hypot(solver.particles().vx[i], solver.particles().vy[i])},
                  {"history", history},
                  {"start_srf", std::isfinite(start.srf) ? nlohmann::json(start.srf) : nlohmann::json()}};
-  if (c.kind == FosCriterion::creep) {
+  if (c.kind != FosCriterion::threshold) {
     run.details["creep_exponent"] = std::isfinite(exponent) ? nlohmann::json(exponent) : nlohmann::json();
-    // The search's indicator (srf_search.h): n - creep_exponent_fail, where n was judged.
-    if (std::isfinite(exponent)) run.indicator = exponent - c.creep_exponent_fail;
+    // The search's indicator (srf_search.h): n - creep_exponent_fail, where n was judged (the
+    // arrest criterion gives none: its verdicts come from events, not from n).
+    if (c.kind == FosCriterion::creep && std::isfinite(exponent))
+      run.indicator = exponent - c.creep_exponent_fail;
   }
   run.wall_time_s = seconds_since(t0);
   if (end_state) *end_state = solver.save_state();
@@ -270,9 +295,12 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   c.creep_exponent_fail = opt.creep_exponent_fail;
   c.converged_change = opt.converged_change;
   const double period = 4.0 * H / geo.sound_speed();
+  c.period = period;
+  c.arrest_from = opt.arrest_from_periods * period;
   c.t_settle = opt.settle_periods * period;
-  c.t_max = c.kind == FosCriterion::creep ? c.t_settle : opt.max_over_settle * c.t_settle;
+  c.t_max = c.kind == FosCriterion::threshold ? opt.max_over_settle * c.t_settle : c.t_settle;
   c.damping = opt.damping_fraction * geo.critical_damping();
+  c.local_damping = opt.local_damping;
 
   slope::srm::SolverInfo info;
   info.solver = "sph";
@@ -281,7 +309,18 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   info.resolution = {{"dx", scene.sph.dx}, {"h", geo.smoothing_length()}, {"particles", geo.real_count()},
                      {"lattice_cover_m", {cover.cover_x, cover.cover_y}}, {"lattice_fits", cover.fits()}};
   // The criterion's own fields first, then those both criteria share.
-  if (c.kind == FosCriterion::creep)
+  if (c.kind == FosCriterion::arrest)
+    info.criterion = {
+        {"name", "arrest"},
+        {"text", "feature-point displacement u since the run's start, with Cundall's local damping: "
+                 "stable as soon as, from arrest_from on, |u(t) - u(t/2)| < converged_change (the "
+                 "slope has come to rest); failed as soon as delta = E|du|/(gamma H^2) since the "
+                 "geostatic state exceeds delta_fail (runaway); at t_settle (a cap), failed when "
+                 "n = log2(u(t)/u(t/2)) >= creep_exponent_fail, else stable"},
+        {"creep_exponent_fail", c.creep_exponent_fail},
+        {"converged_change", c.converged_change},
+        {"arrest_from_s", c.arrest_from}};
+  else if (c.kind == FosCriterion::creep)
     info.criterion = {
         {"name", "creep"},
         {"text", "creep exponent of the feature point's displacement u since the run's start, "
@@ -306,6 +345,7 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
                          {"t_max_s", c.t_max},
                          {"damping_per_s", c.damping},
                          {"damping_fraction_of_critical", opt.damping_fraction},
+                         {"local_damping", opt.local_damping},
                          {"warm_start", opt.warm_start},
                          {"interpolated_search", opt.interpolate_search}});
 

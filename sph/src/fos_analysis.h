@@ -30,7 +30,17 @@ namespace sph {
 // How one SRF run is judged (docs/fos.md): `creep` (default) by the creep exponent of the
 // feature point's displacement at t_settle, `threshold` by the displacement threshold and its
 // convergence over a window (the criterion before; kept for comparison).
-enum class FosCriterion { creep, threshold };
+// `arrest`: with Cundall's local damping, run until the displacement has stopped (stable) or
+// run away (failed), t_settle only a cap.
+enum class FosCriterion { creep, threshold, arrest };
+
+// The arrest criterion's defaults where its options are not given: no viscous damping,
+// Cundall's alpha 0.8 (the value of explicit finite-difference codes for static problems), a
+// cap of 160 periods (every run near the FOS decided before it in the measurements of
+// docs/fos.md).
+constexpr double kArrestDampingFraction = 0.0;
+constexpr double kArrestLocalDamping = 0.8;
+constexpr double kArrestSettlePeriods = 160.0;
 
 struct FosOptions {
   std::string out_dir;     // must exist; fos.json goes there
@@ -40,10 +50,12 @@ struct FosOptions {
                            // geostatic state of out_dir/fos_geostatic.bin
   FosCriterion criterion = FosCriterion::creep;
   double creep_exponent_fail = 0.5;  // creep: failed when log2(u(t)/u(t/2)) >= this at t_settle
-  double converged_change = 1e-3;    // creep: |u(t) - u(t/2)| below this (normalised) is converged
+  double converged_change = 1e-3;    // creep, arrest: |u(t) - u(t/2)| below this (normalised) is converged
+  double arrest_from_periods = 2.0;  // arrest: the convergence test starts after this many periods
   double delta_fail = 5.0;          // failure threshold on E |du| / (gamma H^2) (creep: runaway)
   double settle_fraction = 0.02;    // threshold: stable when the last window moved less than this * delta_fail
   double damping_fraction = 0.25;   // of critical damping, during the SRF runs
+  double local_damping = 0.0;       // Cundall's local damping alpha of the SRF runs (0: off)
   double settle_periods = 10.0;     // t_settle in fundamental periods
   double max_over_settle = 4.0;     // threshold: t_max / t_settle (creep: t_max = t_settle)
   bool interpolate_search = true;   // place bisection points by the runs' creep exponents

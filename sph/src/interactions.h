@@ -66,6 +66,7 @@ struct InteractionParams {
   bool plastic_factor = false;
   double gx = 0.0, gy = 0.0;
   double damping = 0.0;             // zeta, 1/s
+  double local_damping = 0.0;       // Cundall's local damping alpha (0: off), see the momentum pass
   bool wall_repulsion = false;      // untreated dummies
   double repulsion_D = 0.0, repulsion_r0 = 0.0;
   bool kernel_correction = false;   // Bonet-Lok corrected gradients (kernel_correction.h)
@@ -280,8 +281,19 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
           }
         }
       }
-      p.ax[i] = ax + prm.gx - prm.damping * vxi;
-      p.ay[i] = ay + prm.gy - prm.damping * vyi;
+      // The unbalanced force per unit mass f = (pair sums) + g, less the mass-proportional
+      // damping zeta v and Cundall's local damping alpha |f| sign(v) (per component: it
+      // takes a fraction alpha of the force away while the particle moves with it and adds it
+      // while it moves against it, so oscillations lose energy, while a steadily driven motion
+      // is not braked to a terminal velocity as zeta v brakes it).
+      const double fx = ax + prm.gx, fy = ay + prm.gy;
+      double lx = 0.0, ly = 0.0;
+      if (prm.local_damping > 0.0) {
+        lx = prm.local_damping * std::abs(fx) * static_cast<double>((vxi > 0.0) - (vxi < 0.0));
+        ly = prm.local_damping * std::abs(fy) * static_cast<double>((vyi > 0.0) - (vyi < 0.0));
+      }
+      p.ax[i] = fx - prm.damping * vxi - lx;
+      p.ay[i] = fy - prm.damping * vyi - ly;
     }
   });
 }

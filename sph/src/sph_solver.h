@@ -61,6 +61,9 @@ public:
 
   // Mass-proportional damping zeta (1/s) of the quasi-static geostatic stage; 0 switches it off.
   void set_damping(double zeta) { params_.damping = zeta; }
+  // Cundall's local (non-viscous) damping alpha in [0, 1) of the SRF runs: alpha |f| sign(v)
+  // taken from the unbalanced force f of every real particle, per component; 0 switches it off.
+  void set_local_damping(double alpha) { params_.local_damping = alpha; }
   // Critical damping of the fundamental vertical mode, 2 omega_1, omega_1 = pi c_p / (2 H).
   double critical_damping() const;
   // Strength reduction: c / srf, tan(phi) / srf (no effect on an elastic scene).

@@ -123,3 +123,48 @@ TEST(Kinematics, RigidMotionGivesPureSpinAndNoDensityChange) {
     EXPECT_EQ(b.p.lxx[i], 0.0);
   }
 }
+
+// Cundall's local damping, by hand: under a uniform stress the interior pair sums vanish and a
+// uniform velocity field gives no viscosity, so the unbalanced force per unit mass is gravity,
+// f = (0, -g). The damping takes alpha |f| sign(v) per component:
+//   moving down (v_y < 0, with f):   a_y = -g - alpha g (-1) = -(1 - alpha) g
+//   moving up   (v_y > 0, against f): a_y = -(1 + alpha) g
+//   at rest     (v_y = 0):            a_y = -g
+// and a_x stays at the (zero) pair sum whatever v_x.
+TEST(Momentum, LocalDampingTakesAlphaOfTheUnbalancedForceAgainstTheMotion) {
+  const double g = 9.81, alpha = 0.8;
+  for (const double vy : {-1.0, 1.0, 0.0}) {
+    Block b(0.0, 1);
+    for (size_t i = 0; i < b.p.size(); ++i) {
+      b.p.sxx[i] = -2e4;
+      b.p.syy[i] = -5e4;
+      b.p.sxy[i] = 1e4;
+      b.p.vx[i] = 0.5;
+      b.p.vy[i] = vy;
+    }
+    sph::CellList cells(-0.1, 1.4, -0.1, 1.4, 2 * b.h);
+    cells.sort(b.p);
+    sph::WendlandC2 k(b.h);
+    sph::StressOverRho2 A;
+    A.compute(b.p, 0.0);
+    sph::InteractionParams prm = params(b.h, b.dx);
+    prm.gy = -g;
+    prm.local_damping = alpha;
+    sph::compute_acceleration(b.p, cells, k, prm, A);
+    const double expected = vy < 0.0 ? -(1.0 - alpha) * g : vy > 0.0 ? -(1.0 + alpha) * g : -g;
+    const double lo = 2 * b.h, hi = b.n * b.dx - 2 * b.h;
+    double worst = 0.0, worst_x = 0.0;
+    size_t interior = 0;
+    for (size_t i = 0; i < b.p.size(); ++i) {
+      if (!(b.p.x[i] > lo && b.p.x[i] < hi && b.p.y[i] > lo && b.p.y[i] < hi)) continue;
+      ++interior;
+      worst = std::max(worst, std::abs(b.p.ay[i] - expected));
+      worst_x = std::max(worst_x, std::abs(b.p.ax[i]));
+    }
+    std::printf("v_y = %+.0f: a_y = %.6f expected (%zu interior particles), worst error %.2e, |a_x| <= %.2e\n",
+                vy, expected, interior, worst, worst_x);
+    ASSERT_GT(interior, 0u);
+    EXPECT_LT(worst, 1e-6 * g);
+    EXPECT_LT(worst_x, 1e-6 * g);
+  }
+}

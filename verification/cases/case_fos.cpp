@@ -2,6 +2,7 @@
 //   - Griffiths & Lane (1999) Example 1: SPH FOS within the published FE band [1.36, 1.42]
 //     widened by 0.06 below (SPH converges from below with refinement: docs/fos.md) and 0.03
 //     above, i.e. [1.30, 1.45].
+//     The same band for the arrest criterion (local damping, runs until at rest or run away).
 //   - The same slope by SPH (dx = 0.5 m) and by the FEM reference (run here, h = 0.5 m): FOS
 //     differ by at most 0.03, the accuracy goal at the suite's resolutions. A comparison of two
 //     solvers is only as tight as the sum of their discretisation errors: against their own
@@ -28,12 +29,19 @@ namespace {
 
 std::string scene_path(const std::string& name) { return std::string(SLOPE_SCENES) + "/" + name; }
 
-nlohmann::json sph_fos(const std::string& file, double dx) {
+// `arrest`: the arrest criterion with its defaults (fos_analysis.h) instead of the creep one.
+nlohmann::json sph_fos(const std::string& file, double dx, bool arrest = false) {
   std::ostringstream d;
   d << "sph.dx = " << dx;
   const slope::Scene scene = slope::read_scene(scene_path(file), {d.str()});
   sph::FosOptions opt;
   opt.quiet = true;
+  if (arrest) {
+    opt.criterion = sph::FosCriterion::arrest;
+    opt.damping_fraction = sph::kArrestDampingFraction;
+    opt.local_damping = sph::kArrestLocalDamping;
+    opt.settle_periods = sph::kArrestSettlePeriods;
+  }
   const nlohmann::json j = sph::run_factor_of_safety(scene, opt);
   const nlohmann::json& det = j["details"];
   std::printf("SPH %s at dx = %g: FOS %s, bracket %s, %zu SRF runs, %.1f s wall "
@@ -62,15 +70,16 @@ std::string resolution(double dx) {
   return r.str();
 }
 
-void check_griffiths_lane(double dx) {
-  const nlohmann::json j = sph_fos("griffiths_lane_ex1.toml", dx);
+void check_griffiths_lane(double dx, bool arrest = false) {
+  const nlohmann::json j = sph_fos("griffiths_lane_ex1.toml", dx, arrest);
   ASSERT_TRUE(j["bracketed"].get<bool>()) << j.value("message", "");
   EXPECT_LE(j["bracket"][1].get<double>() - j["bracket"][0].get<double>(), j["plan"]["tolerance"].get<double>() + 1e-9);
   namespace pub = slope::published;
   std::ostringstream ref;
   ref << "published: " << pub::griffiths_lane_fe_fos.source << " " << pub::griffiths_lane_fe_fos.value << "; "
       << pub::griffiths_lane_bishop_fos.source << " " << pub::griffiths_lane_bishop_fos.value;
-  verification::expect_record({"griffiths_lane_ex1_sph", "fos", j["fos"].get<double>(), "range",
+  verification::expect_record({arrest ? "griffiths_lane_ex1_sph_arrest" : "griffiths_lane_ex1_sph", "fos",
+                               j["fos"].get<double>(), "range",
                                pub::griffiths_lane_fe_low.value - 0.06, pub::griffiths_lane_fe_high.value + 0.03,
                                ref.str(), resolution(dx), j["wall_time_s"].get<double>()});
 }
@@ -78,6 +87,10 @@ void check_griffiths_lane(double dx) {
 }  // namespace
 
 TEST(FactorOfSafety, GriffithsLaneExample1) { check_griffiths_lane(0.5); }
+
+// The same band for the arrest criterion (docs/fos.md, The arrest criterion): every run with
+// Cundall's local damping until it comes to rest or runs away.
+TEST(FactorOfSafety, GriffithsLaneExample1ArrestCriterion) { check_griffiths_lane(0.5, true); }
 
 TEST(FactorOfSafetyFull, GriffithsLaneExample1Fine) { check_griffiths_lane(0.25); }
 
