@@ -14,18 +14,20 @@
 //                              interpolated (SphSolver::set_interpolate_all_dummies), the
 //                              measure of what the skip saves
 // N is the target number of real particles (sph.dx = sqrt(4 m x 2 m / N)). Setup is outside the
-// timed loop: the solver of each (variant, N) is built once per process, given the K0
-// geostatic stress (bench_common.h; in the yielding variant about 3/4 of the particles are then
-// beyond yield), and stepped on by every repetition and thread count. Wall time; 1 or 2
-// OpenMP threads; a fixed number of steps per repetition. Where the thread count differs from
-// the column's last benchmark, untimed steps come first (settle_steps): the solver's thread
-// governor (thread_governor.h) spends its first 2 x 3 steps measuring both teams (the first
-// of them on one thread) and probes again after 50 steps, and the first steps on a new team
-// move the particle data between the cores' caches; a run of thousands of steps pays that
-// once, the 6 timed steps of a 1e5 repetition would be half of it. Up to 1e5 particles the
-// settling runs past the governor's first re-probe, so that one unlucky first measurement
-// (seen once in four runs at 1e5: 1.01x where the others gave 1.77-1.94x) does not decide the
-// repetitions.
+// timed loop. Every row (variant, N, thread count) builds its own solver from the same start,
+// the K0 geostatic stress (bench_common.h; in the yielding variant about 3/4 of the particles
+// are then beyond yield), so the 1- and 2-thread rows time the same steps of the same state
+// (the results do not depend on the thread count); its repetitions step on from where the last
+// one ended. Wall time; 1 or 2 OpenMP threads; a fixed number of steps per repetition. Untimed
+// steps come first (settle_steps): the solver's thread governor (thread_governor.h) spends its
+// first 2 x 3 steps measuring both teams (the first of them on one thread) and probes again
+// after 50 steps, and the first steps on a team move the particle data into the cores' caches;
+// a run of thousands of steps pays that once, the 6 timed steps of a 1e5 repetition would be
+// half of it. Up to 1e5 particles the settling runs past the governor's first re-probe, so
+// that one unlucky first measurement (seen once in four runs at 1e5: 1.01x where the others
+// gave 1.77-1.94x) does not decide the repetitions. (Before, the rows of one column shared a
+// solver, so the 2-thread row stepped a later, differently yielded state than the 1-thread
+// row.)
 // Counters:
 //   ns_per_particle      wall ns per real particle per step (SPHinXsys' unit: per soil particle)
 //   ns_per_any_particle  the same per particle of any kind (real, dummy, ghost)
@@ -81,47 +83,48 @@ int settle_steps(size_t n_target) { return n_target <= 100000 ? 60 : 10; }
 
 struct Column {
   std::unique_ptr<sph::SphSolver> solver;
-  int threads = 0;  // thread count of the last benchmark on it
   double bytes_per_particle = 0, peak_bytes_per_particle = 0, soa_bytes_per_particle = 0;
 };
 
 double dx_for(size_t n_real) { return std::sqrt(8.0 / static_cast<double>(n_real)); }
 
-Column& column(bool yielding, bool corrected, size_t n_target) {
-  static std::map<std::tuple<bool, bool, size_t>, std::unique_ptr<Column>> cache;
-  auto& c = cache[{yielding, corrected, n_target}];
-  if (!c) {
-    c.reset(new Column);
-    const slope::Scene scene = bench::column_scene(dx_for(n_target), yielding, corrected);
-    const size_t before = g_live.load();
-    c->solver.reset(new sph::SphSolver(scene));
-    c->solver->setup();
-    bench::set_geostatic_stress(*c->solver);
-    c->solver->step();
-    const size_t held = g_live.load() - before;
-    g_peak.store(g_live.load());
-    const size_t base = g_live.load();
-    c->solver->step();
-    const double n_all = static_cast<double>(c->solver->particles().size());
-    c->bytes_per_particle = static_cast<double>(held) / n_all;
-    c->peak_bytes_per_particle =
-        static_cast<double>(held + (g_peak.load() - base)) / n_all;
-    c->soa_bytes_per_particle =
-        static_cast<double>(bench::particle_bytes(c->solver->particles())) / n_all;
-  }
+// The solver of one row, built and settled at its first repetition; the previous row's solver
+// is freed first (repetitions of a row run one after another).
+Column& column(bool yielding, bool corrected, size_t n_target, int threads) {
+  static std::tuple<bool, bool, size_t, int> key{};
+  static std::unique_ptr<Column> c;
+  const std::tuple<bool, bool, size_t, int> want{yielding, corrected, n_target, threads};
+  if (c && key == want) return *c;
+  c.reset();
+  key = want;
+  c.reset(new Column);
+  const slope::Scene scene = bench::column_scene(dx_for(n_target), yielding, corrected);
+  const size_t before = g_live.load();
+  c->solver.reset(new sph::SphSolver(scene));
+  c->solver->setup();
+  bench::set_geostatic_stress(*c->solver);
+  c->solver->step();
+  const size_t held = g_live.load() - before;
+  g_peak.store(g_live.load());
+  const size_t base = g_live.load();
+  c->solver->step();
+  const double n_all = static_cast<double>(c->solver->particles().size());
+  c->bytes_per_particle = static_cast<double>(held) / n_all;
+  c->peak_bytes_per_particle = static_cast<double>(held + (g_peak.load() - base)) / n_all;
+  c->soa_bytes_per_particle =
+      static_cast<double>(bench::particle_bytes(c->solver->particles())) / n_all;
+  for (int k = 0; k < settle_steps(n_target); ++k) c->solver->step();
   return *c;
 }
 
 void BM_Step(benchmark::State& st, bool yielding, bool corrected) {
   const size_t n_target = static_cast<size_t>(st.range(0));
-  omp_set_num_threads(static_cast<int>(st.range(1)));
-  Column& c = column(yielding, corrected, n_target);
-  sph::SphSolver& s = *c.solver;
+  const int threads = static_cast<int>(st.range(1));
+  omp_set_num_threads(threads);
+  Column* column_of_row = nullptr;
   try {
-    if (c.threads != static_cast<int>(st.range(1))) {
-      for (int k = 0; k < settle_steps(n_target); ++k) s.step();
-      c.threads = static_cast<int>(st.range(1));
-    }
+    column_of_row = &column(yielding, corrected, n_target, threads);
+    sph::SphSolver& s = *column_of_row->solver;
     const long full_before = s.governor().steps_on_full(), one_before = s.governor().steps_on_one();
     const size_t builds_before = s.neighbour_list().builds();
     for (auto _ : st) benchmark::DoNotOptimize(s.step());
@@ -133,6 +136,8 @@ void BM_Step(benchmark::State& st, bool yielding, bool corrected) {
     st.SkipWithError(e.what());
     return;
   }
+  const Column& c = *column_of_row;
+  const sph::SphSolver& s = *c.solver;
   const double n_real = static_cast<double>(s.real_count());
   const double n_all = static_cast<double>(s.particles().size());
   const auto inv_rate = benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert;
@@ -151,9 +156,11 @@ void BM_Step(benchmark::State& st, bool yielding, bool corrected) {
 }
 
 void BM_ThreeCracks(benchmark::State& st, bool all_dummies) {
-  omp_set_num_threads(static_cast<int>(st.range(0)));
-  static std::map<bool, std::unique_ptr<sph::SphSolver>> solvers;
-  auto& s = solvers[all_dummies];
+  const int threads = static_cast<int>(st.range(0));
+  omp_set_num_threads(threads);
+  // One solver per row, as in BM_Step: the 1- and 2-thread rows step the same states.
+  static std::map<std::pair<bool, int>, std::unique_ptr<sph::SphSolver>> solvers;
+  auto& s = solvers[{all_dummies, threads}];
   if (!s) {
     s.reset(new sph::SphSolver(
         slope::read_scene(std::string(SLOPE_SCENES) + "/slope_three_cracks.toml", {})));

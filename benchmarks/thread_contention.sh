@@ -11,7 +11,8 @@
 #               always the full team), to show what the governor avoids
 # In each: bench_step's Step/{elastic,yielding}/{1e4,1e5}/threads:{1,2} (wall time), and the
 # three-crack scene (verification/scenes/slope_three_cracks.toml at its dx = 0.04: 4345 real
-# and 2250 dummy particles) run by slope-sph for a fixed simulated time on 1 and 2 threads.
+# and 2250 dummy particles) run by slope-sph for a fixed simulated time on 1 and 2 threads,
+# alternately, 3 times each (the medians are compared; every run is recorded).
 # Writes OUT_DIR/contention.json (every figure, the load average before each phase) and
 # OUT_DIR/contention.txt (a table), and the raw outputs beside them. The machine is never
 # quite idle where it is shared: read the load averages beside the ratios.
@@ -36,9 +37,11 @@ out=$(cd "$out" && pwd)
 if [ $quick = 1 ]; then
   filter='Step/(elastic|yielding)/10000/threads:[12]/'
   scene_time=(--set "sph.geostatic_time = 0.01" --set "sph.end_time = 0.02")
+  scene_reps=1
 else
   filter='Step/(elastic|yielding)/(10000|100000)/threads:[12]/'
   scene_time=(--set "sph.geostatic_time = 0.05" --set "sph.end_time = 0.15")
+  scene_reps=3
 fi
 scene="$src/verification/scenes/slope_three_cracks.toml"
 busy=""
@@ -50,13 +53,17 @@ phase() {  # name, then env assignments for the measured programs
   cut -d' ' -f1-3 /proc/loadavg > "$out/$name.load"
   env "$@" "$build/bin/bench_step" --benchmark_filter="$filter" --benchmark_out="$out/$name.step.json" \
     --benchmark_out_format=json --benchmark_color=false > "$out/$name.step.txt" 2>&1
-  for t in 1 2; do
-    local t0 t1
-    t0=$(date +%s.%N)
-    env "$@" "$build/bin/slope-sph" run "$scene" --out "$out/$name.scene$t" --threads "$t" --quiet \
-      --no-fields "${scene_time[@]}" > "$out/$name.scene$t.log" 2>&1
-    t1=$(date +%s.%N)
-    echo "$t0 $t1" > "$out/$name.scene$t.time"
+  # The scene alternately on 1 and 2 threads, scene_reps times each: the machine's speed
+  # drifts by tens of percent over minutes, so the medians are compared, not one run each.
+  local r t t0 t1
+  for r in $(seq 1 "$scene_reps"); do
+    for t in 1 2; do
+      t0=$(date +%s.%N)
+      env "$@" "$build/bin/slope-sph" run "$scene" --out "$out/$name.scene$t.$r" --threads "$t" --quiet \
+        --no-fields "${scene_time[@]}" > "$out/$name.scene$t.$r.log" 2>&1
+      t1=$(date +%s.%N)
+      echo "$t0 $t1" > "$out/$name.scene$t.$r.time"
+    done
   done
   cut -d' ' -f1-3 /proc/loadavg > "$out/$name.load_after"
 }
@@ -72,7 +79,7 @@ echo "thread_contention: busy phase, thread governor off"
 phase busy_fixed SLOPE_ADAPTIVE_THREADS=0
 stop_busy
 
-/usr/bin/python3 - "$out" <<'PY'
+SCENE_REPS=$scene_reps /usr/bin/python3 - "$out" <<'PY'
 import json, os, sys
 out = sys.argv[1]
 record = {"what": "2-thread against 1-thread wall time, idle and with a competing busy loop",
@@ -92,21 +99,32 @@ for name in ("idle", "busy", "busy_fixed"):
         ph["step"][key] = {"ns_per_particle_1": ns, "ns_per_particle_2": two,
                            "speedup": ns / two if two else None}
     wall = {}
+    reps = int(os.environ["SCENE_REPS"])
     for t in (1, 2):
-        t0, t1 = map(float, open(f"{out}/{name}.scene{t}.time").read().split())
-        summary = json.load(open(f"{out}/{name}.scene{t}/summary.json"))
-        wall[t] = summary["wall_time_s"]  # the run loop (geostatic stage and run)
+        walls, process, teams = [], [], []
+        for r in range(1, reps + 1):
+            t0, t1 = map(float, open(f"{out}/{name}.scene{t}.{r}.time").read().split())
+            summary = json.load(open(f"{out}/{name}.scene{t}.{r}/summary.json"))
+            walls.append(summary["wall_time_s"])  # the run loop (geostatic stage and run)
+            process.append(t1 - t0)
+            teams.append(summary.get("threads", {}).get("steps_on_full_team"))
+            ph["scene"][f"steps_{t}"] = summary.get("steps")
+        wall[t] = sorted(walls)[len(walls) // 2]  # median
         ph["scene"][f"wall_s_{t}"] = wall[t]
-        ph["scene"][f"process_s_{t}"] = t1 - t0
-        ph["scene"][f"steps_{t}"] = summary.get("steps")
+        ph["scene"][f"wall_s_{t}_runs"] = walls
+        ph["scene"][f"process_s_{t}_runs"] = process
+        ph["scene"][f"steps_on_full_team_{t}_runs"] = teams
     ph["scene"]["speedup"] = wall[1] / wall[2]
+    ph["scene"]["speedups_per_pair"] = [a / b for a, b in zip(ph["scene"]["wall_s_1_runs"],
+                                                              ph["scene"]["wall_s_2_runs"])]
     record["phases"][name] = ph
     lines.append(f"{name}: load {' '.join(ph['load_before'])} -> {' '.join(ph['load_after'])}")
     for key, v in ph["step"].items():
         lines.append(f"  {key:28s} 1 thread {v['ns_per_particle_1']:8.0f}  2 threads "
                      f"{v['ns_per_particle_2']:8.0f} ns/particle  speed-up {v['speedup']:.2f}x")
-    lines.append(f"  {'three-crack scene':28s} 1 thread {wall[1]:8.2f}  2 threads {wall[2]:8.2f} s"
-                 f"            speed-up {ph['scene']['speedup']:.2f}x")
+    lines.append(f"  {'three-crack scene (median)':28s} 1 thread {wall[1]:8.2f}  2 threads {wall[2]:8.2f} s"
+                 f"            speed-up {ph['scene']['speedup']:.2f}x (pairs: "
+                 + ", ".join(f"{x:.2f}" for x in ph["scene"]["speedups_per_pair"]) + ")")
 json.dump(record, open(f"{out}/contention.json", "w"), indent=1)
 open(f"{out}/contention.txt", "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
