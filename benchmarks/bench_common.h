@@ -171,12 +171,21 @@ public:
 // Runs the registered benchmarks with `reporter` as the display; the JSON file reporter comes
 // from --benchmark_out as usual.
 // `quick` shortens the minimum time per benchmark to 0.05 s unless --benchmark_min_time is given.
-inline int run_main(int argc, char** argv, KeepingReporter& reporter, bool quick) {
+// interleave: the repetitions of all benchmarks in a random order (Google Benchmark's
+// --benchmark_enable_random_interleaving) unless the command line says otherwise, so that a
+// machine whose speed drifts over minutes weighs on the rows compared alike.
+inline int run_main(int argc, char** argv, KeepingReporter& reporter, bool quick,
+                    bool interleave = false) {
   std::vector<char*> args(argv, argv + argc);
   static char min_time[] = "--benchmark_min_time=0.05";
-  bool has_min_time = false;
-  for (char* a : args) has_min_time |= std::strncmp(a, "--benchmark_min_time", 20) == 0;
+  static char interleaving[] = "--benchmark_enable_random_interleaving=true";
+  bool has_min_time = false, has_interleaving = false;
+  for (char* a : args) {
+    has_min_time |= std::strncmp(a, "--benchmark_min_time", 20) == 0;
+    has_interleaving |= std::strncmp(a, "--benchmark_enable_random_interleaving", 38) == 0;
+  }
   if (quick && !has_min_time) args.insert(args.begin() + 1, min_time);
+  if (interleave && !has_interleaving) args.insert(args.begin() + 1, interleaving);
   argc = static_cast<int>(args.size());
   args.push_back(nullptr);
   argv = args.data();

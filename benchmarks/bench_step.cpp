@@ -18,7 +18,10 @@
 // the K0 geostatic stress (bench_common.h; in the yielding variant about 3/4 of the particles
 // are then beyond yield), so the 1- and 2-thread rows time the same steps of the same state
 // (the results do not depend on the thread count); its repetitions step on from where the last
-// one ended. Wall time; 1 or 2 OpenMP threads; a fixed number of steps per repetition. Untimed
+// one ended. The repetitions of all rows run interleaved in a random order
+// (--benchmark_enable_random_interleaving, on unless the command line sets it): this machine's
+// speed drifts by tens of percent over minutes, and rows timed minutes apart would carry it
+// into their ratio. Wall time; 1 or 2 OpenMP threads; a fixed number of steps per repetition. Untimed
 // steps come first (settle_steps): the solver's thread governor (thread_governor.h) spends its
 // first 2 x 3 steps measuring both teams (the first of them on one thread) and probes again
 // after 50 steps, and the first steps on a team move the particle data into the cores' caches;
@@ -88,15 +91,13 @@ struct Column {
 
 double dx_for(size_t n_real) { return std::sqrt(8.0 / static_cast<double>(n_real)); }
 
-// The solver of one row, built and settled at its first repetition; the previous row's solver
-// is freed first (repetitions of a row run one after another).
+// The solver of one row, built and settled at its first repetition and kept: the
+// repetitions run interleaved in a random order (main), each stepping on from where the row's
+// last one ended.
 Column& column(bool yielding, bool corrected, size_t n_target, int threads) {
-  static std::tuple<bool, bool, size_t, int> key{};
-  static std::unique_ptr<Column> c;
-  const std::tuple<bool, bool, size_t, int> want{yielding, corrected, n_target, threads};
-  if (c && key == want) return *c;
-  c.reset();
-  key = want;
+  static std::map<std::tuple<bool, bool, size_t, int>, std::unique_ptr<Column>> cache;
+  auto& c = cache[{yielding, corrected, n_target, threads}];
+  if (c) return *c;
   c.reset(new Column);
   const slope::Scene scene = bench::column_scene(dx_for(n_target), yielding, corrected);
   const size_t before = g_live.load();
@@ -260,7 +261,7 @@ int main(int argc, char** argv) {
   const bool quick = bench::take_flag(argc, argv, "--quick");
   register_all(quick);
   bench::KeepingReporter rep;
-  const int rc = bench::run_main(argc, argv, rep, quick);
+  const int rc = bench::run_main(argc, argv, rep, quick, /*interleave=*/true);
   if (rc == 0) print_table(rep);
   return rc;
 }

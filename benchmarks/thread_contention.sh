@@ -12,7 +12,8 @@
 # In each: bench_step's Step/{elastic,yielding}/{1e4,1e5}/threads:{1,2} (wall time), and the
 # three-crack scene (verification/scenes/slope_three_cracks.toml at its dx = 0.04: 4345 real
 # and 2250 dummy particles) run by slope-sph for a fixed simulated time on 1 and 2 threads,
-# alternately, 3 times each (the medians are compared; every run is recorded).
+# alternately, 3 times each (the medians are compared; every run is recorded). In the idle
+# phase also two 1-thread scene runs side by side: the machine's ceiling for two of anything.
 # Writes OUT_DIR/contention.json (every figure, the load average before each phase) and
 # OUT_DIR/contention.txt (a table), and the raw outputs beside them. The machine is never
 # quite idle where it is shared: read the load averages beside the ratios.
@@ -65,6 +66,17 @@ phase() {  # name, then env assignments for the measured programs
       echo "$t0 $t1" > "$out/$name.scene$t.$r.time"
     done
   done
+  if [ "$name" = idle ]; then
+    # The machine's own ceiling: two 1-thread runs side by side, which share nothing but the
+    # machine (memory bandwidth, caches, clock, the host's scheduling). Their throughput
+    # against one run alone bounds what two threads of one run can gain here.
+    env "$@" "$build/bin/slope-sph" run "$scene" --out "$out/$name.pair_a" --threads 1 --quiet \
+      --no-fields "${scene_time[@]}" > "$out/$name.pair_a.log" 2>&1 &
+    local pa=$!
+    env "$@" "$build/bin/slope-sph" run "$scene" --out "$out/$name.pair_b" --threads 1 --quiet \
+      --no-fields "${scene_time[@]}" > "$out/$name.pair_b.log" 2>&1
+    wait "$pa"
+  fi
   cut -d' ' -f1-3 /proc/loadavg > "$out/$name.load_after"
 }
 
@@ -117,6 +129,11 @@ for name in ("idle", "busy", "busy_fixed"):
     ph["scene"]["speedup"] = wall[1] / wall[2]
     ph["scene"]["speedups_per_pair"] = [a / b for a, b in zip(ph["scene"]["wall_s_1_runs"],
                                                               ph["scene"]["wall_s_2_runs"])]
+    if name == "idle":
+        side = [json.load(open(f"{out}/idle.pair_{x}/summary.json"))["wall_time_s"] for x in "ab"]
+        # Two runs' work in the time of the slower one, against one run's work alone.
+        ph["scene"]["side_by_side_wall_s"] = side
+        ph["scene"]["ceiling"] = 2.0 * wall[1] / max(side)
     record["phases"][name] = ph
     lines.append(f"{name}: load {' '.join(ph['load_before'])} -> {' '.join(ph['load_after'])}")
     for key, v in ph["step"].items():
@@ -125,6 +142,10 @@ for name in ("idle", "busy", "busy_fixed"):
     lines.append(f"  {'three-crack scene (median)':28s} 1 thread {wall[1]:8.2f}  2 threads {wall[2]:8.2f} s"
                  f"            speed-up {ph['scene']['speedup']:.2f}x (pairs: "
                  + ", ".join(f"{x:.2f}" for x in ph["scene"]["speedups_per_pair"]) + ")")
+    if "ceiling" in ph["scene"]:
+        lines.append(f"  {'machine ceiling':28s} two 1-thread scene runs side by side: "
+                     + ", ".join(f"{x:.2f}" for x in ph["scene"]["side_by_side_wall_s"])
+                     + f" s: {ph['scene']['ceiling']:.2f}x the work of one run alone")
 json.dump(record, open(f"{out}/contention.json", "w"), indent=1)
 open(f"{out}/contention.txt", "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))

@@ -70,27 +70,52 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
            faces_.separates(p.x0[i], p.y0[i], p.x0[j], p.y0[j]);
   };
   size_t cut_entries = 0;
-  // Pass 1: the length of every row (zero for ghosts and unreachable dummies) and of its own
-  // (not mirrored) part.
-#pragma omp parallel for schedule(dynamic, kBuildChunk) num_threads(team_size()) if (parallel(n)) reduction(+ : cut_entries)
-  for (size_t i = 0; i < n; ++i) {
-    if (p.kind[i] == Kind::ghost) continue;
-    const double xi = x[i], yi = y[i];
-    uint32_t count = 0, own = 0;
-    bool reachable = p.kind[i] == Kind::real || all_dummies;
-    for_each_candidate(xi, yi, [&](uint32_t j) {
-      const double rx = xi - x[j], ry = yi - y[j];
-      if (j == i || rx * rx + ry * ry >= r2max) return;
-      if (cut(i, j)) {
-        ++cut_entries;
-        return;
+  // Pass 1, one scan of the candidates: every thread takes a contiguous range of rows and
+  // writes them, in order, into its own buffer: each row's own (not mirrored) entries, then
+  // its mirrored ones, each in the order of the candidates (zero entries for ghosts and
+  // unreachable dummies). The ranges follow each other, so the list is the buffers one after
+  // the other, the same for any number of threads.
+  const int team = parallel(n) ? team_size() : 1;
+  if (static_cast<int>(row_buffers_.size()) < team) row_buffers_.resize(team);
+  std::vector<size_t> buffer_end(team + 1, 0);
+  int used = team;  // the threads OpenMP gave the scan
+#pragma omp parallel num_threads(team) reduction(+ : cut_entries)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    if (t == 0) used = nt;
+    const size_t first = n * t / nt, last = n * (t + 1) / nt;
+    std::vector<uint32_t>& buf = row_buffers_[t];
+    buf.clear();
+    std::vector<uint32_t> mirrored_part;
+    for (size_t i = first; i < last; ++i) {
+      row_count_[i] = own_count_[i] = 0;
+      if (p.kind[i] == Kind::ghost) continue;
+      const double xi = x[i], yi = y[i];
+      const size_t row_begin = buf.size();
+      mirrored_part.clear();
+      bool reachable = p.kind[i] == Kind::real || all_dummies;
+      for_each_candidate(xi, yi, [&](uint32_t j) {
+        const double rx = xi - x[j], ry = yi - y[j];
+        if (j == i || rx * rx + ry * ry >= r2max) return;
+        if (cut(i, j)) {
+          ++cut_entries;
+          return;
+        }
+        if (mirrored(i, j))
+          mirrored_part.push_back(j);
+        else
+          buf.push_back(j);
+        if (!reachable && fluid_like(j)) reachable = true;
+      });
+      if (!reachable) {
+        buf.resize(row_begin);
+        continue;
       }
-      ++count;
-      own += !mirrored(i, j);
-      if (!reachable && fluid_like(j)) reachable = true;
-    });
-    row_count_[i] = reachable ? count : 0;
-    own_count_[i] = reachable ? own : 0;
+      own_count_[i] = static_cast<uint32_t>(buf.size() - row_begin);
+      buf.insert(buf.end(), mirrored_part.begin(), mirrored_part.end());
+      row_count_[i] = static_cast<uint32_t>(buf.size() - row_begin);
+    }
+    buffer_end[t + 1] = buf.size();
   }
   start_.resize(n + 1);
   start_[0] = 0;
@@ -99,24 +124,17 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
     start_[i + 1] = start_[i] + row_count_[i];
     if (p.kind[i] == Kind::dummy) ++(row_count_[i] > 0 ? reachable_dummies_ : unreachable_dummies_);
   }
+  for (int t = 0; t < used; ++t) buffer_end[t + 1] += buffer_end[t];
   nbr_.resize(start_[n]);
   mirror_.resize(n);
   partner_.resize(start_[n]);
-  // Pass 2: the rows, own entries then mirrored ones, each in the order of the candidates.
-#pragma omp parallel for schedule(dynamic, kBuildChunk) num_threads(team_size()) if (parallel(n))
-  for (size_t i = 0; i < n; ++i) {
-    uint32_t k = start_[i], m = start_[i] + own_count_[i];
-    mirror_[i] = m;
-    if (row_count_[i] == 0) continue;
-    const double xi = x[i], yi = y[i];
-    for_each_candidate(xi, yi, [&](uint32_t j) {
-      const double rx = xi - x[j], ry = yi - y[j];
-      if (j == i || rx * rx + ry * ry >= r2max || cut(i, j)) return;
-      if (mirrored(i, j))
-        nbr_[m++] = j;
-      else
-        nbr_[k++] = j;
-    });
+  // Pass 2: the buffers into the list, and where each row's mirrored part begins.
+#pragma omp parallel for num_threads(team) schedule(static, 1)
+  for (int t = 0; t < used; ++t) {
+    const std::vector<uint32_t>& buf = row_buffers_[t];
+    std::copy(buf.begin(), buf.end(), nbr_.begin() + static_cast<std::ptrdiff_t>(buffer_end[t]));
+    for (size_t i = n * t / used, last = n * (t + 1) / used; i < last; ++i)
+      mirror_[i] = start_[i] + own_count_[i];
   }
   // Pass 3: the partner (j, i) of each mirrored entry, among the own entries of row j (the
   // distance test is symmetric, so it is there).
