@@ -131,8 +131,9 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
   // Pass 2: the buffers into the list, and where each row's mirrored part begins.
 #pragma omp parallel for num_threads(team) schedule(static, 1)
   for (int t = 0; t < used; ++t) {
-    const std::vector<uint32_t>& buf = row_buffers_[t];
+    std::vector<uint32_t>& buf = row_buffers_[t];
     std::copy(buf.begin(), buf.end(), nbr_.begin() + static_cast<std::ptrdiff_t>(buffer_end[t]));
+    std::vector<uint32_t>().swap(buf);  // not held between builds: a second copy of the list
     for (size_t i = n * t / used, last = n * (t + 1) / used; i < last; ++i)
       mirror_[i] = start_[i] + own_count_[i];
   }
