@@ -118,35 +118,23 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
         reason = "E|du|/(gamma H^2) exceeded delta_fail";
         break;
       }
-      if (c.kind == FosCriterion::arrest) {
-        // Stable once the displacement has stopped: |u(t) - u(t/2)| below converged_change,
-        // from arrest_from on. At the cap t_settle, undecided: judged by the creep exponent.
+      if (c.kind != FosCriterion::threshold) {
+        // Stable once the displacement has stopped, |u(t) - u(t/2)| below converged_change:
+        // creep from t_settle / 2 on, without waiting for t_settle; arrest from arrest_from
+        // on (its t_settle is only a cap). At t_settle, judged by the creep exponent.
+        const bool arrest = c.kind == FosCriterion::arrest;
         const double change = u_history.back()[1] - value_at(u_history, 0.5 * t);
-        if (t >= c.arrest_from && std::abs(change) < c.converged_change) {
+        if (t >= (arrest ? c.arrest_from : 0.5 * c.t_settle) && std::abs(change) < c.converged_change) {
           exponent = 0.0;
           verdict = "stable";
-          reason = "displacement arrested";
+          reason = arrest ? "displacement arrested" : "displacement converged";
         } else if (t >= c.t_settle) {
           exponent = creep_exponent(u_history, t, c.converged_change);
           verdict = exponent >= c.creep_exponent_fail ? "failed" : "stable";
-          reason = verdict == "failed" ? "still moving at t_settle: creep exponent at or above creep_exponent_fail"
-                                       : "still moving at t_settle: creep exponent below creep_exponent_fail";
-        }
-        continue;
-      }
-      if (c.kind == FosCriterion::creep) {
-        // Converged early (from t_settle / 2 on, |u(t) - u(t/2)| below converged_change):
-        // stable without waiting for t_settle.
-        const double change = u_history.back()[1] - value_at(u_history, 0.5 * t);
-        if (t >= 0.5 * c.t_settle && std::abs(change) < c.converged_change) {
-          exponent = 0.0;
-          verdict = "stable";
-          reason = "displacement converged";
-        } else if (t >= c.t_settle) {
-          exponent = creep_exponent(u_history, t, c.converged_change);
-          verdict = exponent >= c.creep_exponent_fail ? "failed" : "stable";
-          reason = verdict == "failed" ? "creep exponent at or above creep_exponent_fail at t_settle"
-                                       : "creep exponent below creep_exponent_fail at t_settle";
+          reason = std::string(arrest ? "still moving at t_settle: " : "") +
+                   (verdict == "failed" ? "creep exponent at or above creep_exponent_fail"
+                                        : "creep exponent below creep_exponent_fail") +
+                   (arrest ? "" : " at t_settle");
         }
         continue;
       }
