@@ -1,7 +1,7 @@
 // slope-sph: command-line front end of the SPH solver.
 //   slope-sph run SCENE --out DIR [--set key=value ...] [--threads N] [--quiet] [--resume]
 //   slope-sph fos SCENE --out DIR [--set key=value ...] [--parallel N] [--quiet] [--resume] [--warm-start]
-//                 [--criterion creep|threshold] [--creep-exponent N] [--damping F] [--local-damping A] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
+//                 [--criterion creep|threshold|arrest] [--creep-exponent N] [--damping F] [--local-damping A] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
 // Exit codes: 0 done, 2 bad input (one line FILE: KEY: message; also a command-line usage error
 // or an output directory that cannot be created; nothing written), 3 the strength-reduction
 // plan could not bracket the factor of safety, 4 the run diverged, 1 an internal error,
@@ -87,7 +87,7 @@ int run_main(int argc, char** argv) {
   fos->add_option("--settle-periods", settle_periods, "settle window t_settle in fundamental periods (default 10)")
       ->check(CLI::Range(1e-2, 1e4));
   std::string criterion = "creep";
-  fos->add_option("--criterion", criterion, "how a run is judged: creep (default) or threshold (docs/fos.md)")
+  fos->add_option("--criterion", criterion, "how a run is judged: creep (default), threshold or arrest (docs/fos.md)")
       ->check(CLI::IsMember({"creep", "threshold", "arrest"}));
   double creep_exponent = sph::FosOptions{}.creep_exponent_fail;
   fos->add_option("--creep-exponent", creep_exponent, "creep criterion: failed when log2(u(t)/u(t/2)) >= this (default 0.5)")
@@ -139,17 +139,16 @@ int run_main(int argc, char** argv) {
     fo.delta_fail = delta_fail;
     fo.settle_periods = settle_periods;
     fo.warm_start = warm_start;
-    fo.criterion = criterion == "threshold" ? sph::FosCriterion::threshold
-                   : criterion == "arrest"  ? sph::FosCriterion::arrest
-                                            : sph::FosCriterion::creep;
+    fo.criterion = criterion == "threshold" ? sph::FosCriterion::threshold : sph::FosCriterion::creep;
     fo.interpolate_search = !bisect_only;
     fo.creep_exponent_fail = creep_exponent;
     fo.damping_fraction = damping;
     fo.local_damping = local_damping;
-    if (fo.criterion == sph::FosCriterion::arrest) {  // its own defaults (fos_analysis.h)
-      if (fos->count("--damping") == 0) fo.damping_fraction = sph::kArrestDampingFraction;
-      if (fos->count("--local-damping") == 0) fo.local_damping = sph::kArrestLocalDamping;
-      if (fos->count("--settle-periods") == 0) fo.settle_periods = sph::kArrestSettlePeriods;
+    if (criterion == "arrest") {  // its own defaults (fos_analysis.h), where not given
+      sph::use_arrest_criterion(fo);
+      if (fos->count("--damping") > 0) fo.damping_fraction = damping;
+      if (fos->count("--local-damping") > 0) fo.local_damping = local_damping;
+      if (fos->count("--settle-periods") > 0) fo.settle_periods = settle_periods;
     }
     fo.quiet = quiet;
     fo.resume = resume;

@@ -34,14 +34,6 @@ namespace sph {
 // run away (failed), t_settle only a cap.
 enum class FosCriterion { creep, threshold, arrest };
 
-// The arrest criterion's defaults where its options are not given: no viscous damping,
-// Cundall's alpha 0.8 (the value of explicit finite-difference codes for static problems), a
-// cap of 160 periods (every run near the FOS decided before it in the measurements of
-// docs/fos.md).
-constexpr double kArrestDampingFraction = 0.0;
-constexpr double kArrestLocalDamping = 0.8;
-constexpr double kArrestSettlePeriods = 160.0;
-
 struct FosOptions {
   std::string out_dir;     // must exist; fos.json goes there
   int parallel_runs = 0;   // SRF runs at a time; 0: the number of cores (of all MPI ranks)
@@ -63,6 +55,16 @@ struct FosOptions {
                                     // (false: every run from the geostatic state; docs/fos.md
                                     // says why it is off by default)
 };
+
+// The arrest criterion with its defaults: no viscous damping, Cundall's alpha 0.8 (the value
+// of explicit finite-difference codes for static problems), a cap t_settle of 160 periods
+// (every run near the FOS decided before it in the measurements of docs/fos.md).
+inline void use_arrest_criterion(FosOptions& o) {
+  o.criterion = FosCriterion::arrest;
+  o.damping_fraction = 0.0;
+  o.local_damping = 0.8;
+  o.settle_periods = 160.0;
+}
 
 // Runs the procedure; returns fos.json's content (schema in docs/fos.md). ["bracketed"] false:
 // the plan could not bracket (the caller exits 3). The scene must pass

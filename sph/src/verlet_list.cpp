@@ -48,8 +48,8 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
   const size_t n = p.size();
   bin(x, y);
   const double r2max = radius() * radius();
-  row_count_.assign(n, 0);
-  own_count_.assign(n, 0);
+  row_count_.resize(n);  // every row written by the scan below
+  own_count_.resize(n);
   auto fluid_like = [&](uint32_t j) {
     return p.kind[j] == Kind::real ||
            (p.kind[j] == Kind::ghost && p.kind[static_cast<size_t>(p.source[j])] == Kind::real);
@@ -76,7 +76,7 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
   // unreachable dummies). The ranges follow each other, so the list is the buffers one after
   // the other, the same for any number of threads.
   const int team = parallel(n) ? team_size() : 1;
-  if (static_cast<int>(row_buffers_.size()) < team) row_buffers_.resize(team);
+  std::vector<std::vector<uint32_t>> row_buffers(team);
   std::vector<size_t> buffer_end(team + 1, 0);
   int used = team;  // the threads OpenMP gave the scan
 #pragma omp parallel num_threads(team) reduction(+ : cut_entries)
@@ -84,8 +84,7 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     if (t == 0) used = nt;
     const size_t first = n * t / nt, last = n * (t + 1) / nt;
-    std::vector<uint32_t>& buf = row_buffers_[t];
-    buf.clear();
+    std::vector<uint32_t>& buf = row_buffers[t];
     std::vector<uint32_t> mirrored_part;
     for (size_t i = first; i < last; ++i) {
       row_count_[i] = own_count_[i] = 0;
@@ -131,9 +130,9 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
   // Pass 2: the buffers into the list, and where each row's mirrored part begins.
 #pragma omp parallel for num_threads(team) schedule(static, 1)
   for (int t = 0; t < used; ++t) {
-    std::vector<uint32_t>& buf = row_buffers_[t];
+    std::vector<uint32_t>& buf = row_buffers[t];
     std::copy(buf.begin(), buf.end(), nbr_.begin() + static_cast<std::ptrdiff_t>(buffer_end[t]));
-    std::vector<uint32_t>().swap(buf);  // not held between builds: a second copy of the list
+    std::vector<uint32_t>().swap(buf);  // freed as soon as copied: a second copy of the list
     for (size_t i = n * t / used, last = n * (t + 1) / used; i < last; ++i)
       mirror_[i] = start_[i] + own_count_[i];
   }

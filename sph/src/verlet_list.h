@@ -107,7 +107,6 @@ private:
   std::vector<uint32_t> start_, nbr_, mirror_, partner_;
   std::vector<uint32_t> bin_start_, binned_, bin_of_, count_;
   std::vector<uint32_t> row_count_, own_count_;
-  std::vector<std::vector<uint32_t>> row_buffers_;  // the build's rows, one buffer per thread
   size_t builds_ = 0, reachable_dummies_ = 0, unreachable_dummies_ = 0, cut_entries_ = 0;
   CrackFaces faces_;
   std::vector<uint8_t> near_crack_;  // by particle: X within the radius of a centre line

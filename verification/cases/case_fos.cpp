@@ -36,12 +36,7 @@ nlohmann::json sph_fos(const std::string& file, double dx, bool arrest = false) 
   const slope::Scene scene = slope::read_scene(scene_path(file), {d.str()});
   sph::FosOptions opt;
   opt.quiet = true;
-  if (arrest) {
-    opt.criterion = sph::FosCriterion::arrest;
-    opt.damping_fraction = sph::kArrestDampingFraction;
-    opt.local_damping = sph::kArrestLocalDamping;
-    opt.settle_periods = sph::kArrestSettlePeriods;
-  }
+  if (arrest) sph::use_arrest_criterion(opt);
   const nlohmann::json j = sph::run_factor_of_safety(scene, opt);
   const nlohmann::json& det = j["details"];
   std::printf("SPH %s at dx = %g: FOS %s, bracket %s, %zu SRF runs, %.1f s wall "
