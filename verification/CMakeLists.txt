@@ -67,6 +67,23 @@ add_test(NAME checkpoint_resume_plastic
                  --set "sph.checkpoint_interval = 0.2")
 set_tests_properties(checkpoint_resume_plastic PROPERTIES LABELS "quick;cli" TIMEOUT 300)
 
+# A run killed at any instant leaves its output whole: the shim kill_at_write.so (LD_PRELOAD)
+# sends slope-sph SIGKILL before its Nth call that changes the output directory, at 100 of the
+# run's ~450 crash points; fields.h5 (every snapshot it lists), fields.xdmf (every dataset it
+# names) and checkpoint.h5 must open whole after each. The checkpoint is written at the end
+# only (its wall-time interval is longer than the run), so that every run has the same crash
+# points. About 20 s.
+add_library(kill_at_write MODULE cases/kill_at_write.c)
+target_link_libraries(kill_at_write PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(kill_at_write PROPERTIES PREFIX "" LINKER_LANGUAGE C)
+add_test(NAME kill_during_output
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/kill_during_output.py $<TARGET_FILE:slope-sph>
+                 $<TARGET_FILE:kill_at_write> ${SLOPE_SCENES}/gravity_column.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/kill_during_output 100
+                 --set "sph.dx = 0.2" --set "sph.geostatic_time = 0.3" --set "sph.end_time = 0.3"
+                 --set "sph.output_interval = 0.1" --set "sph.checkpoint_interval = 1000")
+set_tests_properties(kill_during_output PROPERTIES LABELS "quick;cli" TIMEOUT 300)
+
 # `slope-sph fos --resume` replays the SRF runs of fos_runs.json and writes the same fos.json
 # (Griffiths & Lane at dx = 1 m, about 10 s).
 add_test(NAME fos_resume

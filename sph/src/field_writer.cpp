@@ -4,14 +4,18 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
 namespace sph {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 std::string snapshot_name(size_t k) {
   std::ostringstream s;
@@ -62,35 +66,81 @@ void for_each_output_field(const Particles& p, Kind kind, F&& f) {
   f("id", id);
 }
 
-// File access with a bounded metadata cache: HDF5 lets it grow to 32 MiB by default, which a
-// long run writing many snapshots would reach (the memory of the run then grows with its
-// snapshot count); kMetadataCacheBytes caps it.
-constexpr size_t kMetadataCacheBytes = 2u << 20;
+std::string snapshot_file(size_t k) { return "fields/" + snapshot_name(k) + ".h5"; }
 
-struct FileAccess {
-  hid_t id = H5Pcreate(H5P_FILE_ACCESS);
-  FileAccess() {
-    H5AC_cache_config_t config;
-    config.version = H5AC__CURR_CACHE_CONFIG_VERSION;
-    if (H5Pget_mdc_config(id, &config) >= 0) {
-      config.set_initial_size = true;
-      config.initial_size = kMetadataCacheBytes / 2;
-      config.min_size = kMetadataCacheBytes / 4;
-      config.max_size = kMetadataCacheBytes;
-      H5Pset_mdc_config(id, &config);
+// An HDF5 file created under a temporary name and renamed into place by commit(): until then
+// the path holds what it held before (or nothing).
+class WholeFile {
+public:
+  explicit WholeFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
+    id_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (id_ < 0) throw std::runtime_error("cannot create " + tmp_);
+  }
+  ~WholeFile() {
+    if (id_ >= 0) {
+      H5Fclose(id_);
+      std::remove(tmp_.c_str());
     }
   }
-  ~FileAccess() { H5Pclose(id); }
+  WholeFile(const WholeFile&) = delete;
+  WholeFile& operator=(const WholeFile&) = delete;
+  hid_t id() const { return id_; }
+  void commit() {
+    const herr_t closed = H5Fclose(id_);
+    id_ = -1;
+    if (closed < 0 || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+      std::remove(tmp_.c_str());
+      throw std::runtime_error("cannot write " + path_);
+    }
+  }
+
+private:
+  std::string path_, tmp_;
+  hid_t id_ = -1;
 };
+
+// The `time` attribute of a snapshot file, or NaN when the file cannot be read.
+double snapshot_time(const std::string& path) {
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return std::nan("");
+  double t = std::nan("");
+  if (H5Aexists(f, "time") > 0) {
+    const hid_t a = H5Aopen(f, "time", H5P_DEFAULT);
+    if (a < 0 || H5Aread(a, H5T_NATIVE_DOUBLE, &t) < 0) t = std::nan("");
+    if (a >= 0) H5Aclose(a);
+  }
+  H5Fclose(f);
+  return t;
+}
+
+// Removes the snapshot files numbered `from` on, and any temporary file a killed run left.
+void remove_snapshot_files(const fs::path& folder, size_t from) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return;
+  const std::regex name(R"(snapshot_(\d+)\.h5(\.tmp)?)");
+  for (const auto& e : fs::directory_iterator(folder, ec)) {
+    std::smatch m;
+    const std::string f = e.path().filename().string();
+    if (std::regex_match(f, m, name) && (m[2].matched || std::stoull(m[1]) >= from)) fs::remove(e.path(), ec);
+  }
+}
+
+void make_fields_folder(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error("cannot write snapshots: no directory " + dir);
+  fs::create_directories(fs::path(dir) / "fields", ec);
+  if (ec) throw std::runtime_error("cannot create " + dir + "/fields: " + ec.message());
+}
 
 }  // namespace
 
 FieldWriter::FieldWriter(const std::string& directory, bool with_dummies)
     : dir_(directory), with_dummies_(with_dummies) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const std::string path = dir_ + "/fields.h5";
-  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, FileAccess().id);
-  if (file_ < 0) throw std::runtime_error("cannot create " + path);
+  make_fields_folder(dir_);
+  write_index();  // first: the index of an earlier run no longer names the files removed next
+  write_xdmf();
+  remove_snapshot_files(fs::path(dir_) / "fields", 0);
 }
 
 FieldWriter::FieldWriter(const std::string& directory, bool with_dummies, const std::vector<double>& times,
@@ -99,59 +149,53 @@ FieldWriter::FieldWriter(const std::string& directory, bool with_dummies, const 
     : dir_(directory), with_dummies_(with_dummies), times_(times), counts_(counts),
       dummy_counts_(dummy_counts), field_names_(field_names) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const std::string path = dir_ + "/fields.h5";
-  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, FileAccess().id);
-  bool ok = f >= 0;
-  for (size_t k = 0; ok && k < times_.size(); ++k)
-    ok = H5Lexists(f, snapshot_name(k).c_str(), H5P_DEFAULT) > 0;
-  if (ok) {
-    // Snapshots the killed run wrote after its checkpoint are written again by this one.
-    for (size_t k = times_.size(); H5Lexists(f, snapshot_name(k).c_str(), H5P_DEFAULT) > 0; ++k)
-      H5Ldelete(f, snapshot_name(k).c_str(), H5P_DEFAULT);
-    H5Fflush(f, H5F_SCOPE_GLOBAL);
-    file_ = f;
-    write_xdmf();
-    return;
+  make_fields_folder(dir_);
+  std::vector<size_t> lost;
+  listed_.assign(times_.size(), 1);
+  for (size_t k = 0; k < times_.size(); ++k) {
+    const double t = snapshot_time(dir_ + "/" + snapshot_file(k));
+    if (!(t == times_[k])) {
+      listed_[k] = 0;
+      lost.push_back(k);
+    }
   }
-  if (f >= 0) H5Fclose(f);
-  const std::string broken = path + ".broken";
-  std::rename(path.c_str(), broken.c_str());
-  if (warning)
-    *warning = "cannot reopen " + path + " with the " + std::to_string(times_.size()) +
-               " snapshots of the checkpoint; kept as " + broken + ", new snapshots go to a new " + path;
-  first_ = times_.size();
-  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, FileAccess().id);
-  if (file_ < 0) throw std::runtime_error("cannot create " + path);
+  // Snapshots the killed run wrote after its checkpoint are written again by this one.
+  write_index();
+  write_xdmf();
+  remove_snapshot_files(fs::path(dir_) / "fields", times_.size());
+  if (!lost.empty() && warning) {
+    std::ostringstream w;
+    w << lost.size() << " of the " << times_.size() << " snapshots of the checkpoint are missing from "
+      << dir_ << "/fields (";
+    for (size_t i = 0; i < lost.size(); ++i) w << (i ? ", " : "") << snapshot_name(lost[i]);
+    w << "); fields.h5 and fields.xdmf list the others";
+    *warning = w.str();
+  }
 }
 
-FieldWriter::~FieldWriter() {
-  if (file_ >= 0) H5Fclose(static_cast<hid_t>(file_));
-}
-
-void FieldWriter::write(const Particles& p, double time) {
-  const std::string name = snapshot_name(times_.size());
-  hid_t group = H5Gcreate2(static_cast<hid_t>(file_), name.c_str(), H5P_DEFAULT, H5P_DEFAULT,
-                           H5P_DEFAULT);
-  if (group < 0) throw std::runtime_error("HDF5: cannot create group " + name);
-  h5::write_attribute(group, "time", time);
-  size_t count = 0;
-  std::vector<std::string> names;
+void FieldWriter::write_snapshot_file(size_t k, const Particles& p, double time, size_t& count, size_t& dcount,
+                                      std::vector<std::string>& names) const {
+  WholeFile file(dir_ + "/" + snapshot_file(k));
+  h5::write_attribute(file.id(), "time", time);
   for_each_output_field(p, Kind::real, [&](const char* field, const std::vector<double>& v) {
-    h5::write_vector(group, field, v);
+    h5::write_vector(file.id(), field, v);
     count = v.size();
     names.emplace_back(field);
   });
-  size_t dcount = 0;
   if (with_dummies_) {
-    hid_t dg = H5Gcreate2(group, "dummy", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    for_each_output_field(p, Kind::dummy, [&](const char* field, const std::vector<double>& v) {
-      h5::write_vector(dg, field, v);
+    const h5::Group dummy = h5::Group::create(file.id(), "dummy");
+    for_each_output_field(p, Kind::dummy, [&](const char*  field, const std::vector<double>& v) {
+      h5::write_vector(dummy.id(), field, v);
       dcount = v.size();
     });
-    H5Gclose(dg);
   }
-  H5Gclose(group);
-  H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL);
+  file.commit();
+}
+
+void FieldWriter::write(const Particles& p, double time) {
+  size_t count = 0, dcount = 0;
+  std::vector<std::string> names;
+  write_snapshot_file(times_.size(), p, time, count, dcount, names);
   // HDF5 keeps freed blocks on its own free lists; hand them back, so that a long run's memory
   // does not grow with its snapshots (the endurance test bounds it).
   H5garbage_collect();
@@ -159,7 +203,19 @@ void FieldWriter::write(const Particles& p, double time) {
   times_.push_back(time);
   counts_.push_back(count);
   dummy_counts_.push_back(dcount);
+  listed_.push_back(1);
+  write_index();
   write_xdmf();
+}
+
+void FieldWriter::write_index() const {
+  WholeFile index(dir_ + "/fields.h5");
+  h5::write_string_attribute(index.id(), "format", "slope-sph-fields/2");
+  for (size_t k = 0; k < times_.size(); ++k)
+    if (listed_[k] && H5Lcreate_external(snapshot_file(k).c_str(), "/", index.id(), snapshot_name(k).c_str(),
+                                         H5P_DEFAULT, H5P_DEFAULT) < 0)
+      throw std::runtime_error("HDF5: cannot link " + snapshot_name(k) + " in " + dir_ + "/fields.h5");
+  index.commit();
 }
 
 void FieldWriter::write_xdmf() const {
@@ -168,8 +224,9 @@ void FieldWriter::write_xdmf() const {
   std::ofstream x(tmp);
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
     << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (size_t k = first_; k < times_.size(); ++k) {
-    const std::string g = snapshot_name(k);
+  for (size_t k = 0; k < times_.size(); ++k) {
+    if (!listed_[k]) continue;
+    const std::string g = snapshot_name(k), file = snapshot_file(k);
     const size_t n = counts_[k];
     x << "   <Grid Name=\"" << g << "\" GridType=\"Uniform\">\n"
       << "    <Time Value=\"" << std::setprecision(10) << times_[k] << "\"/>\n"
@@ -177,13 +234,13 @@ void FieldWriter::write_xdmf() const {
       << "    <Geometry GeometryType=\"X_Y\">\n";
     for (const char* c : {"x", "y"})
       x << "     <DataItem Dimensions=\"" << n << "\" NumberType=\"Float\" Precision=\"8\" "
-        << "Format=\"HDF\">fields.h5:/" << g << "/" << c << "</DataItem>\n";
+        << "Format=\"HDF\">" << file << ":/" << c << "</DataItem>\n";
     x << "    </Geometry>\n";
     for (const std::string& f : field_names_) {
       if (f == "x" || f == "y") continue;
       x << "    <Attribute Name=\"" << f << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
         << "     <DataItem Dimensions=\"" << n << "\" NumberType=\"Float\" Precision=\"8\" "
-        << "Format=\"HDF\">fields.h5:/" << g << "/" << f << "</DataItem>\n    </Attribute>\n";
+        << "Format=\"HDF\">" << file << ":/" << f << "</DataItem>\n    </Attribute>\n";
     }
     x << "   </Grid>\n";
   }

@@ -1,10 +1,16 @@
-// Particle-field snapshots: HDF5 file plus an XDMF index that ParaView opens.
+// Particle-field snapshots: one HDF5 file per snapshot, an HDF5 index and an XDMF index.
 //
-// Owns `fields.h5` and `fields.xdmf` in an output directory. Each snapshot is a group
-// /snapshot_NNNN with attribute `time` holding one dataset per named field of the real
-// particles (and, when asked, of the dummy particles: group /snapshot_NNNN/dummy). The HDF5
-// file is flushed and the XDMF index rewritten (atomically, by rename) after every snapshot,
-// so a run that stops keeps every snapshot already written.
+// Owns, in an output directory:
+//   fields/snapshot_NNNN.h5  one snapshot: root attribute `time`, one dataset per named field
+//                            of the real particles and, when asked, group `dummy` with the same
+//                            fields of the dummy particles;
+//   fields.h5                the index: a link /snapshot_NNNN to the root of each snapshot file
+//                            (HDF5 external links, resolved next to fields.h5), so h5py,
+//                            h5dump and ParaView read it as one file of groups;
+//   fields.xdmf              the XDMF index ParaView opens, naming the snapshot files.
+// Every file is written whole under a temporary name and renamed into place, so a run killed
+// at any instant leaves the snapshots written before the kill, an index that lists exactly
+// those and nothing half-written (ctest kill_during_output kills a run at its crash points).
 #pragma once
 
 #include "particles.h"
@@ -16,16 +22,16 @@ namespace sph {
 
 class FieldWriter {
 public:
+  // A new run: snapshot files of an earlier run in the directory are removed and empty
+  // indexes written. Throws std::runtime_error when the directory cannot be written.
   FieldWriter(const std::string& directory, bool with_dummies);
-  // Resuming a run (checkpoint.h): reopens directory/fields.h5 for appending, keeping the
-  // snapshots the checkpoint lists (times, real and dummy counts, field names) and deleting any
-  // written after it. When the file cannot be reopened it is renamed fields.h5.broken and a new
-  // one started: the numbering goes on, the XDMF index then lists only the new snapshots, and
-  // `warning` (when given) says so.
+  // Resuming a run (checkpoint.h): keeps the snapshots the checkpoint lists (times, real and
+  // dummy counts, field names), removes any written after it, and rewrites both indexes. A
+  // snapshot of the checkpoint whose file is missing or holds another time is left out of the
+  // indexes (the numbering goes on) and `warning` (when given) names it.
   FieldWriter(const std::string& directory, bool with_dummies, const std::vector<double>& times,
               const std::vector<size_t>& counts, const std::vector<size_t>& dummy_counts,
               const std::vector<std::string>& field_names, std::string* warning = nullptr);
-  ~FieldWriter();
   FieldWriter(const FieldWriter&) = delete;
   FieldWriter& operator=(const FieldWriter&) = delete;
 
@@ -37,13 +43,15 @@ public:
   const std::vector<std::string>& field_names() const { return field_names_; }
 
 private:
+  void write_snapshot_file(size_t k, const Particles& p, double time, size_t& count, size_t& dcount,
+                           std::vector<std::string>& names) const;
+  void write_index() const;
   void write_xdmf() const;
   std::string dir_;
   bool with_dummies_;
-  long long file_ = -1;  // hid_t
-  size_t first_ = 0;     // first snapshot in this file (a resumed run that had to start a new file)
   std::vector<double> times_;
   std::vector<size_t> counts_, dummy_counts_;
+  std::vector<char> listed_;  // snapshot k is in the indexes (its file is there)
   std::vector<std::string> field_names_;
 };
 

@@ -2,7 +2,8 @@
 // progress lines and the run summary.
 //
 // Owns the order of a run and what it writes into the output directory:
-//   fields.h5 / fields.xdmf  particle fields at the scene's output times (as they go)
+//   fields.h5 / fields.xdmf  particle fields at the scene's output times (as they go; one file
+//                            per snapshot in fields/, field_writer.h)
 //   summary.json             scene, particle counts, steps, wall time, final state and, for
 //                            verification scenes, the measured error figures
 //   checkpoint.h5            the state to continue from (checkpoint.h), every
@@ -12,8 +13,8 @@
 // step under way, writes checkpoint.h5 and summary.json (status "interrupted", "signal": the
 // number) and returns; the caller exits 128 + signal. A second signal kills at once.
 // Resuming (RunOptions::resume) continues from out_dir/checkpoint.h5 and ends bit for bit
-// where the uninterrupted run ends; fields.h5 is reopened and appended to (snapshots the killed
-// run wrote after its checkpoint are replaced).
+// where the uninterrupted run ends; the snapshots of the checkpoint are kept and those the killed
+// run wrote after it are replaced.
 #pragma once
 
 #include "scene.h"

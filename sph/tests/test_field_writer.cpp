@@ -227,24 +227,27 @@ TEST(FieldWriter, XdmfNamesTheDatasetsThatExist) {
   ASSERT_GE(f.id, 0);
   EXPECT_FALSE(link_exists(f.id, "/snapshot_0000/dummy"));  // not asked for
 
-  // Every DataItem: its dataset exists, is 1-D double, and has the size the item states.
-  const std::regex item(R"re(<DataItem Dimensions="(\d+)"[^>]*>fields\.h5:(/[^<]+)</DataItem>)re");
+  // Every DataItem: its dataset exists in the snapshot file it names, is 1-D double, has the
+  // size the item states, and is the dataset the index fields.h5 shows at /snapshot_NNNN/field.
+  const std::regex item(
+      R"re(<DataItem Dimensions="(\d+)"[^>]*>fields/(snapshot_\d{4})\.h5:/([^<]+)</DataItem>)re");
   std::map<std::string, std::set<std::string>> named;  // snapshot -> field names
   size_t items = 0, missing = 0;
   for (auto it = std::sregex_iterator(xdmf.begin(), xdmf.end(), item); it != std::sregex_iterator(); ++it) {
     ++items;
-    const std::string path = (*it)[2];
+    const std::string snap = (*it)[2], field = (*it)[3];
     const size_t n = std::stoul((*it)[1]);
-    std::vector<double> v;
-    if (!read_dataset(f.id, path, v)) {
+    H5File s((dir / "fields" / (snap + ".h5")).string());
+    std::vector<double> v, via_index;
+    if (s.id < 0 || !read_dataset(s.id, "/" + field, v) || !read_dataset(f.id, "/" + snap + "/" + field, via_index)) {
       ++missing;
-      ADD_FAILURE() << "the XDMF names " << path << ", which is not a dataset of fields.h5";
+      ADD_FAILURE() << "the XDMF names " << snap << ".h5:/" << field << ", which is not a dataset there and in fields.h5";
       continue;
     }
-    EXPECT_EQ(v.size(), n) << path;
-    EXPECT_EQ(n, path.rfind("/snapshot_0000/", 0) == 0 ? 6u : 5u) << path;
-    const size_t slash = path.find('/', 1);
-    named[path.substr(1, slash - 1)].insert(path.substr(slash + 1));
+    EXPECT_TRUE(bitwise_equal(v, via_index)) << snap << "/" << field;
+    EXPECT_EQ(v.size(), n) << snap << "/" << field;
+    EXPECT_EQ(n, snap == "snapshot_0000" ? 6u : 5u) << snap << "/" << field;
+    named[snap].insert(field);
   }
   std::printf("XDMF: %zu data items, %zu name no dataset; fields named per snapshot: %zu and %zu "
               "(expected %zu)\n", items, missing, named["snapshot_0000"].size(),
@@ -264,4 +267,113 @@ TEST(FieldWriter, XdmfNamesTheDatasetsThatExist) {
 TEST(FieldWriter, UnwritableDirectoryThrows) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   EXPECT_THROW(sph::FieldWriter("/nonexistent/slope_field_writer", false), std::runtime_error);
+}
+
+namespace {
+
+size_t snapshot_files(const fs::path& dir) {
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir / "fields")) n += e.path().extension() == ".h5";
+  return n;
+}
+
+}  // namespace
+
+TEST(FieldWriter, ResumeKeepsTheCheckpointsSnapshotsAndRemovesLaterOnes) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const fs::path dir = fresh_dir("resume");
+  sph::Particles p = particle_set(4);
+  std::vector<double> times;
+  std::vector<size_t> counts, dummies;
+  std::vector<std::string> names;
+  {
+    sph::FieldWriter w(dir.string(), true);
+    for (double t : {0.0, 0.1, 0.2}) {
+      w.write(p, t);
+      if (t < 0.15) {  // the checkpoint was written after the second snapshot
+        times = w.times();
+        counts = w.counts();
+        dummies = w.dummy_counts();
+        names = w.field_names();
+      }
+    }
+  }
+  EXPECT_EQ(snapshot_files(dir), 3u);
+  std::string warning;
+  sph::FieldWriter r(dir.string(), true, times, counts, dummies, names, &warning);
+  EXPECT_EQ(warning, "");
+  EXPECT_EQ(snapshot_files(dir), 2u);  // the third, written after the checkpoint, is gone
+  p = particle_set(5);
+  r.write(p, 0.15);
+  H5File f((dir / "fields.h5").string());
+  ASSERT_GE(f.id, 0);
+  EXPECT_EQ(links_in(f.id, "/"), 3u);
+  double t = -1;
+  ASSERT_TRUE(read_time(f.id, "/snapshot_0002", t));
+  EXPECT_EQ(t, 0.15);
+  std::vector<double> x;
+  ASSERT_TRUE(read_dataset(f.id, "/snapshot_0002/x", x));
+  EXPECT_TRUE(bitwise_equal(x, expected_fields(p, sph::Kind::real)["x"]));
+  EXPECT_EQ(count(read_text(dir / "fields.xdmf"), "GridType=\"Uniform\""), 3u);
+  std::printf("resumed after snapshot 2 of 3: %zu snapshot files, the third rewritten at t = %g\n",
+              snapshot_files(dir), t);
+  fs::remove_all(dir);
+}
+
+TEST(FieldWriter, ResumeLeavesOutAMissingSnapshotAndSaysSo) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const fs::path dir = fresh_dir("lost");
+  sph::Particles p = particle_set(6);
+  std::vector<double> times;
+  std::vector<size_t> counts, dummies;
+  std::vector<std::string> names;
+  {
+    sph::FieldWriter w(dir.string(), false);
+    w.write(p, 0.0);
+    w.write(p, 0.5);
+    times = w.times();
+    counts = w.counts();
+    dummies = w.dummy_counts();
+    names = w.field_names();
+  }
+  fs::remove(dir / "fields" / "snapshot_0000.h5");
+  std::string warning;
+  sph::FieldWriter r(dir.string(), false, times, counts, dummies, names, &warning);
+  std::printf("warning: %s\n", warning.c_str());
+  EXPECT_NE(warning.find("snapshot_0000"), std::string::npos);
+  EXPECT_EQ(warning.find("snapshot_0001"), std::string::npos);
+  r.write(p, 1.0);
+  H5File f((dir / "fields.h5").string());
+  ASSERT_GE(f.id, 0);
+  EXPECT_EQ(links_in(f.id, "/"), 2u);  // snapshot_0001 and the new snapshot_0002
+  EXPECT_FALSE(link_exists(f.id, "/snapshot_0000"));
+  EXPECT_TRUE(link_exists(f.id, "/snapshot_0002"));
+  const std::string xdmf = read_text(dir / "fields.xdmf");
+  EXPECT_EQ(count(xdmf, "GridType=\"Uniform\""), 2u);
+  EXPECT_EQ(count(xdmf, "snapshot_0000"), 0u);
+  fs::remove_all(dir);
+}
+
+TEST(FieldWriter, NewRunRemovesAnEarlierRunsSnapshots) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const fs::path dir = fresh_dir("again");
+  sph::Particles p = particle_set(7);
+  {
+    sph::FieldWriter w(dir.string(), false);
+    for (double t : {0.0, 0.1, 0.2}) w.write(p, t);
+  }
+  sph::FieldWriter w(dir.string(), false);
+  EXPECT_EQ(snapshot_files(dir), 0u);
+  {
+    H5File f((dir / "fields.h5").string());
+    ASSERT_GE(f.id, 0);
+    EXPECT_EQ(links_in(f.id, "/"), 0u);
+  }
+  w.write(p, 3.0);
+  H5File f((dir / "fields.h5").string());
+  double t = -1;
+  EXPECT_EQ(links_in(f.id, "/"), 1u);
+  ASSERT_TRUE(read_time(f.id, "/snapshot_0000", t));
+  EXPECT_EQ(t, 3.0);
+  fs::remove_all(dir);
 }

@@ -2,7 +2,8 @@
 
 1. An uninterrupted run (the reference).
 2. The same run, killed with SIGKILL once a checkpoint exists; its fields.h5 must open with
-   h5py and every snapshot in it must be whole (FieldWriter flushes after each snapshot).
+   h5py and every snapshot in it must be whole (every output file is written whole and renamed
+   into place; kill_during_output.py kills at every kind of instant).
 3. `--resume`, stopped with SIGTERM once it has written a new checkpoint: exit 143,
    summary.json status "interrupted", checkpoint.h5 written.
 4. `--resume` again, to the end.

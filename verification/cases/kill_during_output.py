@@ -1,0 +1,115 @@
+"""A run killed at any instant leaves fields.h5, fields.xdmf and checkpoint.h5 whole.
+
+A process that dies never tears a system call, so the instants a kill can land at are the
+gaps between the calls that change the output directory. The shim kill_at_write.so (LD_PRELOAD)
+counts those calls (write, pwrite, rename, unlink under the directory) and sends the process
+SIGKILL just before the Nth. The run is made once to count its crash points, then killed at
+each of them (or at MAX_POINTS spread evenly over them), each time in a fresh directory; after
+each kill
+  - fields.h5, if there, opens with h5py; every snapshot it lists opens, has its `time`
+    attribute and fields of one length (real and dummy groups); the times increase;
+  - every dataset fields.xdmf names exists and has the length the XDMF states;
+  - checkpoint.h5, if there, opens and holds /solver.
+Usage: kill_during_output.py SLOPE_SPH SHIM SCENE WORK_DIR MAX_POINTS [--set KEY=VALUE ...]
+Exit 0 when all holds, 1 otherwise; prints the crash points tried and what each left.
+"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import h5py
+
+
+def check_output(d):
+    """(snapshots in fields.h5, datasets fields.xdmf names); raises when anything is not whole."""
+    n_snap, items = 0, 0
+    path = os.path.join(d, "fields.h5")
+    if os.path.exists(path):
+        with h5py.File(path, "r") as f:
+            times = []
+            for g in sorted(f.keys()):
+                grp = f[g]
+                times.append(float(grp.attrs["time"]))
+                for sub in [grp] + ([grp["dummy"]] if "dummy" in grp else []):
+                    lengths = {len(sub[k][()]) for k in sub.keys() if isinstance(sub[k], h5py.Dataset)}
+                    if len(lengths) != 1:
+                        raise RuntimeError(f"{g}: fields of lengths {sorted(lengths)}")
+            if any(b <= a for a, b in zip(times, times[1:])):
+                raise RuntimeError(f"snapshot times do not increase: {times}")
+            n_snap = len(times)
+    xdmf = os.path.join(d, "fields.xdmf")
+    if os.path.exists(xdmf):
+        with open(xdmf) as x:
+            text = x.read()
+        if not text.rstrip().endswith("</Xdmf>"):
+            raise RuntimeError("fields.xdmf is cut short")
+        for n, file, obj in re.findall(r'<DataItem Dimensions="(\d+)"[^>]*>([^:<]+):(/[^<]+)</DataItem>', text):
+            with h5py.File(os.path.join(d, file), "r") as f:
+                if len(f[obj][()]) != int(n):
+                    raise RuntimeError(f"fields.xdmf: {file}:{obj} has {len(f[obj][()])} values, not {n}")
+            items += 1
+    ckpt = os.path.join(d, "checkpoint.h5")
+    if os.path.exists(ckpt):
+        with h5py.File(ckpt, "r") as f:
+            if "solver" not in f:
+                raise RuntimeError("checkpoint.h5 has no /solver")
+    return n_snap, items
+
+
+def run(cmd, d, kill_at, count_file=None):
+    env = dict(os.environ, LD_PRELOAD=SHIM, KILL_DIR=os.path.abspath(d), KILL_AT=str(kill_at))
+    # A sanitized build checks that its runtime is loaded first; the shim comes before it.
+    env["ASAN_OPTIONS"] = ":".join(filter(None, [os.environ.get("ASAN_OPTIONS"), "verify_asan_link_order=0"]))
+    if count_file:
+        env["KILL_COUNT"] = count_file
+    return subprocess.run(cmd + ["--out", d], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                          text=True)
+
+
+def main():
+    global SHIM
+    exe, SHIM, scene, work, max_points = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3], sys.argv[4], \
+        int(sys.argv[5])
+    extra = sys.argv[6:]
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    cmd = [exe, "run", scene, "--threads", "1", "--quiet"] + extra
+
+    count_file = os.path.join(work, "crash_points")
+    p = run(cmd, os.path.join(work, "count"), 0, count_file)
+    if p.returncode != 0:
+        print(f"FAIL: the counting run exited {p.returncode}: {p.stderr.strip()}")
+        return 1
+    with open(count_file) as f:
+        total = int(f.read())
+    n_ref, items_ref = check_output(os.path.join(work, "count"))
+    print(f"uninterrupted run: {total} crash points (calls that change the output directory); "
+          f"{n_ref} snapshots, {items_ref} datasets named by fields.xdmf")
+    if total < 1:
+        print("FAIL: the shim counted no call: it was not loaded, or the run wrote nothing")
+        return 1
+    points = sorted({1 + (k * (total - 1)) // max(1, max_points - 1) for k in range(min(max_points, total))})
+    failed = 0
+    for n in points:
+        d = os.path.join(work, f"kill_at_{n:05d}")
+        p = run(cmd, d, n)
+        if p.returncode != -9:
+            failed += 1
+            print(f"crash point {n}: FAIL: the run was not killed there (exit {p.returncode})")
+            continue
+        try:
+            snaps, items = check_output(d)
+            print(f"crash point {n:5d}: whole, {snaps} snapshots, fields.xdmf names {items} datasets")
+            shutil.rmtree(d)
+        except Exception as e:  # noqa: BLE001 - any failure to read is the finding
+            failed += 1
+            print(f"crash point {n:5d}: FAIL: {type(e).__name__}: {e}")
+    print(f"{len(points) - failed} of {len(points)} crash points (of {total}) left whole output; "
+          f"{failed} did not")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
