@@ -1,11 +1,9 @@
 """A run killed at any instant leaves fields.h5, fields.xdmf and checkpoint.h5 whole.
 
-A process that dies never tears a system call, so the instants a kill can land at are the
-gaps between the calls that change the output directory. The shim kill_at_write.so (LD_PRELOAD)
-counts those calls (write, pwrite, rename, unlink under the directory) and sends the process
-SIGKILL just before the Nth. The run is made once to count its crash points, then killed at
-each of them (or at MAX_POINTS spread evenly over them), each time in a fresh directory; after
-each kill
+The kills land at crash points (crash_points.py: the gaps between the calls that change the
+output directory, which are where a kill from outside can land). The run is made once to count
+its crash points, then killed at each of them (or at MAX_POINTS spread evenly over them), each
+time in a fresh directory; after each kill
   - fields.h5, if there, opens with h5py; every snapshot it lists opens, has its `time`
     attribute and fields of one length (real and dummy groups); the times increase;
   - every dataset fields.xdmf names exists and has the length the XDMF states;
@@ -16,10 +14,12 @@ Exit 0 when all holds, 1 otherwise; prints the crash points tried and what each 
 import os
 import re
 import shutil
-import subprocess
 import sys
 
 import h5py
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import crash_points  # noqa: E402
 
 
 def check_output(d):
@@ -58,43 +58,28 @@ def check_output(d):
     return n_snap, items
 
 
-def run(cmd, d, kill_at, count_file=None):
-    env = dict(os.environ, LD_PRELOAD=SHIM, KILL_DIR=os.path.abspath(d), KILL_AT=str(kill_at))
-    # A sanitized build checks that its runtime is loaded first; the shim comes before it.
-    env["ASAN_OPTIONS"] = ":".join(filter(None, [os.environ.get("ASAN_OPTIONS"), "verify_asan_link_order=0"]))
-    if count_file:
-        env["KILL_COUNT"] = count_file
-    return subprocess.run(cmd + ["--out", d], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                          text=True)
-
-
 def main():
-    global SHIM
-    exe, SHIM, scene, work, max_points = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3], sys.argv[4], \
-        int(sys.argv[5])
+    exe, shim, scene, work, max_points = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], int(sys.argv[5])
     extra = sys.argv[6:]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     cmd = [exe, "run", scene, "--threads", "1", "--quiet"] + extra
 
-    count_file = os.path.join(work, "crash_points")
-    p = run(cmd, os.path.join(work, "count"), 0, count_file)
+    p, total = crash_points.count(cmd, os.path.join(work, "count"), shim)
     if p.returncode != 0:
         print(f"FAIL: the counting run exited {p.returncode}: {p.stderr.strip()}")
         return 1
-    with open(count_file) as f:
-        total = int(f.read())
     n_ref, items_ref = check_output(os.path.join(work, "count"))
     print(f"uninterrupted run: {total} crash points (calls that change the output directory); "
           f"{n_ref} snapshots, {items_ref} datasets named by fields.xdmf")
     if total < 1:
         print("FAIL: the shim counted no call: it was not loaded, or the run wrote nothing")
         return 1
-    points = sorted({1 + (k * (total - 1)) // max(1, max_points - 1) for k in range(min(max_points, total))})
+    points = crash_points.spread(total, max_points)
     failed = 0
     for n in points:
         d = os.path.join(work, f"kill_at_{n:05d}")
-        p = run(cmd, d, n)
+        p = crash_points.run(cmd, d, shim, n)
         if p.returncode != -9:
             failed += 1
             print(f"crash point {n}: FAIL: the run was not killed there (exit {p.returncode})")
