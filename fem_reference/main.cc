@@ -8,6 +8,7 @@
 // cannot be created, one line FILE: KEY: message and nothing written (docs/input_validation.md);
 // 3 plan cannot bracket) and the result files (fos.json, summary.json, failure_surface.csv);
 // it does not include deal.II.
+#include "atomic_file.h"
 #include "fem_solver.h"
 #include "mesh.h"
 #include "fos_result.h"
@@ -211,9 +212,10 @@ int command_fos(const Scene& s, const fs::path& dir, bool timing) {
                   {"displacement_signal", signal}};
   json j = srm::fos_json(s, info, out, total);
   if (!j["failure_surface"].is_null() && root) {
-    std::ofstream csv(dir / "failure_surface.csv");
-    csv << "x,y\n";
-    for (const auto& p : j["failure_surface"]["points"]) csv << p[0].get<double>() << "," << p[1].get<double>() << "\n";
+    slope::write_file_atomically((dir / "failure_surface.csv").string(), [&](std::ostream& csv) {
+      csv << "x,y\n";
+      for (const auto& p : j["failure_surface"]["points"]) csv << p[0].get<double>() << "," << p[1].get<double>() << "\n";
+    });
     j["failure_surface"]["csv"] = "failure_surface.csv";
   }
   if (root) srm::write_json_atomically((dir / "fos.json").string(), j);

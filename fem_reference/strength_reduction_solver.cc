@@ -63,6 +63,7 @@
 // the Q8 element through, Newton's method stalls well below collapse and the FOS falls with
 // the number of load steps (1.363, 1.340, 1.316 for 2, 10, 20 steps on Example 1); with 3x3
 // points it is 1.387 for 4 and for 20 steps (docs/fem_reference.md).
+#include "atomic_file.h"
 #include "constitutive.h"
 #include "fem_solver.h"
 #include "mesh.h"
@@ -841,8 +842,7 @@ void StrengthReductionSolver<Algebra>::output_results() {
     data_out.add_data_vector(data[f], fields[f], DataOut<2>::type_cell_data);
   if constexpr (!Algebra::distributed) {
     data_out.build_patches(scene.fem.degree);
-    std::ofstream out(options.vtu_path);
-    data_out.write_vtu(out);
+    slope::write_file_atomically(options.vtu_path, [&](std::ostream& out) { data_out.write_vtu(out); });
     result.vtu_file = options.vtu_path;
   } else {
     Vector<float> subdomain(triangulation.n_active_cells());
@@ -855,14 +855,14 @@ void StrengthReductionSolver<Algebra>::output_results() {
     const std::filesystem::path path(options.vtu_path);
     const std::string stem = path.stem().string();
     auto piece = [&](unsigned int rank) { return stem + "." + std::to_string(rank) + ".vtu"; };
-    std::ofstream out(path.parent_path() / piece(this_rank));
-    data_out.write_vtu(out);
+    slope::write_file_atomically((path.parent_path() / piece(this_rank)).string(),
+                                 [&](std::ostream& out) { data_out.write_vtu(out); });
     const std::filesystem::path record = path.parent_path() / (stem + ".pvtu");
     if (this_rank == 0) {
       std::vector<std::string> pieces;
       for (unsigned int r = 0; r < n_ranks; ++r) pieces.push_back(piece(r));
-      std::ofstream pvtu(record);
-      data_out.write_pvtu_record(pvtu, pieces);
+      slope::write_file_atomically(record.string(),
+                                   [&](std::ostream& pvtu) { data_out.write_pvtu_record(pvtu, pieces); });
     }
     result.vtu_file = record.string();
   }

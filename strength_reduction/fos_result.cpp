@@ -1,6 +1,8 @@
 // fos.json (see fos_result.h).
 #include "fos_result.h"
 
+#include "atomic_file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -124,13 +126,7 @@ nlohmann::json fos_json(const Scene& scene, const SolverInfo& solver, const Sear
 }
 
 void write_json_atomically(const std::string& path, const nlohmann::json& j) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << j.dump(2) << "\n";
-    if (!f) throw std::runtime_error(path + ": cannot write");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot rename " + tmp);
+  write_file_atomically(path, [&](std::ostream& f) { f << j.dump(2) << "\n"; });
 }
 
 }  // namespace slope::srm

@@ -1,5 +1,6 @@
 #include "field_writer.h"
 
+#include "atomic_file.h"
 #include "hdf5_io.h"
 
 #include <cmath>
@@ -220,34 +221,31 @@ void FieldWriter::write_index() const {
 
 void FieldWriter::write_xdmf() const {
   // Streamed to the file: the index grows with the snapshots, the memory does not.
-  const std::string path = dir_ + "/fields.xdmf", tmp = path + ".tmp";
-  std::ofstream x(tmp);
-  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-    << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (size_t k = 0; k < times_.size(); ++k) {
-    if (!listed_[k]) continue;
-    const std::string g = snapshot_name(k), file = snapshot_file(k);
-    const size_t n = counts_[k];
-    x << "   <Grid Name=\"" << g << "\" GridType=\"Uniform\">\n"
-      << "    <Time Value=\"" << std::setprecision(10) << times_[k] << "\"/>\n"
-      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
-      << "    <Geometry GeometryType=\"X_Y\">\n";
-    for (const char* c : {"x", "y"})
-      x << "     <DataItem Dimensions=\"" << n << "\" NumberType=\"Float\" Precision=\"8\" "
-        << "Format=\"HDF\">" << file << ":/" << c << "</DataItem>\n";
-    x << "    </Geometry>\n";
-    for (const std::string& f : field_names_) {
-      if (f == "x" || f == "y") continue;
-      x << "    <Attribute Name=\"" << f << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-        << "     <DataItem Dimensions=\"" << n << "\" NumberType=\"Float\" Precision=\"8\" "
-        << "Format=\"HDF\">" << file << ":/" << f << "</DataItem>\n    </Attribute>\n";
+  slope::write_file_atomically(dir_ + "/fields.xdmf", [&](std::ostream& x) {
+    x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+      << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (size_t k = 0; k < times_.size(); ++k) {
+      if (!listed_[k]) continue;
+      const std::string g = snapshot_name(k), file = snapshot_file(k);
+      const size_t n = counts_[k];
+      x << "   <Grid Name=\"" << g << "\" GridType=\"Uniform\">\n"
+        << "    <Time Value=\"" << std::setprecision(10) << times_[k] << "\"/>\n"
+        << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
+        << "    <Geometry GeometryType=\"X_Y\">\n";
+      for (const char* c : {"x", "y"})
+        x << "     <DataItem Dimensions=\"" << n << "\" NumberType=\"Float\" Precision=\"8\" "
+          << "Format=\"HDF\">" << file << ":/" << c << "</DataItem>\n";
+      x << "    </Geometry>\n";
+      for (const std::string& f : field_names_) {
+        if (f == "x" || f == "y") continue;
+        x << "    <Attribute Name=\"" << f << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+          << "     <DataItem Dimensions=\"" << n << "\" NumberType=\"Float\" Precision=\"8\" "
+          << "Format=\"HDF\">" << file << ":/" << f << "</DataItem>\n    </Attribute>\n";
+      }
+      x << "   </Grid>\n";
     }
-    x << "   </Grid>\n";
-  }
-  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  x.close();
-  if (!x) throw std::runtime_error("cannot write " + tmp);
-  std::rename(tmp.c_str(), path.c_str());
+    x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  });
 }
 
 }  // namespace sph

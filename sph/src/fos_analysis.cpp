@@ -1,5 +1,7 @@
 #include "fos_analysis.h"
 
+#include "atomic_file.h"
+
 #include "failure_path.h"
 #include "fos_result.h"
 #include "geostatic_stage.h"
@@ -206,13 +208,9 @@ std::vector<char> read_bytes(const std::string& path) {
 }
 
 void write_bytes_atomically(const std::string& path, const std::vector<char>& bytes) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  slope::write_file_atomically(
+      path, [&](std::ostream& f) { f.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); },
+      /*binary=*/true);
 }
 
 }  // namespace
