@@ -17,6 +17,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <random>
 #include <regex>
 #include <set>
@@ -277,34 +278,39 @@ size_t snapshot_files(const fs::path& dir) {
   return n;
 }
 
+// What a checkpoint records of a writer (checkpoint.h), and the writer a resume from it makes.
+struct WriterRecord {
+  std::vector<double> times;
+  std::vector<size_t> counts, dummies;
+  std::vector<std::string> names;
+  explicit WriterRecord(const sph::FieldWriter& w)
+      : times(w.times()), counts(w.counts()), dummies(w.dummy_counts()), names(w.field_names()) {}
+  std::unique_ptr<sph::FieldWriter> resume(const fs::path& dir, bool with_dummies, std::string* warning) const {
+    return std::make_unique<sph::FieldWriter>(dir.string(), with_dummies, times, counts, dummies, names, warning);
+  }
+};
+
 }  // namespace
 
 TEST(FieldWriter, ResumeKeepsTheCheckpointsSnapshotsAndRemovesLaterOnes) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const fs::path dir = fresh_dir("resume");
   sph::Particles p = particle_set(4);
-  std::vector<double> times;
-  std::vector<size_t> counts, dummies;
-  std::vector<std::string> names;
+  std::unique_ptr<WriterRecord> checkpoint;
   {
     sph::FieldWriter w(dir.string(), true);
     for (double t : {0.0, 0.1, 0.2}) {
       w.write(p, t);
-      if (t < 0.15) {  // the checkpoint was written after the second snapshot
-        times = w.times();
-        counts = w.counts();
-        dummies = w.dummy_counts();
-        names = w.field_names();
-      }
+      if (t < 0.15) checkpoint = std::make_unique<WriterRecord>(w);  // after the second snapshot
     }
   }
   EXPECT_EQ(snapshot_files(dir), 3u);
   std::string warning;
-  sph::FieldWriter r(dir.string(), true, times, counts, dummies, names, &warning);
+  auto r = checkpoint->resume(dir, true, &warning);
   EXPECT_EQ(warning, "");
   EXPECT_EQ(snapshot_files(dir), 2u);  // the third, written after the checkpoint, is gone
   p = particle_set(5);
-  r.write(p, 0.15);
+  r->write(p, 0.15);
   H5File f((dir / "fields.h5").string());
   ASSERT_GE(f.id, 0);
   EXPECT_EQ(links_in(f.id, "/"), 3u);
@@ -324,25 +330,20 @@ TEST(FieldWriter, ResumeLeavesOutAMissingSnapshotAndSaysSo) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const fs::path dir = fresh_dir("lost");
   sph::Particles p = particle_set(6);
-  std::vector<double> times;
-  std::vector<size_t> counts, dummies;
-  std::vector<std::string> names;
+  std::unique_ptr<WriterRecord> checkpoint;
   {
     sph::FieldWriter w(dir.string(), false);
     w.write(p, 0.0);
     w.write(p, 0.5);
-    times = w.times();
-    counts = w.counts();
-    dummies = w.dummy_counts();
-    names = w.field_names();
+    checkpoint = std::make_unique<WriterRecord>(w);
   }
   fs::remove(dir / "fields" / "snapshot_0000.h5");
   std::string warning;
-  sph::FieldWriter r(dir.string(), false, times, counts, dummies, names, &warning);
+  auto r = checkpoint->resume(dir, false, &warning);
   std::printf("warning: %s\n", warning.c_str());
   EXPECT_NE(warning.find("snapshot_0000"), std::string::npos);
   EXPECT_EQ(warning.find("snapshot_0001"), std::string::npos);
-  r.write(p, 1.0);
+  r->write(p, 1.0);
   H5File f((dir / "fields.h5").string());
   ASSERT_GE(f.id, 0);
   EXPECT_EQ(links_in(f.id, "/"), 2u);  // snapshot_0001 and the new snapshot_0002

@@ -133,7 +133,7 @@ def main():
     for k in ["status", "steps", "simulated_time", "dt", "final", "failure", "verification"]:
         if a.get(k) != b.get(k):
             fail(f"summary.json {k}: {a.get(k)!r} != {b.get(k)!r}")
-    (sa, na), (sb, nb) = solver_state(os.path.join(ref, "checkpoint.h5")), solver_state(ckpt)
+    (sa, na), (sb, _) = solver_state(os.path.join(ref, "checkpoint.h5")), solver_state(ckpt)
     if sorted(sa) != sorted(sb):
         fail(f"final solver state: fields {sorted(sa)} != {sorted(sb)}")
     for k in sa:

@@ -12,7 +12,6 @@ Exit 0 when all holds, 1 otherwise; prints each crash point and how many runs th
 """
 import json
 import os
-import shutil
 import subprocess
 import sys
 
@@ -32,10 +31,7 @@ def load_json_files(d):
 
 
 def main():
-    exe, shim, scene, work, max_points = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], int(sys.argv[5])
-    extra = sys.argv[6:]
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    exe, shim, scene, work, max_points, extra = crash_points.arguments(sys.argv)
     cmd = [exe, "fos", scene, "--parallel", "1", "--quiet"] + extra
 
     ref = os.path.join(work, "reference")
@@ -46,45 +42,24 @@ def main():
     with open(os.path.join(ref, "fos.json")) as f:
         want = json.load(f)
     print(f"uninterrupted search: FOS {want['fos']}, {len(want['runs'])} SRF runs, {total} crash points")
-    failed = 0
-    for n in crash_points.spread(total, max_points):
-        d = os.path.join(work, f"kill_at_{n:05d}")
-        p = crash_points.run(cmd, d, shim, n)
-        if p.returncode != -9:
-            failed += 1
-            print(f"crash point {n}: FAIL: the search was not killed there (exit {p.returncode})")
-            continue
-        try:
-            left = load_json_files(d) if os.path.isdir(d) else {}
-        except ValueError as e:
-            failed += 1
-            print(f"crash point {n:4d}: FAIL: a JSON file the kill left does not parse: {e}")
-            continue
+    def check(d):
+        left = load_json_files(d) if os.path.isdir(d) else {}  # raises on a JSON that does not parse
         r = subprocess.run([a for a in cmd if a != "--quiet"] + ["--out", d, "--resume"], capture_output=True,
                            text=True)
         if r.returncode != 0:
-            failed += 1
-            print(f"crash point {n:4d}: FAIL: --resume exited {r.returncode}: {r.stderr.strip()}")
-            continue
+            raise RuntimeError(f"--resume exited {r.returncode}: {r.stderr.strip()}")
         with open(os.path.join(d, "fos.json")) as f:
             got = json.load(f)
         diff = differences(strip(want), strip(got))
         if diff:
-            failed += 1
-            print(f"crash point {n:4d}: FAIL: the resumed fos.json differs: " + "; ".join(diff[:5]))
-            continue
+            raise RuntimeError("the resumed fos.json differs: " + "; ".join(diff[:5]))
         kept = len(left.get("fos_runs.json", {}).get("runs", []))
         replayed = r.stdout.count("finished before, replayed")
         if replayed != kept:
-            failed += 1
-            print(f"crash point {n:4d}: FAIL: the kill left {kept} finished runs, --resume replayed {replayed}")
-            continue
-        print(f"crash point {n:4d}: left {sorted(left) or 'no JSON'}; --resume replayed its {kept} finished "
-              f"runs, fos.json equal")
-        shutil.rmtree(d)
-    print(f"{max(0, min(max_points, total) - failed)} of {min(max_points, total)} crash points (of {total}) "
-          f"resumed to the uninterrupted fos.json; {failed} did not")
-    return 1 if failed else 0
+            raise RuntimeError(f"the kill left {kept} finished runs, --resume replayed {replayed}")
+        return f"left {sorted(left) or 'no JSON'}; --resume replayed its {kept} finished runs, fos.json equal"
+
+    return crash_points.kill_at_each(cmd, work, shim, total, max_points, check, "resumed to the uninterrupted fos.json")
 
 
 if __name__ == "__main__":

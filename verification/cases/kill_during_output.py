@@ -13,7 +13,6 @@ Exit 0 when all holds, 1 otherwise; prints the crash points tried and what each 
 """
 import os
 import re
-import shutil
 import sys
 
 import h5py
@@ -59,10 +58,7 @@ def check_output(d):
 
 
 def main():
-    exe, shim, scene, work, max_points = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], int(sys.argv[5])
-    extra = sys.argv[6:]
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    exe, shim, scene, work, max_points, extra = crash_points.arguments(sys.argv)
     cmd = [exe, "run", scene, "--threads", "1", "--quiet"] + extra
 
     p, total = crash_points.count(cmd, os.path.join(work, "count"), shim)
@@ -75,25 +71,12 @@ def main():
     if total < 1:
         print("FAIL: the shim counted no call: it was not loaded, or the run wrote nothing")
         return 1
-    points = crash_points.spread(total, max_points)
-    failed = 0
-    for n in points:
-        d = os.path.join(work, f"kill_at_{n:05d}")
-        p = crash_points.run(cmd, d, shim, n)
-        if p.returncode != -9:
-            failed += 1
-            print(f"crash point {n}: FAIL: the run was not killed there (exit {p.returncode})")
-            continue
-        try:
-            snaps, items = check_output(d)
-            print(f"crash point {n:5d}: whole, {snaps} snapshots, fields.xdmf names {items} datasets")
-            shutil.rmtree(d)
-        except Exception as e:  # noqa: BLE001 - any failure to read is the finding
-            failed += 1
-            print(f"crash point {n:5d}: FAIL: {type(e).__name__}: {e}")
-    print(f"{len(points) - failed} of {len(points)} crash points (of {total}) left whole output; "
-          f"{failed} did not")
-    return 1 if failed else 0
+
+    def check(d):
+        snaps, items = check_output(d)
+        return f"whole, {snaps} snapshots, fields.xdmf names {items} datasets"
+
+    return crash_points.kill_at_each(cmd, work, shim, total, max_points, check, "left whole output")
 
 
 if __name__ == "__main__":
