@@ -201,6 +201,9 @@ void BM_VerletBuild(benchmark::State& st) {
   sph::CellList bins = lattice_bins(n);
   bins.sort(p);
   sph::VerletList list = lattice_list(n);
+  // One build before the timing: the solver rebuilds into the memory of its last list, and a
+  // first build, which maps and faults in all of it, cost 1e6 particles 3.7 times a rebuild.
+  rebuild(p, bins, list);
   for (auto _ : st) {
     rebuild(p, bins, list);
     benchmark::DoNotOptimize(list.neighbours());

@@ -32,15 +32,25 @@ void VerletList::bin(const std::vector<double>& x, const std::vector<double>& y)
 }
 
 template <typename F>
-void VerletList::for_each_candidate(double px, double py, F&& f) const {
+void VerletList::for_each_bin_row(double px, double py, F&& f) const {
   const int cx = std::clamp(static_cast<int>((px - xmin_) * inv_cell_), 0, nx_ - 1);
   const int cy = std::clamp(static_cast<int>((py - ymin_) * inv_cell_), 0, ny_ - 1);
   const int x_lo = std::max(cx - 2, 0), x_hi = std::min(cx + 2, nx_ - 1);
   const int y_lo = std::max(cy - 2, 0), y_hi = std::min(cy + 2, ny_ - 1);
-  for (int yy = y_lo; yy <= y_hi; ++yy) {
-    const uint32_t b = bin_start_[yy * nx_ + x_lo], e = bin_start_[yy * nx_ + x_hi + 1];
+  for (int yy = y_lo; yy <= y_hi; ++yy) f(bin_start_[yy * nx_ + x_lo], bin_start_[yy * nx_ + x_hi + 1]);
+}
+
+template <typename F>
+void VerletList::for_each_candidate(double px, double py, F&& f) const {
+  for_each_bin_row(px, py, [&](uint32_t b, uint32_t e) {
     for (uint32_t k = b; k < e; ++k) f(binned_[k]);
-  }
+  });
+}
+
+size_t VerletList::candidates(double px, double py) const {
+  size_t n = 0;
+  for_each_bin_row(px, py, [&](uint32_t b, uint32_t e) { n += e - b; });
+  return n;
 }
 
 void VerletList::build(const Particles& p, const std::vector<double>& x,
@@ -74,9 +84,19 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
   // writes them, in order, into its own buffer: each row's own (not mirrored) entries, then
   // its mirrored ones, each in the order of the candidates (zero entries for ghosts and
   // unreachable dummies). The ranges follow each other, so the list is the buffers one after
-  // the other, the same for any number of threads.
+  // the other, the same for any number of threads. The first thread's buffer is the storage
+  // of the previous list and the second's that of the previous partners (both are rewritten
+  // below): a rebuild reuses memory that is already mapped. With buffers of their own, above
+  // some 1e5 particles (malloc's mmap threshold) every build mapped a list's worth of fresh
+  // pages, faulted them in and unmapped them again.
   const int team = parallel(n) ? team_size() : 1;
   std::vector<std::vector<uint32_t>> row_buffers(team);
+  row_buffers[0].swap(nbr_);
+  row_buffers[0].clear();
+  if (team > 1) {
+    row_buffers[1].swap(partner_);
+    row_buffers[1].clear();
+  }
   std::vector<size_t> buffer_end(team + 1, 0);
   int used = team;  // the threads OpenMP gave the scan
 #pragma omp parallel num_threads(team) reduction(+ : cut_entries)
@@ -85,33 +105,48 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
     if (t == 0) used = nt;
     const size_t first = n * t / nt, last = n * (t + 1) / nt;
     std::vector<uint32_t>& buf = row_buffers[t];
-    std::vector<uint32_t> mirrored_part;
+    std::vector<uint32_t> within, mirrored_part;
     for (size_t i = first; i < last; ++i) {
       row_count_[i] = own_count_[i] = 0;
       if (p.kind[i] == Kind::ghost) continue;
       const double xi = x[i], yi = y[i];
-      const size_t row_begin = buf.size();
-      mirrored_part.clear();
-      bool reachable = p.kind[i] == Kind::real || all_dummies;
+      // (a) The candidates within the radius, in candidate order, kept without a branch (a
+      // branch on the distance test is mispredicted about one time in two).
+      within.resize(candidates(xi, yi));
+      size_t m = 0;
       for_each_candidate(xi, yi, [&](uint32_t j) {
         const double rx = xi - x[j], ry = yi - y[j];
-        if (j == i || rx * rx + ry * ry >= r2max) return;
+        within[m] = j;
+        m += static_cast<size_t>((rx * rx + ry * ry < r2max) & (j != i));
+      });
+      // (b) Those into own and mirrored entries, both in candidate order, the pre-cracks' pairs
+      // left out.
+      const size_t row_begin = buf.size();
+      buf.resize(row_begin + m);
+      mirrored_part.resize(m);
+      uint32_t* own = buf.data() + row_begin;
+      size_t n_own = 0, n_mirrored = 0;
+      bool reachable = p.kind[i] == Kind::real || all_dummies;
+      for (size_t q = 0; q < m; ++q) {
+        const uint32_t j = within[q];
         if (cut(i, j)) {
           ++cut_entries;
-          return;
+          continue;
         }
-        if (mirrored(i, j))
-          mirrored_part.push_back(j);
-        else
-          buf.push_back(j);
+        const bool mirror = mirrored(i, j);
+        own[n_own] = j;
+        mirrored_part[n_mirrored] = j;
+        n_own += !mirror;
+        n_mirrored += mirror;
         if (!reachable && fluid_like(j)) reachable = true;
-      });
+      }
       if (!reachable) {
         buf.resize(row_begin);
         continue;
       }
-      own_count_[i] = static_cast<uint32_t>(buf.size() - row_begin);
-      buf.insert(buf.end(), mirrored_part.begin(), mirrored_part.end());
+      buf.resize(row_begin + n_own);
+      own_count_[i] = static_cast<uint32_t>(n_own);
+      buf.insert(buf.end(), mirrored_part.begin(), mirrored_part.begin() + static_cast<std::ptrdiff_t>(n_mirrored));
       row_count_[i] = static_cast<uint32_t>(buf.size() - row_begin);
     }
     buffer_end[t + 1] = buf.size();
@@ -124,18 +159,23 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
     if (p.kind[i] == Kind::dummy) ++(row_count_[i] > 0 ? reachable_dummies_ : unreachable_dummies_);
   }
   for (int t = 0; t < used; ++t) buffer_end[t + 1] += buffer_end[t];
+  // Pass 2: the buffers into the list (the first is in place already), and where each row's
+  // mirrored part begins.
+  nbr_.swap(row_buffers[0]);
   nbr_.resize(start_[n]);
   mirror_.resize(n);
-  partner_.resize(start_[n]);
-  // Pass 2: the buffers into the list, and where each row's mirrored part begins.
 #pragma omp parallel for num_threads(team) schedule(static, 1)
   for (int t = 0; t < used; ++t) {
-    std::vector<uint32_t>& buf = row_buffers[t];
-    std::copy(buf.begin(), buf.end(), nbr_.begin() + static_cast<std::ptrdiff_t>(buffer_end[t]));
-    std::vector<uint32_t>().swap(buf);  // freed as soon as copied: a second copy of the list
+    if (t > 0) {
+      std::vector<uint32_t>& buf = row_buffers[t];
+      std::copy(buf.begin(), buf.end(), nbr_.begin() + static_cast<std::ptrdiff_t>(buffer_end[t]));
+      if (t > 1) std::vector<uint32_t>().swap(buf);  // freed as soon as copied
+    }
     for (size_t i = n * t / used, last = n * (t + 1) / used; i < last; ++i)
       mirror_[i] = start_[i] + own_count_[i];
   }
+  if (team > 1) partner_.swap(row_buffers[1]);
+  partner_.resize(start_[n]);
   // Pass 3: the partner (j, i) of each mirrored entry, among the own entries of row j (the
   // distance test is symmetric, so it is there).
 #pragma omp parallel for schedule(dynamic, kBuildChunk) num_threads(team_size()) if (parallel(n))
