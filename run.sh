@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, and runs the comparison of SPH, FEM and the
 # limit-equilibrium check on the paper's scenes, ending with the HTML report.
-#   ./run.sh                   the comparison (about 10 minutes on 2 cores), report in results/report
+#   ./run.sh                   the comparison (11 minutes on 2 idle cores), report in results/report
 #   ./run.sh SCENE [OUT]       one scene with slope-sph (default OUT: results/<scene name>)
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -15,7 +15,7 @@ if [ $# -ge 1 ]; then
   exit 0
 fi
 status=0
-reports/run_comparison.sh results/comparison --threads "$(nproc)" || status=$?
+reports/run_comparison.sh results/comparison --jobs "$(nproc)" || status=$?
 /usr/bin/python3 reports/make_report.py results/comparison results/report
 reports/check_report.sh results/report
 echo "run.sh: report in results/report/index.html (runs in results/comparison/)"

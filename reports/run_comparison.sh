@@ -21,7 +21,8 @@
 # cheap; delete a step's folder to redo it. A step that fails is logged (RESULTS_DIR/<step>/log)
 # and the others go on; the exit status is 1 when any step failed. The exact solutions and
 # published values (RESULTS_DIR/exact/, from slope-exact) and the records are rewritten on
-# every run. The full set takes about 8-10 minutes on a shared 2-core machine.
+# every run. The full set took 11 minutes with --jobs 2 on an idle 2-core machine (the
+# one-crack FEM search at h = 0.05 m alone 7.5 minutes).
 # Then: /usr/bin/python3 reports/make_report.py RESULTS_DIR OUT_DIR
 set -uo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
@@ -113,10 +114,17 @@ finish_steps() {
 S=("$sph" run --threads "$threads" --quiet)
 if [ $quick -eq 1 ]; then
   col_dx=(0.16 0.08); col_fine=0.08; fem_h=(0.4 0.2); slope_dx=0.16; slope_end=1.0; slope_int=0.25
-  gl_h=(2.0); one_h=0.4; gl_sph_dx=(1.0); one_sph_dx=0.2
+  gl_h=(2.0); one_h=(0.4); gl_sph_dx=(1.0); one_sph_dx=(0.2); one_tol=()
 else
   col_dx=(0.16 0.08 0.04); col_fine=0.04; fem_h=(0.4 0.2 0.1); slope_dx=0.08; slope_end=3.0; slope_int=0.5
-  gl_h=(2.0 1.0 0.5); one_h=0.1; gl_sph_dx=(1.0 0.7 0.5); one_sph_dx=0.08
+  # The factors of safety at the grid-convergence study's resolutions
+  # (verification/convergence/run_studies.sh), so that the report's convergence section has
+  # three of each solver on both slopes: spacings that divide the domain's box, a constant
+  # refinement ratio (2 on Griffiths & Lane, 1.5 for the one-crack SPH, 2 for its FEM), and
+  # the one-crack searches to tolerance 0.01.
+  gl_h=(2.0 1.0 0.5); one_h=(0.2 0.1 0.05); gl_sph_dx=(1.0 0.5 0.25)
+  one_sph_dx=(0.1 0.0666666666666667 0.0444444444444444)
+  one_tol=("--set" "strength_reduction.tolerance = 0.01")
 fi
 
 # 0. Exact solutions and published values, from their one home (reference_solutions/, through
@@ -153,16 +161,17 @@ for s in one_crack three_cracks; do
     --set "sph.output_interval = $slope_int"
 done
 
-# 3. Factors of safety: LEM, FEM (G&L at every h; one crack with the settings of
-#    docs/fem_reference.md), SPH (G&L at every dx, one crack at one dx).
+# 3. Factors of safety: LEM, FEM and SPH on both slopes at every resolution.
 step gl_lem lem -- "$lem" "$scenes/griffiths_lane_ex1.toml" --out @OUT/lem.json
 step one_crack_lem lem -- "$lem" "$scenes/slope_one_crack.toml" --out @OUT/lem.json
 for h in "${gl_h[@]}"; do
   step "gl_fem_fos_h$h" fos_fem -- "$fem" fos "$scenes/griffiths_lane_ex1.toml" --out @OUT \
     --set "fem.element_size = $h"
 done
-step "one_crack_fem_fos_h$one_h" fos_fem -- "$fem" fos "$scenes/slope_one_crack.toml" --out @OUT \
-  --set "fem.element_size = $one_h" --set "fem.max_iterations = 100" --set "fem.load_steps = 4"
+for h in "${one_h[@]}"; do
+  step "one_crack_fem_fos_h$h" fos_fem -- "$fem" fos "$scenes/slope_one_crack.toml" --out @OUT \
+    --set "fem.element_size = $h" "${one_tol[@]}"
+done
 # Under --fos-launch the SRF runs go one per core of all ranks (slope-sph's default batch);
 # otherwise --threads of them at a time.
 if [ -n "$fos_launch" ]; then F=("$sph" fos --quiet); else F=("$sph" fos --parallel "$threads" --quiet); fi
@@ -174,8 +183,10 @@ for dx in "${gl_sph_dx[@]}"; do
   step "glbonetlok_sph_fos_dx$dx" fos_sph -- "${F[@]}" "$scenes/griffiths_lane_ex1.toml" --out @OUT \
     --set "sph.dx = $dx" --set 'sph.kernel_correction = "bonet_lok"'
 done
-step "one_crack_sph_fos_dx$one_sph_dx" fos_sph -- "${F[@]}" "$scenes/slope_one_crack.toml" \
-  --out @OUT --set "sph.dx = $one_sph_dx"
+for dx in "${one_sph_dx[@]}"; do
+  step "one_crack_sph_fos_dx$dx" fos_sph -- "${F[@]}" "$scenes/slope_one_crack.toml" \
+    --out @OUT --set "sph.dx = $dx" "${one_tol[@]}"
+done
 
 finish_steps
 
