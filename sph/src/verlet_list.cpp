@@ -40,19 +40,6 @@ void VerletList::for_each_bin_row(double px, double py, F&& f) const {
   for (int yy = y_lo; yy <= y_hi; ++yy) f(bin_start_[yy * nx_ + x_lo], bin_start_[yy * nx_ + x_hi + 1]);
 }
 
-template <typename F>
-void VerletList::for_each_candidate(double px, double py, F&& f) const {
-  for_each_bin_row(px, py, [&](uint32_t b, uint32_t e) {
-    for (uint32_t k = b; k < e; ++k) f(binned_[k]);
-  });
-}
-
-size_t VerletList::candidates(double px, double py) const {
-  size_t n = 0;
-  for_each_bin_row(px, py, [&](uint32_t b, uint32_t e) { n += e - b; });
-  return n;
-}
-
 void VerletList::build(const Particles& p, const std::vector<double>& x,
                        const std::vector<double>& y, bool all_dummies) {
   const size_t n = p.size();
@@ -112,12 +99,15 @@ void VerletList::build(const Particles& p, const std::vector<double>& x,
       const double xi = x[i], yi = y[i];
       // (a) The candidates within the radius, in candidate order, kept without a branch (a
       // branch on the distance test is mispredicted about one time in two).
-      within.resize(candidates(xi, yi));
       size_t m = 0;
-      for_each_candidate(xi, yi, [&](uint32_t j) {
-        const double rx = xi - x[j], ry = yi - y[j];
-        within[m] = j;
-        m += static_cast<size_t>((rx * rx + ry * ry < r2max) & (j != i));
+      for_each_bin_row(xi, yi, [&](uint32_t b, uint32_t e) {
+        if (within.size() < m + (e - b)) within.resize(m + (e - b));
+        for (uint32_t k = b; k < e; ++k) {
+          const uint32_t j = binned_[k];
+          const double rx = xi - x[j], ry = yi - y[j];
+          within[m] = j;
+          m += static_cast<size_t>((rx * rx + ry * ry < r2max) & (j != i));
+        }
       });
       // (b) Those into own and mirrored entries, both in candidate order, the pre-cracks' pairs
       // left out.

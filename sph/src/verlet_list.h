@@ -112,13 +112,10 @@ private:
   std::vector<uint8_t> near_crack_;  // by particle: X within the radius of a centre line
   WorkPartition step_work_, dummy_work_;
   void bin(const std::vector<double>& x, const std::vector<double>& y);
-  // Visits the candidates of a point: particles in the 5 x 5 cells around it, f(j); or the
-  // ranges of binned_ they make, one per row of cells, f(begin, end); and counts them.
-  template <typename F>
-  void for_each_candidate(double px, double py, F&& f) const;
+  // Visits the candidates of a point, the particles in the 5 x 5 cells around it, as the
+  // ranges of binned_ they make, one per row of cells: f(begin, end).
   template <typename F>
   void for_each_bin_row(double px, double py, F&& f) const;
-  size_t candidates(double px, double py) const;
 };
 
 // A list without skin over the current positions, every dummy with a row, on the domain of
