@@ -11,9 +11,14 @@
 // thread, of equal work by a weight per particle (the Verlet list sets them at every build:
 // verlet_list.h). Thread t of a team of T takes the block
 //   [ lower_bound(P, S_t W), lower_bound(P, S_{t+1} W) ),  P_i = w_0 + ... + w_{i-1},
-// W = P_n, in every loop of the step, S_t = t / T corrected step by step by the threads'
-// measured speed (rebalance), so that the blocks take equal time where the weights do not
-// predict the cost exactly. The loops of a step therefore find the particles they
+// W = P_n, S_t = t / T corrected step by step by the threads' measured speed (rebalance), so
+// that the blocks take equal time where the weights do not predict the cost exactly. Each loop
+// of for_each_block has shares of its own, measured on that loop alone: every loop ends at a
+// barrier, so shares that equalise only the step's total left each loop unequal (on the
+// yielding column at 1e5 particles the return mapping of the plastic zone made thread 0 wait
+// less in the stress update and the threads swapped roles in the pair passes, 5 % of the
+// 2-thread step spent waiting). The loops outside for_each_block (the time integration, the
+// Verlet list's check) take the shares of all the measured loops together. The loops of a step therefore find the particles they
 // read in the cache of the core that wrote them in the loop before (the particles are sorted
 // by cell, so a block is a strip of the domain, and only the pairs across its edge read the
 // other core's data). Chunks handed out dynamically move most particles between the cores
@@ -55,41 +60,66 @@ public:
   // prefix of weight lies in [S_t W, S_{t+1} W), S_t the sum of the shares of threads before t
   // (t / team until rebalance() has measured a team of this size). Where the partition was
   // assigned for another n (or all weights are zero), the blocks are of equal length.
-  std::pair<std::size_t, std::size_t> block(int t, int team, std::size_t n) const;
+  // `loop` >= 0: the shares of that loop (new_loop()); kAllLoops: of all loops together.
+  static constexpr int kAllLoops = -1;
+  std::pair<std::size_t, std::size_t> block(int t, int team, std::size_t n,
+                                            int loop = kAllLoops) const;
 
-  // Measurement (for_each_block): thread t of `team` spent `seconds` on its block. Each thread
-  // writes only its own slot; begin_measurement(team) sizes the slots before the region.
-  void begin_measurement(int team) const;
-  void record(int t, double seconds, std::size_t first, std::size_t last) const;
-  // Moves the shares of the measured team towards equal times: thread t's speed is
-  // v_t = (work done) / (time taken) over the loops measured since the last call, the new share
-  // v_t / sum v, of which kGain is taken (the rest keeps the old share: one step's times carry
-  // the operating system's noise). Then clears the measurements.
+  // A loop number of its own (for_each_block draws one per loop of the program, once).
+  static int new_loop();
+  // Measurement (for_each_block): thread t of `team` spent `seconds` on its block of loop
+  // `loop`; it counts for that loop and for all loops together. Each thread writes only its
+  // own slots; begin_measurement(team, loop) sizes them before the region.
+  void begin_measurement(int team, int loop = kAllLoops) const;
+  void record(int t, double seconds, std::size_t first, std::size_t last,
+              int loop = kAllLoops) const;
+  // Moves the shares of each measured team towards equal times, for every loop and for all
+  // together: thread t's speed is v_t = (work done) / (time taken) over the calls measured
+  // since the last rebalance, the new share v_t / sum v, of which kGain is taken (the rest
+  // keeps the old share: one step's times carry the operating system's noise). Then clears
+  // the measurements.
   void rebalance();
-  // The share of thread t of a team of `team` (t / team where not measured).
-  double share(int t, int team) const;
+  // The share of thread t of a team of `team` (t / team where not measured; a loop not yet
+  // measured has the shares of all loops).
+  double share(int t, int team, int loop = kAllLoops) const;
   static constexpr double kGain = 0.25;
 
 private:
+  // The shares of one loop (or of all) and their measurements since the last rebalance.
+  struct Shares {
+    std::vector<double> share;  // of a team of share.size() threads; empty: equal blocks
+    std::vector<double> seconds, work;
+    void begin(std::size_t team);
+    void rebalance(std::vector<double>& speed);
+  };
+  // Those of a loop once it has been measured on a team, before that those of all loops.
+  const Shares& shares_of(int loop) const {
+    return loop >= 0 && static_cast<std::size_t>(loop) < loops_.size() &&
+                   !loops_[static_cast<std::size_t>(loop)].share.empty()
+               ? loops_[static_cast<std::size_t>(loop)]
+               : all_;
+  }
   std::vector<std::uint64_t> prefix_;
-  std::vector<double> share_;  // of a team of share_.size() threads; empty: equal blocks
-  mutable std::vector<double> seconds_, work_;
-  std::vector<double> speed_;  // scratch of rebalance()
+  mutable Shares all_;
+  mutable std::vector<Shares> loops_;  // by loop number, grown by begin_measurement
+  std::vector<double> speed_;          // scratch of rebalance()
 };
 
 // Calls body(first, last) once per thread of the team, over its block of [0, n), in parallel
 // when parallel(n) (else once, over all of it), and records each thread's time in `part`.
+// Each loop (each Body type: a lambda is a type of its own) has its own shares in `part`.
 template <typename Body>
 void for_each_block(const WorkPartition& part, std::size_t n, Body&& body) {
+  static const int loop = WorkPartition::new_loop();
   const int team = parallel(n) ? team_size() : 1;
-  part.begin_measurement(team);
+  part.begin_measurement(team, loop);
 #pragma omp parallel num_threads(team) if (team > 1)
   {
     const int t = omp_get_thread_num();
-    const auto [first, last] = part.block(t, omp_get_num_threads(), n);
+    const auto [first, last] = part.block(t, omp_get_num_threads(), n, loop);
     const double start = omp_get_wtime();
     body(first, last);
-    part.record(t, omp_get_wtime() - start, first, last);
+    part.record(t, omp_get_wtime() - start, first, last, loop);
   }
 }
 

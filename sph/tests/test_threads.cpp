@@ -162,4 +162,38 @@ TEST(WorkPartition, SharesFollowTheMeasuredSpeed) {
   EXPECT_NEAR(part.share(0, 2), 2.0 / 3.0, 1e-3);
 }
 
+// Shares per loop: two loops whose costs are unequal in opposite ways (thread 0 twice as slow
+// per unit of work in loop a, thread 1 in loop b) each get the shares that equalise their own
+// times, 1/3 : 2/3 and 2/3 : 1/3, while the shares of all loops together stay at 1/2 (the
+// two loops' work and time summed are equal for both threads). With one set of shares for
+// both, each loop would keep the threads waiting a third of its time at its end.
+TEST(WorkPartition, EachLoopHasItsOwnShares) {
+  const size_t n = 9000;
+  sph::WorkPartition part;
+  part.assign(n, [](size_t) { return 1; });
+  const int a = sph::WorkPartition::new_loop(), b = sph::WorkPartition::new_loop();
+  ASSERT_NE(a, b);
+  for (int step = 0; step < 60; ++step) {
+    for (const int loop : {a, b}) {
+      part.begin_measurement(2, loop);
+      for (int t = 0; t < 2; ++t) {
+        const auto [first, last] = part.block(t, 2, n, loop);
+        const double slow = (loop == a) == (t == 0) ? 2e-9 : 1e-9;
+        part.record(t, slow * static_cast<double>(last - first), first, last, loop);
+      }
+    }
+    part.rebalance();
+  }
+  std::printf("shares of loop a: %.4f %.4f, of loop b: %.4f %.4f, of all: %.4f %.4f\n",
+              part.share(0, 2, a), part.share(1, 2, a), part.share(0, 2, b), part.share(1, 2, b),
+              part.share(0, 2), part.share(1, 2));
+  EXPECT_NEAR(part.share(0, 2, a), 1.0 / 3.0, 1e-3);
+  EXPECT_NEAR(part.share(0, 2, b), 2.0 / 3.0, 1e-3);
+  EXPECT_NEAR(part.share(0, 2), 0.5, 1e-3);
+  EXPECT_NEAR(static_cast<double>(part.block(0, 2, n, a).second), n / 3.0, 2.0);
+  EXPECT_NEAR(static_cast<double>(part.block(0, 2, n, b).second), 2.0 * n / 3.0, 2.0);
+  // A loop not yet measured takes the shares of all loops.
+  EXPECT_EQ(part.block(0, 2, n, sph::WorkPartition::new_loop()).second, part.block(0, 2, n).second);
+}
+
 }  // namespace
