@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -117,6 +118,28 @@ inline bool take_flag(int& argc, char** argv, const char* flag) {
   }
   argc = out;
   return found;
+}
+
+// Removes `flag` N (two arguments) from argv; N, or `otherwise` where absent. Exits with a
+// one-line message where N is not a positive integer.
+inline int take_count(int& argc, char** argv, const char* flag, int otherwise) {
+  int value = otherwise, out = 1;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], flag) != 0) {
+      argv[out++] = argv[i];
+      continue;
+    }
+    char* end = nullptr;
+    const long v = i + 1 < argc ? std::strtol(argv[i + 1], &end, 10) : 0;
+    if (i + 1 >= argc || *end != '\0' || v < 1 || v > 1000) {
+      std::fprintf(stderr, "%s: %s needs a count from 1 to 1000\n", argv[0], flag);
+      std::exit(2);
+    }
+    value = static_cast<int>(v);
+    ++i;
+  }
+  argc = out;
+  return value;
 }
 
 // Console reporter that also keeps the mean real time per iteration and the counters of each

@@ -31,6 +31,8 @@
 // gave 1.77-1.94x) does not decide the repetitions. (Before, the rows of one column shared a
 // solver, so the 2-thread row stepped a later, differently yielded state than the 1-thread
 // row.)
+// Options: --quick (the sizes 1e3 and 1e4, 2 repetitions), --repetitions N (N repetitions of
+// every Step row instead of its own number).
 // Counters:
 //   ns_per_particle      wall ns per real particle per step (SPHinXsys' unit: per soil particle)
 //   ns_per_any_particle  the same per particle of any kind (real, dummy, ghost)
@@ -181,7 +183,8 @@ void BM_ThreeCracks(benchmark::State& st, bool all_dummies) {
   st.counters["rebuilds"] = static_cast<double>(s->neighbour_list().builds() - builds);
 }
 
-void register_all(bool quick) {
+// repetitions > 0: that many repetitions of every Step row instead of the sizes' own.
+void register_all(bool quick, int repetitions) {
   // (target real particles, steps per repetition, repetitions): about 0.2-2 s per repetition.
   struct Size {
     int64_t n, steps;
@@ -204,7 +207,7 @@ void register_all(bool quick) {
             ->UseRealTime()
             ->Unit(benchmark::kMillisecond)
             ->Iterations(sz.steps)
-            ->Repetitions(sz.reps)
+            ->Repetitions(repetitions > 0 ? repetitions : sz.reps)
             ->DisplayAggregatesOnly(true);
   for (const auto& [name, all] : {std::pair{"ThreeCracks/skip", false}, std::pair{"ThreeCracks/all", true}})
     for (int64_t t : {1, 2})
@@ -259,7 +262,10 @@ void print_table(const bench::KeepingReporter& rep) {
 int main(int argc, char** argv) {
   sph::limit_omp_spin(argv);  // as slope-sph does (omp_environment.h)
   const bool quick = bench::take_flag(argc, argv, "--quick");
-  register_all(quick);
+  // --repetitions N: N repetitions of every Step row (benchmarks/thread_contention.sh: its
+  // ratios are taken from medians of many short repetitions, the machine's speed drifting).
+  const int repetitions = bench::take_count(argc, argv, "--repetitions", 0);
+  register_all(quick, repetitions);
   bench::KeepingReporter rep;
   const int rc = bench::run_main(argc, argv, rep, quick, /*interleave=*/true);
   if (rc == 0) print_table(rep);

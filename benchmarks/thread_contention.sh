@@ -9,7 +9,9 @@
 #   busy        a competing busy loop (sh -c 'while :; do :; done') on the machine
 #   busy_fixed  the same, with the solver's thread governor off (SLOPE_ADAPTIVE_THREADS=0:
 #               always the full team), to show what the governor avoids
-# In each: bench_step's Step/{elastic,yielding}/{1e4,1e5}/threads:{1,2} (wall time), and the
+# In each: bench_step's Step/{elastic,yielding}/{1e4,1e5}/threads:{1,2} (wall time; 9
+# repetitions of each row, interleaved in a random order, and the ratio of the medians: a 1e5
+# repetition is 6 steps, and with 3 of them the machine's drift alone moved a ratio by 10 %), and the
 # three-crack scene (verification/scenes/slope_three_cracks.toml at its dx = 0.04: 4345 real
 # and 2250 dummy particles) run by slope-sph for a fixed simulated time on 1 and 2 threads,
 # alternately, 3 times each (the medians are compared; every run is recorded). In the idle
@@ -37,10 +39,12 @@ mkdir -p "$out"
 out=$(cd "$out" && pwd)
 if [ $quick = 1 ]; then
   filter='Step/(elastic|yielding)/10000/threads:[12]/'
+  step_reps=3
   scene_time=(--set "sph.geostatic_time = 0.01" --set "sph.end_time = 0.02")
   scene_reps=1
 else
   filter='Step/(elastic|yielding)/(10000|100000)/threads:[12]/'
+  step_reps=9
   scene_time=(--set "sph.geostatic_time = 0.05" --set "sph.end_time = 0.15")
   scene_reps=3
 fi
@@ -52,7 +56,8 @@ trap stop_busy EXIT
 phase() {  # name, then env assignments for the measured programs
   local name=$1; shift
   cut -d' ' -f1-3 /proc/loadavg > "$out/$name.load"
-  env "$@" "$build/bin/bench_step" --benchmark_filter="$filter" --benchmark_out="$out/$name.step.json" \
+  env "$@" "$build/bin/bench_step" --repetitions "$step_reps" --benchmark_filter="$filter" \
+    --benchmark_out="$out/$name.step.json" \
     --benchmark_out_format=json --benchmark_color=false > "$out/$name.step.txt" 2>&1
   # The scene alternately on 1 and 2 threads, scene_reps times each: the machine's speed
   # drifts by tens of percent over minutes, so the medians are compared, not one run each.
@@ -101,15 +106,22 @@ for name in ("idle", "busy", "busy_fixed"):
     ph = {"load_before": open(f"{out}/{name}.load").read().split(),
           "load_after": open(f"{out}/{name}.load_after").read().split(), "step": {}, "scene": {}}
     bench = json.load(open(f"{out}/{name}.step.json"))
-    means = {b["run_name"]: b["ns_per_particle"] for b in bench["benchmarks"]
-             if b.get("aggregate_name") == "mean"}
-    for run, ns in sorted(means.items()):
+    medians = {b["run_name"]: b["ns_per_particle"] for b in bench["benchmarks"]
+               if b.get("aggregate_name") == "median"}
+    # The governor's choice: the fraction of the timed steps of each repetition on the full team.
+    teams = {}
+    for b in bench["benchmarks"]:
+        if b.get("run_type") == "iteration":
+            teams.setdefault(b["run_name"], []).append(b.get("full_team"))
+    for run, ns in sorted(medians.items()):
         if "threads:1" not in run:
             continue
-        two = means.get(run.replace("threads:1", "threads:2"))
+        run2 = run.replace("threads:1", "threads:2")
+        two = medians.get(run2)
         key = run.split("/threads")[0]
         ph["step"][key] = {"ns_per_particle_1": ns, "ns_per_particle_2": two,
-                           "speedup": ns / two if two else None}
+                           "speedup": ns / two if two else None,
+                           "full_team_2": teams.get(run2, [])}
     wall = {}
     reps = int(os.environ["SCENE_REPS"])
     for t in (1, 2):
@@ -138,7 +150,9 @@ for name in ("idle", "busy", "busy_fixed"):
     lines.append(f"{name}: load {' '.join(ph['load_before'])} -> {' '.join(ph['load_after'])}")
     for key, v in ph["step"].items():
         lines.append(f"  {key:28s} 1 thread {v['ns_per_particle_1']:8.0f}  2 threads "
-                     f"{v['ns_per_particle_2']:8.0f} ns/particle  speed-up {v['speedup']:.2f}x")
+                     f"{v['ns_per_particle_2']:8.0f} ns/particle  speed-up {v['speedup']:.2f}x"
+                     f"  (medians; 2-thread row on the full team: "
+                     f"{sum(v['full_team_2']) / max(len(v['full_team_2']), 1):.2f} of its steps)")
     lines.append(f"  {'three-crack scene (median)':28s} 1 thread {wall[1]:8.2f}  2 threads {wall[2]:8.2f} s"
                  f"            speed-up {ph['scene']['speedup']:.2f}x (pairs: "
                  + ", ".join(f"{x:.2f}" for x in ph["scene"]["speedups_per_pair"]) + ")")

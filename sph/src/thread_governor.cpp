@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
+
+#include <dirent.h>
 
 namespace sph {
 
@@ -62,13 +65,44 @@ int ThreadGovernor::begin_step() {
 
 bool ThreadGovernor::room_for_team() {
   if (steps_ < next_look_) return false;
-  const MachineLoad load = load_source_();
-  // Unknown (no /proc/stat): measure instead.
-  const bool room = load.cpus <= 0 || load.cpus - load.runnable >= full_ - 1;
+  // The fewest other tasks of kLoadReads reads kLoadGap apart: a look is a snapshot, and a
+  // task that runs for a moment (a kernel thread, a shell) must not count as a process that
+  // holds a core. One read in 13 looks found two such tasks on an idle machine.
+  bool room = false;
+  for (int k = 0; k < kLoadReads && !room; ++k) {
+    if (k > 0) std::this_thread::sleep_for(kLoadGap);
+    const MachineLoad load = load_source_();
+    // Unknown (no /proc/stat): measure instead.
+    room = load.cpus <= 0 || load.cpus - load.others() >= full_;
+  }
   if (!room) next_look_ = steps_ + kPeriod;
   ++load_looks_;
   return room;
 }
+
+namespace {
+// Threads of this process in state R (running or runnable), the caller included: the field
+// after the command name, which is in parentheses and may itself hold spaces and ')'.
+int own_running_threads() {
+  DIR* dir = opendir("/proc/self/task");
+  if (!dir) return 1;
+  int running = 0;
+  char path[64], line[512];
+  while (const dirent* e = readdir(dir)) {
+    if (e->d_name[0] < '0' || e->d_name[0] > '9') continue;
+    std::snprintf(path, sizeof path, "/proc/self/task/%.20s/stat", e->d_name);
+    std::FILE* f = std::fopen(path, "r");
+    if (!f) continue;
+    const bool read = std::fgets(line, sizeof line, f) != nullptr;
+    std::fclose(f);
+    if (!read) continue;
+    const char* close = std::strrchr(line, ')');
+    if (close && close[1] == ' ' && close[2] == 'R') ++running;
+  }
+  closedir(dir);
+  return std::max(running, 1);
+}
+}  // namespace
 
 MachineLoad read_machine_load() {
   std::FILE* f = std::fopen("/proc/stat", "r");
@@ -81,6 +115,7 @@ MachineLoad read_machine_load() {
   }
   std::fclose(f);
   if (load.runnable <= 0) return {};
+  load.own = own_running_threads();
   return load;
 }
 

@@ -26,8 +26,11 @@
 //    that changes between probes (the measured team became slower) sets the period back to
 //    kPeriod, so that the other team is measured again soon.
 //  - it goes from one thread to the full team (a probe, or the first measurement) only where
-//    the machine has the cores free: the tasks runnable now (Linux's /proc/stat
-//    procs_running, this thread included) leave at least full team - 1 of its CPUs idle.
+//    the machine has the cores free: the tasks of other processes runnable now (Linux's
+//    /proc/stat procs_running less this process's running threads) leave at least the full
+//    team's number of its CPUs idle.
+//    A look reads the load kLoadReads times, kLoadGap apart, and finds room if one read
+//    does (a busy process is there at every read, a passing task is not).
 //    Otherwise it stays on one thread and looks again kPeriod steps later. The probes of the
 //    full team while a busy loop held a core kept 2-thread runs of the three-crack slope at
 //    0.95 of a 1-thread run's speed (benchmarks/thread_contention.sh). Where /proc/stat
@@ -38,15 +41,25 @@
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 
 namespace sph {
 
-// Tasks runnable on the machine now, the caller included, and its CPUs; {0, 0}: unknown.
+// Tasks runnable on the machine now, the caller included, and its CPUs; {0, 0}: unknown. `own`:
+// how many of the runnable tasks are threads of this process (at least the caller): an idle
+// OpenMP worker spins for some tens of microseconds after a parallel region
+// (omp_environment.h), and counted as another process's task it made a look just after a
+// 2-thread step find no room (seen in the benchmark, whose rows of 1 and 2 threads run
+// interleaved: a 2-thread row then ran 90 steps on one thread on an idle machine).
 struct MachineLoad {
   int runnable = 0;
   int cpus = 0;
+  int own = 1;
+  // Runnable tasks of other processes.
+  int others() const { return std::max(runnable - std::max(own, 1), 0); }
 };
-// From Linux's /proc/stat (procs_running and the cpuN lines); {0, 0} where it cannot be read.
+// From Linux's /proc/stat (procs_running and the cpuN lines) and /proc/self/task/*/stat (the
+// state of this process's threads); {0, 0} where /proc/stat cannot be read.
 MachineLoad read_machine_load();
 
 class ThreadGovernor {
@@ -56,6 +69,8 @@ public:
   static constexpr long kProbe = 3;  // steps per probe, the first of them not measured
   static constexpr double kMargin = 0.85;
   static constexpr int kSamples = 3;  // step times kept per team
+  static constexpr int kLoadReads = 3;  // reads of the machine's load per look, kLoadGap apart
+  static constexpr std::chrono::microseconds kLoadGap{200};
 
   ThreadGovernor();
   // The team size of the next step (call set_team_size with it).

@@ -9,8 +9,11 @@
 
 #include <omp.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <thread>
 
 #include <unistd.h>
 
@@ -18,6 +21,8 @@ namespace {
 
 sph::MachineLoad idle_machine() { return {1, 2}; }    // this thread alone on 2 CPUs
 sph::MachineLoad busy_machine() { return {2, 2}; }    // another process on the other CPU
+// This thread and this process's OpenMP worker, still spinning after a 2-thread region.
+sph::MachineLoad own_worker_spinning() { return {2, 2, 2}; }
 
 struct Model {
   double t1, t2, to_full, to_one;
@@ -128,6 +133,59 @@ TEST_F(ThreadGovernorTest, MachineLoadCountsTheCaller) {
   std::printf("runnable %d on %d CPUs\n", load.runnable, load.cpus);
   EXPECT_GE(load.runnable, 1);
   EXPECT_EQ(load.cpus, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
+}
+
+// A runnable task that is a thread of this process (an OpenMP worker spinning after the last
+// 2-thread region) is not another process: the machine counts as idle, and the faster full
+// team is chosen, as on the idle machine.
+TEST_F(ThreadGovernorTest, OwnSpinningWorkerIsNotALoad) {
+  Model m{2.0e-3, 1.1e-3, 2.0, 2.0};
+  m.load = own_worker_spinning;
+  const double share = full_team_share(m, 5000);
+  std::printf("own worker spinning: %.4f of the steps on 2 threads\n", share);
+  EXPECT_GT(share, 0.99);
+}
+
+// A task that appears at one read of a look and is gone at the next (a kernel thread, a shell)
+// is not a load: the look reads again and finds the other CPU idle.
+int g_reads = 0;
+sph::MachineLoad passing_task() {  // there at the first read, gone at the next two
+  return ++g_reads % 3 == 1 ? sph::MachineLoad{2, 2} : sph::MachineLoad{1, 2};
+}
+// (With one read per look, the first look, at the first probe, found no room, and the full team
+// was first tried kPeriod steps later.)
+TEST_F(ThreadGovernorTest, PassingTaskIsNotALoad) {
+  g_reads = 0;
+  sph::ThreadGovernor g;
+  g.set_load_source(passing_task);
+  long first_full = -1;
+  for (long s = 0; s < 200 && first_full < 0; ++s) {
+    const int team = g.begin_step();
+    if (team > 1) first_full = s;
+    g.end_step(team > 1 ? 1.1e-3 : 2.0e-3);
+  }
+  std::printf("a task at the first read of the first look: first step on 2 threads %ld\n", first_full);
+  EXPECT_EQ(first_full, sph::ThreadGovernor::kProbe);
+}
+
+// The real machine: a second thread of this process, spinning, is counted as this process's.
+TEST_F(ThreadGovernorTest, MachineLoadCountsThisProcessThreads) {
+  if (std::FILE* f = std::fopen("/proc/self/task", "r")) std::fclose(f);
+  else GTEST_SKIP() << "no /proc/self/task";
+  std::atomic<bool> stop{false};
+  std::thread spinner([&] {
+    while (!stop.load(std::memory_order_relaxed)) {
+    }
+  });
+  int own = 0;
+  for (int k = 0; k < 200 && own < 2; ++k) {
+    own = sph::read_machine_load().own;
+    if (own < 2) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  stop = true;
+  spinner.join();
+  std::printf("threads of this process running: %d\n", own);
+  EXPECT_GE(own, 2);
 }
 
 // SLOPE_ADAPTIVE_THREADS=0: always the full team.
