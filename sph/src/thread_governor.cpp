@@ -136,7 +136,7 @@ void ThreadGovernor::end_step(double seconds, bool comparable) {
     ++since_probe_;
     // The team in use became the slower one: probe the other again soon.
     if (now != last_preferred_ && last_preferred_ != 0) {
-      period_ = kPeriod;
+      period_ = kRecheck;
       since_probe_ = 0;
     }
   }

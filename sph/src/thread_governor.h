@@ -23,8 +23,11 @@
 //    choice, and falls back to kPeriod when a probe overturns it: a probe of the wrong team
 //    can cost many steps' time (a team whose threads spin at barriers while another process
 //    holds a core), so a settled choice is probed rarely (3 / 800 of the steps). A choice
-//    that changes between probes (the measured team became slower) sets the period back to
-//    kPeriod, so that the other team is measured again soon.
+//    that changes between probes (the measured team became slower) sets the period to
+//    kRecheck, so that the other team is measured again soon: most such changes are a few
+//    slow steps (on this machine a 2-thread row of the elastic column at 1e5 took 1.5 times
+//    its time for one repetition of 6 steps), after which the team left was the faster one
+//    again; with kPeriod the run stayed 50 steps on one thread at half the speed.
 //  - it goes from one thread to the full team (a probe, or the first measurement) only where
 //    the machine has the cores free: the tasks of other processes runnable now (Linux's
 //    /proc/stat procs_running less this process's running threads) leave at least the full
@@ -65,6 +68,7 @@ MachineLoad read_machine_load();
 class ThreadGovernor {
 public:
   static constexpr long kPeriod = 50;
+  static constexpr long kRecheck = 10;  // steps to the next probe after a change between probes
   static constexpr long kMaxPeriod = 800;
   static constexpr long kProbe = 3;  // steps per probe, the first of them not measured
   static constexpr double kMargin = 0.85;

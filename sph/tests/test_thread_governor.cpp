@@ -135,6 +135,30 @@ TEST_F(ThreadGovernorTest, MachineLoadCountsTheCaller) {
   EXPECT_EQ(load.cpus, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
 }
 
+// A few slow steps in a row on the full team (the other core taken away for a moment: on this
+// machine a 6-step repetition of the elastic column at 1e5 took 1.5 times its usual time) send
+// the run to one thread, rightly while they last; afterwards the full team must be measured
+// again soon, not a whole kPeriod later. Two threads 2x faster; steps 500-505 on the full team
+// 3x their time; counted: the steps on one thread from step 506 to 600.
+TEST_F(ThreadGovernorTest, ShortSlowSpellIsRecheckedSoon) {
+  sph::ThreadGovernor g;
+  g.set_load_source(idle_machine);
+  long on_one_after = 0;
+  int last = 0;
+  for (long s = 0; s < 600; ++s) {
+    const int team = g.begin_step();
+    double t = team == 1 ? 2.0e-3 : 1.0e-3;
+    if (team != last && last != 0) t *= 1.5;
+    if (team > 1 && s >= 500 && s < 506) t *= 3.0;
+    last = team;
+    g.end_step(t);
+    if (s >= 506) on_one_after += team == 1;
+  }
+  std::printf("steps on one thread in the 94 after a 6-step slow spell: %ld\n", on_one_after);
+  // 9 measured; with kPeriod (50) as the recheck period, 46.
+  EXPECT_LE(on_one_after, 20);
+}
+
 // A runnable task that is a thread of this process (an OpenMP worker spinning after the last
 // 2-thread region) is not another process: the machine counts as idle, and the faster full
 // team is chosen, as on the idle machine.
