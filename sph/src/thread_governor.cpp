@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <thread>
 
 #include <dirent.h>
 
@@ -57,7 +56,8 @@ int ThreadGovernor::begin_step() {
     want = 1;
     if (probing_ > 0) {
       probing_ = 0;
-      since_probe_ = 0;
+      // A look with reads left is taken up again at the next step, the probe with it.
+      since_probe_ = reads_left_ > 0 ? period_ : 0;
     }
   }
   return team_ = want;
@@ -65,18 +65,21 @@ int ThreadGovernor::begin_step() {
 
 bool ThreadGovernor::room_for_team() {
   if (steps_ < next_look_) return false;
-  // The fewest other tasks of kLoadReads reads kLoadGap apart: a look is a snapshot, and a
-  // task that runs for a moment (a kernel thread, a shell) must not count as a process that
-  // holds a core. One read in 13 looks found two such tasks on an idle machine.
-  bool room = false;
-  for (int k = 0; k < kLoadReads && !room; ++k) {
-    if (k > 0) std::this_thread::sleep_for(kLoadGap);
-    const MachineLoad load = load_source_();
-    // Unknown (no /proc/stat): measure instead.
-    room = load.cpus <= 0 || load.cpus - load.others() >= full_;
+  // A look reads the load at up to kLoadReads steps in a row and finds room at the first read
+  // that does: a read is a snapshot, and a task that runs for a moment (a kernel thread, a
+  // shell) must not count as a process that holds a core (one read in 13 found two such
+  // tasks on an idle machine). The steps between the reads are the gaps: sleeping between
+  // reads instead cost the three-crack slope 2 % under a busy loop.
+  if (reads_left_ == 0) {
+    reads_left_ = kLoadReads;
+    ++load_looks_;
   }
-  if (!room) next_look_ = steps_ + kPeriod;
-  ++load_looks_;
+  const MachineLoad load = load_source_();
+  // Unknown (no /proc/stat): measure instead.
+  const bool room = load.cpus <= 0 || load.cpus - load.others() >= full_;
+  --reads_left_;
+  if (room) reads_left_ = 0;
+  else next_look_ = reads_left_ > 0 ? steps_ + 1 : steps_ + kPeriod;
   return room;
 }
 

@@ -32,7 +32,7 @@
 //    the machine has the cores free: the tasks of other processes runnable now (Linux's
 //    /proc/stat procs_running less this process's running threads) leave at least the full
 //    team's number of its CPUs idle.
-//    A look reads the load kLoadReads times, kLoadGap apart, and finds room if one read
+//    A look reads the load at up to kLoadReads steps in a row and finds room if one read
 //    does (a busy process is there at every read, a passing task is not).
 //    Otherwise it stays on one thread and looks again kPeriod steps later. The probes of the
 //    full team while a busy loop held a core kept 2-thread runs of the three-crack slope at
@@ -44,7 +44,6 @@
 #pragma once
 
 #include <algorithm>
-#include <chrono>
 
 namespace sph {
 
@@ -73,8 +72,7 @@ public:
   static constexpr long kProbe = 3;  // steps per probe, the first of them not measured
   static constexpr double kMargin = 0.85;
   static constexpr int kSamples = 3;  // step times kept per team
-  static constexpr int kLoadReads = 3;  // reads of the machine's load per look, kLoadGap apart
-  static constexpr std::chrono::microseconds kLoadGap{200};
+  static constexpr int kLoadReads = 3;  // reads of the machine's load per look, one per step
 
   ThreadGovernor();
   // The team size of the next step (call set_team_size with it).
@@ -121,6 +119,7 @@ private:
   MachineLoad (*load_source_)() = read_machine_load;
   long next_look_ = 0;   // no look at the load before this step (the last look found no room)
   long load_looks_ = 0;
+  int reads_left_ = 0;   // reads left to the look in progress (0: none in progress)
   bool room_for_team();  // whether the full team's other threads find idle CPUs
 };
 

@@ -177,7 +177,7 @@ sph::MachineLoad passing_task() {  // there at the first read, gone at the next 
   return ++g_reads % 3 == 1 ? sph::MachineLoad{2, 2} : sph::MachineLoad{1, 2};
 }
 // (With one read per look, the first look, at the first probe, found no room, and the full team
-// was first tried kPeriod steps later.)
+// was first tried kPeriod steps later: first_full 53.)
 TEST_F(ThreadGovernorTest, PassingTaskIsNotALoad) {
   g_reads = 0;
   sph::ThreadGovernor g;
@@ -189,7 +189,9 @@ TEST_F(ThreadGovernorTest, PassingTaskIsNotALoad) {
     g.end_step(team > 1 ? 1.1e-3 : 2.0e-3);
   }
   std::printf("a task at the first read of the first look: first step on 2 threads %ld\n", first_full);
-  EXPECT_EQ(first_full, sph::ThreadGovernor::kProbe);
+  // The look at the first probe step (kProbe) finds the task, its second read, a step later,
+  // finds room.
+  EXPECT_EQ(first_full, sph::ThreadGovernor::kProbe + 1);
 }
 
 // The real machine: a second thread of this process, spinning, is counted as this process's.
