@@ -173,7 +173,6 @@ def main():
     ap.add_argument("--case", action="append", default=[],
                     help="SCENE_FILE:SOLVER:SPACING instead of the built-in cases, e.g. griffiths_lane_ex1.toml:fem:0.2")
     a = ap.parse_args()
-    os.makedirs(a.out, exist_ok=True)
     converged = dict(CONVERGED)
     if a.studies:
         converged.update(studies_converged(a.studies))
@@ -181,11 +180,25 @@ def main():
     if a.case:
         cases = []
         for c in a.case:
-            scene_file, solver, spacing = c.split(":")
+            parts = c.split(":")
+            if len(parts) != 3:
+                ap.error(f"--case {c!r}: expected SCENE_FILE:SOLVER:SPACING")
+            scene_file, solver, spacing = parts
+            if not os.path.isfile(os.path.join(SCENES, scene_file)):
+                ap.error(f"--case {c!r}: no scene {scene_file!r} in verification/scenes")
+            if solver not in ("sph", "fem"):
+                ap.error(f"--case {c!r}: solver must be sph or fem, not {solver!r}")
+            try:
+                spacing_value = float(spacing)
+            except ValueError:
+                spacing_value = float("nan")
+            if not spacing_value > 0:
+                ap.error(f"--case {c!r}: spacing must be a positive number, not {spacing!r}")
             sets = ["strength_reduction.tolerance = 0.01"] if scene_file.startswith("slope_one_crack") else []
             cases.append((scene_file, solver, "sph.dx" if solver == "sph" else "fem.element_size", float(spacing), sets))
     if a.only:
         cases = [c for c in cases if c[0].startswith(a.only)]
+    os.makedirs(a.out, exist_ok=True)
     variants = [("", [])]
     for v in a.variant:
         name, _, args = v.partition("=")
