@@ -16,7 +16,8 @@
 # and 2250 dummy particles) run by slope-sph for a fixed simulated time on 1 and 2 threads,
 # alternately, 3 times each (the medians are compared; every run is recorded). In the idle
 # phase also two 1-thread scene runs side by side: the machine's ceiling for two of anything.
-# Writes OUT_DIR/contention.json (every figure, the load average before each phase) and
+# Writes OUT_DIR/contention.json (every figure, the commit, the start time, the load average
+# before each phase; the last record run is benchmarks/thread_contention_measured.json) and
 # OUT_DIR/contention.txt (a table), and the raw outputs beside them. The machine is never
 # quite idle where it is shared: read the load averages beside the ratios.
 # --quick: the 1e4 size only and a shorter scene run.
@@ -32,7 +33,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-[ -n "$out" ] || { sed -n '2,21p' "$0"; exit 2; }
+[ -n "$out" ] || { sed -n '2,23p' "$0"; exit 2; }
 [ -x "$build/bin/bench_step" ] && [ -x "$build/bin/slope-sph" ] || {
   echo "thread_contention: build bench_step and slope-sph in $build first" >&2; exit 2; }
 mkdir -p "$out"
@@ -85,6 +86,7 @@ phase() {  # name, then env assignments for the measured programs
   cut -d' ' -f1-3 /proc/loadavg > "$out/$name.load_after"
 }
 
+started=$(date -u +%Y-%m-%dT%H:%M:%SZ)
 echo "thread_contention: idle phase"
 phase idle
 echo "thread_contention: busy phase (a competing busy loop)"
@@ -96,10 +98,12 @@ echo "thread_contention: busy phase, thread governor off"
 phase busy_fixed SLOPE_ADAPTIVE_THREADS=0
 stop_busy
 
+COMMIT=$(git -C "$src" rev-parse --short HEAD 2>/dev/null || echo unknown) STARTED=$started \
 SCENE_REPS=$scene_reps /usr/bin/python3 - "$out" <<'PY'
 import json, os, sys
 out = sys.argv[1]
 record = {"what": "2-thread against 1-thread wall time, idle and with a competing busy loop",
+          "commit": os.environ["COMMIT"], "started": os.environ["STARTED"],
           "cores": os.cpu_count(), "phases": {}}
 lines = []
 for name in ("idle", "busy", "busy_fixed"):
