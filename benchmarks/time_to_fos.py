@@ -195,7 +195,7 @@ def main():
             if not spacing_value > 0:
                 ap.error(f"--case {c!r}: spacing must be a positive number, not {spacing!r}")
             sets = ["strength_reduction.tolerance = 0.01"] if scene_file.startswith("slope_one_crack") else []
-            cases.append((scene_file, solver, "sph.dx" if solver == "sph" else "fem.element_size", float(spacing), sets))
+            cases.append((scene_file, solver, "sph.dx" if solver == "sph" else "fem.element_size", spacing_value, sets))
     if a.only:
         cases = [c for c in cases if c[0].startswith(a.only)]
     os.makedirs(a.out, exist_ok=True)

@@ -15,13 +15,15 @@
 // that the blocks take equal time where the weights do not predict the cost exactly. Each loop
 // of for_each_block has shares of its own, measured on that loop alone: every loop ends at a
 // barrier, so shares that equalise only the step's total left each loop unequal (on the
-// yielding column at 1e5 particles the return mapping of the plastic zone made thread 0 wait
-// less in the stress update and the threads swapped roles in the pair passes, 5 % of the
-// 2-thread step spent waiting). The loops outside for_each_block (the time integration, the
-// Verlet list's check) take the shares of all the measured loops together. The loops of a step therefore find the particles they
-// read in the cache of the core that wrote them in the loop before (the particles are sorted
-// by cell, so a block is a strip of the domain, and only the pairs across its edge read the
-// other core's data). Chunks handed out dynamically move most particles between the cores
+// yielding column at 1e5 particles the return mapping of the plastic zone made thread 0 the
+// slower one in the stress update and the threads swapped roles in the pair passes: 5.6 % of
+// the loops' time spent waiting, 0.6 % with shares per loop). The loops outside
+// for_each_block (the time integration, the Verlet list's check) take the shares of all the
+// measured loops together. The split points of the loops differ only by what evens out each
+// loop's times, so the loops of a step still find most of the particles they read in the
+// cache of the core that wrote them in the loop before (the particles are sorted by cell, so a
+// block is a strip of the domain, and only the pairs across its edge read the other core's
+// data). Chunks handed out dynamically move most particles between the cores
 // from one loop to the next; on a 2-core machine that tripled the time of the light loops
 // (the stress update, the mirrored gradients) and cost a third of the speed-up.
 #pragma once
@@ -87,7 +89,7 @@ public:
 private:
   // The shares of one loop (or of all) and their measurements since the last rebalance.
   struct Shares {
-    std::vector<double> share;  // of a team of share.size() threads; empty: equal blocks
+    std::vector<double> share;  // of a team of share.size() threads; empty: not measured
     std::vector<double> seconds, work;
     void begin(std::size_t team);
     void rebalance(std::vector<double>& speed);

@@ -48,11 +48,10 @@
 namespace sph {
 
 // Tasks runnable on the machine now, the caller included, and its CPUs; {0, 0}: unknown. `own`:
-// how many of the runnable tasks are threads of this process (at least the caller): an idle
+// how many of the runnable tasks are threads of this process (at least the caller). An idle
 // OpenMP worker spins for some tens of microseconds after a parallel region
-// (omp_environment.h), and counted as another process's task it made a look just after a
-// 2-thread step find no room (seen in the benchmark, whose rows of 1 and 2 threads run
-// interleaved: a 2-thread row then ran 90 steps on one thread on an idle machine).
+// (omp_environment.h), and a look taken then must not count it as another process's task.
+// (The failed look caught on an idle machine was not this: 3 runnable tasks, 1 of them ours.)
 struct MachineLoad {
   int runnable = 0;
   int cpus = 0;

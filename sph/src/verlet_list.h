@@ -39,8 +39,8 @@
 //  - dummy_work(): the dummies' stress interpolation, weight the row's length of a dummy;
 // their shares follow the threads' measured speed (rebalance_work), which the weights alone
 // do not predict (pairs with dummies and ghosts, plastic particles cost more), loop by loop
-// (parallel.h): the split points of the loops differ by the few per cent of particles that
-// even out each loop's times, not by a different weighting.
+// (parallel.h): the split points of the loops differ only by what evens out each loop's
+// times, not by a different weighting.
 #pragma once
 
 #include "cell_list.h"

@@ -196,8 +196,7 @@ TEST_F(ThreadGovernorTest, PassingTaskIsNotALoad) {
 
 // The real machine: a second thread of this process, spinning, is counted as this process's.
 TEST_F(ThreadGovernorTest, MachineLoadCountsThisProcessThreads) {
-  if (std::FILE* f = std::fopen("/proc/self/task", "r")) std::fclose(f);
-  else GTEST_SKIP() << "no /proc/self/task";
+  if (access("/proc/self/task", R_OK) != 0) GTEST_SKIP() << "no /proc/self/task";
   std::atomic<bool> stop{false};
   std::thread spinner([&] {
     while (!stop.load(std::memory_order_relaxed)) {
