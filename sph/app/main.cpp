@@ -1,7 +1,7 @@
 // slope-sph: command-line front end of the SPH solver.
 //   slope-sph run SCENE --out DIR [--set key=value ...] [--threads N] [--quiet] [--resume]
 //   slope-sph fos SCENE --out DIR [--set key=value ...] [--parallel N] [--quiet] [--resume] [--warm-start]
-//                 [--criterion creep|threshold|arrest] [--creep-exponent N] [--damping F] [--local-damping A] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
+//                 [--criterion creep|threshold|arrest|onset] [--onset-window P] [--creep-exponent N] [--damping F] [--local-damping A] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
 // Exit codes: 0 done, 2 bad input (one line FILE: KEY: message; also a command-line usage error
 // or an output directory that cannot be created; nothing written), 3 the strength-reduction
 // plan could not bracket the factor of safety, 4 the run diverged, 1 an internal error,
@@ -87,8 +87,13 @@ int run_main(int argc, char** argv) {
   fos->add_option("--settle-periods", settle_periods, "settle window t_settle in fundamental periods (default 10)")
       ->check(CLI::Range(1e-2, 1e4));
   std::string criterion = "creep";
-  fos->add_option("--criterion", criterion, "how a run is judged: creep (default), threshold or arrest (docs/fos.md)")
-      ->check(CLI::IsMember({"creep", "threshold", "arrest"}));
+  fos->add_option("--criterion", criterion,
+                  "how a run is judged: creep (default), threshold, arrest or onset (docs/fos.md)")
+      ->check(CLI::IsMember({"creep", "threshold", "arrest", "onset"}));
+  double onset_window = sph::FosOptions{}.onset_window_periods;
+  fos->add_option("--onset-window", onset_window,
+                  "onset criterion: window of the mean speeds, in fundamental periods (default 1)")
+      ->check(CLI::Range(0.1, 100.0));
   double creep_exponent = sph::FosOptions{}.creep_exponent_fail;
   fos->add_option("--creep-exponent", creep_exponent, "creep criterion: failed when log2(u(t)/u(t/2)) >= this (default 0.5)")
       ->check(CLI::Range(0.01, 1.0));
@@ -144,8 +149,10 @@ int run_main(int argc, char** argv) {
     fo.creep_exponent_fail = creep_exponent;
     fo.damping_fraction = damping;
     fo.local_damping = local_damping;
-    if (criterion == "arrest") {  // its own defaults (fos_analysis.h), where not given
-      sph::use_arrest_criterion(fo);
+    fo.onset_window_periods = onset_window;
+    if (criterion == "arrest" || criterion == "onset") {  // their own defaults (fos_analysis.h), where not given
+      if (criterion == "arrest") sph::use_arrest_criterion(fo);
+      else sph::use_onset_criterion(fo);
       if (fos->count("--damping") > 0) fo.damping_fraction = damping;
       if (fos->count("--local-damping") > 0) fo.local_damping = local_damping;
       if (fos->count("--settle-periods") > 0) fo.settle_periods = settle_periods;

@@ -5,6 +5,7 @@
 #include "failure_path.h"
 #include "fos_result.h"
 #include "geostatic_stage.h"
+#include "motion_onset.h"
 #include "mpi_context.h"
 #include "particle_generator.h"
 #include "sph_solver.h"
@@ -44,17 +45,8 @@ struct Criterion {
   double period;               // the fundamental period T1 (s)
   double t_settle, t_max, damping;
   double local_damping;  // Cundall's alpha (SphSolver::set_local_damping)
+  double onset_window;   // onset criterion: the window of the mean speeds (s)
 };
-
-// Linear interpolation of u at time t in the samples (t ascending).
-double value_at(const std::vector<std::array<double, 2>>& h, double t) {
-  auto it = std::lower_bound(h.begin(), h.end(), t, [](const std::array<double, 2>& a, double v) { return a[0] < v; });
-  if (it == h.begin()) return h.front()[1];
-  if (it == h.end()) return h.back()[1];
-  const auto& b = *it;
-  const auto& a = *(it - 1);
-  return b[0] > a[0] ? a[1] + (b[1] - a[1]) * (t - a[0]) / (b[0] - a[0]) : b[1];
-}
 
 // The creep exponent of the displacement u since the run's start over the last octave of time:
 // n = log2(u(t) / u(t/2)) (u = A t^n gives n exactly; a converged u gives 0, steady flow 1).
@@ -98,8 +90,8 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
   std::vector<std::array<double, 2>> u_history{{0.0, 0.0}};
   // Samples of the feature point: 50 per t_settle; for the arrest criterion, whose t_settle
   // is only a cap, 10 per period.
-  const double sample = std::max(
-      c.kind == FosCriterion::arrest ? 0.1 * c.period : c.t_settle / 50.0, 1e-4);
+  const bool event_judged = c.kind == FosCriterion::arrest || c.kind == FosCriterion::onset;
+  const double sample = std::max(event_judged ? 0.1 * c.period : c.t_settle / 50.0, 1e-4);
   double next_sample = sample;
   std::string verdict, reason;
   double exponent = NAN;
@@ -122,14 +114,21 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
       }
       if (c.kind != FosCriterion::threshold) {
         // Stable once the displacement has stopped, |u(t) - u(t/2)| below converged_change:
-        // creep from t_settle / 2 on, without waiting for t_settle; arrest from arrest_from
-        // on (its t_settle is only a cap). At t_settle, judged by the creep exponent.
-        const bool arrest = c.kind == FosCriterion::arrest;
+        // creep from t_settle / 2 on, without waiting for t_settle; arrest and onset from
+        // arrest_from on (their t_settle is only a cap). Onset: failed as soon as the mean
+        // speed over the last window exceeds that over the window before, both after
+        // arrest_from, while the slope moves (motion_onset.h). At t_settle, judged by the creep
+        // exponent.
+        const bool arrest = event_judged;
         const double change = u_history.back()[1] - value_at(u_history, 0.5 * t);
         if (t >= (arrest ? c.arrest_from : 0.5 * c.t_settle) && std::abs(change) < c.converged_change) {
           exponent = 0.0;
           verdict = "stable";
           reason = arrest ? "displacement arrested" : "displacement converged";
+        } else if (c.kind == FosCriterion::onset &&
+                   accelerating(u_history, c.onset_window, c.arrest_from, c.converged_change / c.period)) {
+          verdict = "failed";
+          reason = "the slope accelerates: mean speed over the last window above that over the window before";
         } else if (t >= c.t_settle) {
           exponent = creep_exponent(u_history, t, c.converged_change);
           verdict = exponent >= c.creep_exponent_fail ? "failed" : "stable";
@@ -287,6 +286,7 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   c.t_max = c.kind == FosCriterion::threshold ? opt.max_over_settle * c.t_settle : c.t_settle;
   c.damping = opt.damping_fraction * geo.critical_damping();
   c.local_damping = opt.local_damping;
+  c.onset_window = opt.onset_window_periods * period;
 
   slope::srm::SolverInfo info;
   info.solver = "sph";
@@ -303,6 +303,22 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
                  "slope has come to rest); failed as soon as delta = E|du|/(gamma H^2) since the "
                  "geostatic state exceeds delta_fail (runaway); at t_settle (a cap), failed when "
                  "n = log2(u(t)/u(t/2)) >= creep_exponent_fail, else stable"},
+        {"creep_exponent_fail", c.creep_exponent_fail},
+        {"converged_change", c.converged_change},
+        {"arrest_from_s", c.arrest_from}};
+  else if (c.kind == FosCriterion::onset)
+    info.criterion = {
+        {"name", "onset"},
+        {"text", "feature-point displacement u since the run's start, with Cundall's local damping: "
+                 "failed as soon as the mean speed over the last onset_window exceeds that over the "
+                 "window before (the slope accelerates: a mechanism drives it), both windows after "
+                 "arrest_from, while it moves faster than converged_change per fundamental period; "
+                 "stable as soon as, from arrest_from on, |u(t) - u(t/2)| < converged_change (at "
+                 "rest); failed as soon as delta = E|du|/(gamma H^2) since the geostatic state "
+                 "exceeds delta_fail (runaway); at t_settle (a cap), failed when n = log2(u(t)/u(t/2)) "
+                 ">= creep_exponent_fail, else stable"},
+        {"onset_window_s", c.onset_window},
+        {"onset_window_periods", opt.onset_window_periods},
         {"creep_exponent_fail", c.creep_exponent_fail},
         {"converged_change", c.converged_change},
         {"arrest_from_s", c.arrest_from}};

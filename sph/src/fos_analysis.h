@@ -32,7 +32,9 @@ namespace sph {
 // convergence over a window (the criterion before; kept for comparison).
 // `arrest`: with Cundall's local damping, run until the displacement has stopped (stable) or
 // run away (failed), t_settle only a cap.
-enum class FosCriterion { creep, threshold, arrest };
+// `onset`: as `arrest`, and failed as soon as the slope accelerates (motion_onset.h): the mean
+// speed over one window exceeds that over the window before.
+enum class FosCriterion { creep, threshold, arrest, onset };
 
 struct FosOptions {
   std::string out_dir;     // must exist; fos.json goes there
@@ -43,7 +45,8 @@ struct FosOptions {
   FosCriterion criterion = FosCriterion::creep;
   double creep_exponent_fail = 0.5;  // creep: failed when log2(u(t)/u(t/2)) >= this at t_settle
   double converged_change = 1e-3;    // creep, arrest: |u(t) - u(t/2)| below this (normalised) is converged
-  double arrest_from_periods = 2.0;  // arrest: the convergence test starts after this many periods
+  double arrest_from_periods = 2.0;  // arrest, onset: the convergence and onset tests start after this many periods
+  double onset_window_periods = 1.0; // onset: the window of the mean speeds, in fundamental periods
   double delta_fail = 5.0;          // failure threshold on E |du| / (gamma H^2) (creep: runaway)
   double settle_fraction = 0.02;    // threshold: stable when the last window moved less than this * delta_fail
   double damping_fraction = 0.25;   // of critical damping, during the SRF runs
@@ -64,6 +67,13 @@ inline void use_arrest_criterion(FosOptions& o) {
   o.damping_fraction = 0.0;
   o.local_damping = 0.8;
   o.settle_periods = 160.0;
+}
+
+// The onset criterion: the arrest criterion's runs (and defaults), judged failed as soon as the
+// slope accelerates after its first response (docs/fos.md, The onset criterion).
+inline void use_onset_criterion(FosOptions& o) {
+  use_arrest_criterion(o);
+  o.criterion = FosCriterion::onset;
 }
 
 // Runs the procedure; returns fos.json's content (schema in docs/fos.md). ["bracketed"] false:

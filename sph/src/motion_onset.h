@@ -1,0 +1,52 @@
+// The onset of a sliding mechanism in one strength-reduction run (the `onset` criterion,
+// docs/fos.md, section The onset criterion).
+//
+// Owns the tests on the feature point's displacement history, samples (t, u) with t ascending
+// and u the displacement since the run's start (normalised): the value at a time by linear
+// interpolation, and whether the slope accelerates. With the mean speed over the last window w
+//
+//     v1 = (u(t) - u(t - w)) / w
+//
+// and over the window before it, v0 = (u(t - w) - u(t - 2w)) / w, the slope accelerates at t
+// when v1 > v0 (by more than a relative 1e-9, so that equal speeds stay equal under round-off)
+// while it moves, v1 > min_speed. After a strength reduction a slope below its
+// limit load is pushed by an unbalanced force that falls as the stresses redistribute, so its
+// speed falls after the first response; a mechanism keeps driving the sliding mass, whose speed
+// then rises again. With w one fundamental period the oscillation of the fundamental mode
+// averages out of v0 and v1 (a displacement a t + b sin(2 pi t / w) gives v0 = v1 = a).
+// Pure functions, tested on synthetic histories (sph/tests/test_motion_onset.cpp).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace sph {
+
+using DisplacementHistory = std::vector<std::array<double, 2>>;  // (t, u), t ascending
+
+// u at time t by linear interpolation; before the first sample its value, after the last the last.
+inline double value_at(const DisplacementHistory& h, double t) {
+  auto it = std::lower_bound(h.begin(), h.end(), t,
+                             [](const std::array<double, 2>& a, double v) { return a[0] < v; });
+  if (it == h.begin()) return h.front()[1];
+  if (it == h.end()) return h.back()[1];
+  const auto& b = *it;
+  const auto& a = *(it - 1);
+  return b[0] > a[0] ? a[1] + (b[1] - a[1]) * (t - a[0]) / (b[0] - a[0]) : b[1];
+}
+
+// Whether the slope accelerates at the last sample's time t: v1 > v0 (1 + 1e-9) and v1 > min_speed, with
+// v1, v0 the mean speeds over [t - w, t] and [t - 2w, t - w]. False while t - 2w < from (the
+// first response to the strength reduction is not judged).
+inline bool accelerating(const DisplacementHistory& h, double window, double from, double min_speed) {
+  if (h.empty() || window <= 0.0) return false;
+  const double t = h.back()[0];
+  if (t - 2.0 * window < from) return false;
+  const double u1 = h.back()[1], u0 = value_at(h, t - window), u00 = value_at(h, t - 2.0 * window);
+  const double v1 = (u1 - u0) / window, v0 = (u0 - u00) / window;
+  return v1 > v0 + 1e-9 * std::abs(v0) && v1 > min_speed;
+}
+
+}  // namespace sph

@@ -1,0 +1,72 @@
+// The onset criterion's test on one displacement history (motion_onset.h): golden values of
+// the interpolation and of the first time a synthetic history counts as accelerating, worked
+// out by hand (window 1, 10 samples per unit of time).
+#include "motion_onset.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+namespace {
+
+using sph::accelerating;
+using sph::DisplacementHistory;
+
+// The first sample time at which the history u(t), sampled every 0.1 up to t_end, counts as
+// accelerating (window 1, tests from `from` on, min_speed); NAN if never.
+double first_onset(const std::function<double(double)>& u, double t_end, double from, double min_speed) {
+  DisplacementHistory h;
+  for (int k = 0; k <= static_cast<int>(std::lround(t_end * 10)); ++k) {
+    const double t = 0.1 * k;
+    h.push_back({t, u(t)});
+    if (accelerating(h, 1.0, from, min_speed)) return t;
+  }
+  return NAN;
+}
+
+}  // namespace
+
+TEST(MotionOnset, ValueAtInterpolatesLinearlyAndClampsAtTheEnds) {
+  const DisplacementHistory h{{0.0, 0.0}, {1.0, 2.0}, {3.0, 3.0}};
+  EXPECT_DOUBLE_EQ(sph::value_at(h, 0.5), 1.0);
+  EXPECT_DOUBLE_EQ(sph::value_at(h, 2.0), 2.5);
+  EXPECT_DOUBLE_EQ(sph::value_at(h, -1.0), 0.0);
+  EXPECT_DOUBLE_EQ(sph::value_at(h, 5.0), 3.0);
+}
+
+// A slope coming to rest, u = 1 - exp(-t): its speed only falls; never an onset (up to t = 20,
+// where the speed, 2e-9, is still far above the round-off of u).
+TEST(MotionOnset, ADeceleratingSlopeNeverAccelerates) {
+  EXPECT_TRUE(std::isnan(first_onset([](double t) { return 1.0 - std::exp(-t); }, 20.0, 2.0, 0.0)));
+}
+
+// Steady flow with the fundamental mode's oscillation on top, u = 0.1 t + 0.05 sin(2 pi t): over
+// windows of one period both mean speeds are 0.1; the oscillation is not an onset.
+TEST(MotionOnset, AnOscillationOfOneWindowsPeriodIsNotAnOnset) {
+  const double pi = std::acos(-1.0);
+  EXPECT_TRUE(std::isnan(
+      first_onset([pi](double t) { return 0.1 * t + 0.05 * std::sin(2.0 * pi * t); }, 40.0, 2.0, 0.0)));
+}
+
+// Speed 1 up to t = 5, then 2: at t = 5.0 both windows moved 1 (no onset); at t = 5.1 the last
+// window moved 0.9 + 2 * 0.1 = 1.1 against 1: the first onset.
+TEST(MotionOnset, ASpeedThatRisesIsAnOnsetFromTheFirstWindowThatSeesIt) {
+  const double t = first_onset([](double s) { return s <= 5.0 ? s : 5.0 + 2.0 * (s - 5.0); }, 20.0, 2.0, 0.0);
+  EXPECT_NEAR(t, 5.1, 1e-9);
+}
+
+// u = t^2 accelerates from the start, but the first response is not judged: the first test is at
+// t = from + 2 windows = 4 (v1 = 7 against v0 = 5).
+TEST(MotionOnset, TheFirstResponseIsNotJudged) {
+  EXPECT_NEAR(first_onset([](double s) { return s * s; }, 20.0, 2.0, 0.0), 4.0, 1e-9);
+  EXPECT_NEAR(first_onset([](double s) { return s * s; }, 20.0, 0.0, 0.0), 2.0, 1e-9);
+}
+
+// A slope at rest is not accelerating, whatever its round-off: u = 2e-6 t^2 has v1 = 1.4e-5 at
+// t = 4, under min_speed 1.013e-3; v1 = 2e-6 (2t - 1) crosses it after t = 253.75, at the
+// sample 253.8.
+TEST(MotionOnset, MotionBelowTheMinimumSpeedIsRest) {
+  EXPECT_TRUE(std::isnan(first_onset([](double s) { return 2e-6 * s * s; }, 200.0, 2.0, 1.013e-3)));
+  EXPECT_NEAR(first_onset([](double s) { return 2e-6 * s * s; }, 300.0, 2.0, 1.013e-3), 253.8, 1e-9);
+}
