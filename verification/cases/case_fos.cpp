@@ -11,6 +11,10 @@
 //     could not meet 0.03 even against an exact SPH.
 //   - The one-crack slope: SPH FOS within 10 % of Bishop's simplified method (run here, the
 //     project's LEM) — the spread that separates the methods on this slope (docs/fos.md).
+//   - The onset criterion's verdict does not depend on its displacement threshold or its
+//     window: the FOS with delta_fail halved and doubled and the cap t_settle halved and
+//     doubled moves by less than the bisection tolerance (the sensitivity goal),
+//     Griffiths & Lane at dx 0.5 m (quick) and the one-crack slope at dx 2/30 m (full).
 #include "bishop.h"
 #include "fos_analysis.h"
 #include "published_values.h"
@@ -23,20 +27,28 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
+#include <vector>
 
 namespace {
 
 std::string scene_path(const std::string& name) { return std::string(SLOPE_SCENES) + "/" + name; }
 
 // `arrest`: the arrest criterion with its defaults (fos_analysis.h) instead of the creep one.
-nlohmann::json sph_fos(const std::string& file, double dx, bool arrest = false) {
+// `setup` (optional) changes the options last; `overrides` are further scene keys.
+nlohmann::json sph_fos(const std::string& file, double dx, bool arrest = false,
+                       const std::function<void(sph::FosOptions&)>& setup = {},
+                       const std::vector<std::string>& overrides = {}) {
   std::ostringstream d;
   d << "sph.dx = " << dx;
-  const slope::Scene scene = slope::read_scene(scene_path(file), {d.str()});
+  std::vector<std::string> keys{d.str()};
+  keys.insert(keys.end(), overrides.begin(), overrides.end());
+  const slope::Scene scene = slope::read_scene(scene_path(file), keys);
   sph::FosOptions opt;
   opt.quiet = true;
   if (arrest) sph::use_arrest_criterion(opt);
+  if (setup) setup(opt);
   const nlohmann::json j = sph::run_factor_of_safety(scene, opt);
   const nlohmann::json& det = j["details"];
   std::printf("SPH %s at dx = %g: FOS %s, bracket %s, %zu SRF runs, %.1f s wall "
@@ -88,6 +100,58 @@ TEST(FactorOfSafety, GriffithsLaneExample1) { check_griffiths_lane(0.5); }
 TEST(FactorOfSafety, GriffithsLaneExample1ArrestCriterion) { check_griffiths_lane(0.5, true); }
 
 TEST(FactorOfSafetyFull, GriffithsLaneExample1Fine) { check_griffiths_lane(0.25); }
+
+namespace {
+
+// The onset criterion (docs/fos.md, The onset criterion) at its defaults and with delta_fail
+// and the cap t_settle halved and doubled: each FOS within the bisection tolerance of the
+// default's (a move of less than the tolerance is the sensitivity goal; a move of a whole
+// bracket or more fails).
+void check_onset_sensitivity(const std::string& file, const std::string& name, double dx,
+                             const std::vector<std::string>& overrides) {
+  auto fos = [&](const std::function<void(sph::FosOptions&)>& change) {
+    return sph_fos(file, dx, false,
+                   [&](sph::FosOptions& o) {
+                     sph::use_onset_criterion(o);
+                     change(o);
+                   },
+                   overrides);
+  };
+  const nlohmann::json base = fos([](sph::FosOptions&) {});
+  ASSERT_TRUE(base["bracketed"].get<bool>()) << base.value("message", "");
+  const double f0 = base["fos"].get<double>(), tol = base["plan"]["tolerance"].get<double>();
+  sph::FosOptions defaults;
+  sph::use_onset_criterion(defaults);
+  const double delta0 = defaults.delta_fail, cap0 = defaults.settle_periods;
+  struct Variant {
+    const char* metric;
+    std::function<void(sph::FosOptions&)> change;
+  };
+  const std::vector<Variant> variants{
+      {"fos_change_delta_fail_halved", [&](sph::FosOptions& o) { o.delta_fail = 0.5 * delta0; }},
+      {"fos_change_delta_fail_doubled", [&](sph::FosOptions& o) { o.delta_fail = 2.0 * delta0; }},
+      {"fos_change_cap_halved", [&](sph::FosOptions& o) { o.settle_periods = 0.5 * cap0; }},
+      {"fos_change_cap_doubled", [&](sph::FosOptions& o) { o.settle_periods = 2.0 * cap0; }}};
+  for (const Variant& v : variants) {
+    const nlohmann::json j = fos(v.change);
+    ASSERT_TRUE(j["bracketed"].get<bool>()) << v.metric;
+    std::ostringstream ref;
+    ref << "the default onset verdict, FOS " << f0 << "; below the bisection tolerance " << tol;
+    verification::expect_record({name, v.metric, std::abs(j["fos"].get<double>() - f0), "max", 0.0,
+                                 tol * (1.0 - 1e-9), ref.str(), resolution(dx), j["wall_time_s"].get<double>()});
+  }
+}
+
+}  // namespace
+
+TEST(FactorOfSafety, OnsetVerdictIgnoresThresholdAndWindowOnGriffithsLane) {
+  check_onset_sensitivity("griffiths_lane_ex1.toml", "griffiths_lane_ex1_sph_onset", 0.5, {});
+}
+
+TEST(FactorOfSafetyFull, OnsetVerdictIgnoresThresholdAndWindowOnOneCrackSlope) {
+  check_onset_sensitivity("slope_one_crack.toml", "slope_one_crack_sph_onset", 2.0 / 30.0,
+                          {"strength_reduction.tolerance = 0.01"});
+}
 
 TEST(FactorOfSafety, OneCrackSlopeAgreesWithLimitEquilibrium) {
   const nlohmann::json j = sph_fos("slope_one_crack.toml", 0.08);

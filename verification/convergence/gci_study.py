@@ -1,11 +1,12 @@
 """Grid-convergence study of a factor of safety: three resolutions per solver, GCI (gci.py).
 
     gci_study.py --build BUILD --scene SCENE --solver sph|fem --values V1 V2 V3 --work DIR
-                 [--set KEY=VALUE ...] [--check V4] [--out STUDY.json]
+                 [--set KEY=VALUE ...] [--option=--FLAG=VALUE ...] [--check V4] [--out STUDY.json]
     gci_study.py --compare SPH_STUDY.json FEM_STUDY.json [--out COMPARISON.json]
 
 A study runs `slope-sph fos` (sph.dx = V) or `slope-fem fos` (fem.element_size = V) at each
-value, unless DIR/<solver>_<V>/fos.json exists already (a rerun is cheap; delete it to redo),
+value (--option: a command-line option passed on, e.g. --option=--criterion=onset), unless
+DIR/<solver>_<V>/fos.json exists already (a rerun is cheap; delete it to redo),
 and writes the FOS per resolution, the observed order, the Richardson-extrapolated FOS and the
 GCI band of the finest solution (discretisation plus the half-width of its bisection bracket,
 gci.py), with each run's wall time. A comparison states the two solvers' extrapolated FOS,
@@ -24,13 +25,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from gci import gci  # noqa: E402
 
 
-def run_fos(build, solver, scene, key, value, extra, work):
+def run_fos(build, solver, scene, key, value, extra, work, options=()):
     out = os.path.join(work, f"{solver}_{value}")
     path = os.path.join(out, "fos.json")
     if not os.path.isfile(path):
         exe = os.path.join(build, "bin", f"slope-{solver}")
         cmd = [exe, "fos", scene, "--out", out, "--set", f"{key} = {value}"] + \
-              [a for e in extra for a in ("--set", e)] + (["--quiet"] if solver == "sph" else [])
+              [a for e in extra for a in ("--set", e)] + list(options) + (["--quiet"] if solver == "sph" else [])
         t0 = time.monotonic()
         p = subprocess.run(cmd, capture_output=True, text=True)
         print(f"{solver} {key} = {value}: exit {p.returncode}, {time.monotonic() - t0:.1f} s", flush=True)
@@ -45,19 +46,20 @@ def study(a):
     key = "sph.dx" if a.solver == "sph" else "fem.element_size"
     rows = []
     for v in a.values:
-        j = run_fos(a.build, a.solver, a.scene, key, v, a.set, a.work)
+        j = run_fos(a.build, a.solver, a.scene, key, v, a.set, a.work, a.option)
         if j is None or not j.get("bracketed"):
             return None
         rows.append({"value": float(v), "fos": j["fos"], "bracket": j["bracket"], "srf_runs": j["srf_runs"],
                      "wall_time_s": j["wall_time_s"]})
     g = gci([r["value"] for r in rows], [r["fos"] for r in rows],
             u=[0.5 * (r["bracket"][1] - r["bracket"][0]) for r in rows])
-    out = {"scene": os.path.basename(a.scene), "solver": a.solver, "parameter": key, "runs": rows, "gci": g,
+    out = {"scene": os.path.basename(a.scene), "solver": a.solver, "parameter": key, "options": a.option,
+           "runs": rows, "gci": g,
            "wall_time_s": sum(r["wall_time_s"] for r in rows)}
     if a.check is not None:
         # A finer run tests the study's claim: its FOS must lie in the band of the finest of the
         # three (widened by its own bisection half-width), or the three were not asymptotic.
-        j = run_fos(a.build, a.solver, a.scene, key, a.check, a.set, a.work)
+        j = run_fos(a.build, a.solver, a.scene, key, a.check, a.set, a.work, a.option)
         if j is None or not j.get("bracketed"):
             return None
         u = 0.5 * (j["bracket"][1] - j["bracket"][0])
@@ -90,6 +92,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build"); ap.add_argument("--scene"); ap.add_argument("--solver", choices=["sph", "fem"])
     ap.add_argument("--values", nargs=3); ap.add_argument("--work"); ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--option", action="append", default=[])
     ap.add_argument("--check"); ap.add_argument("--compare", nargs=2); ap.add_argument("--out")
     a = ap.parse_args()
     if a.compare:
