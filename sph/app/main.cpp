@@ -1,7 +1,7 @@
 // slope-sph: command-line front end of the SPH solver.
 //   slope-sph run SCENE --out DIR [--set key=value ...] [--threads N] [--quiet] [--resume]
 //   slope-sph fos SCENE --out DIR [--set key=value ...] [--parallel N] [--quiet] [--resume] [--warm-start]
-//                 [--criterion creep|threshold|arrest|onset] [--onset-window P] [--creep-exponent N] [--damping F] [--local-damping A] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
+//                 [--criterion creep|threshold|arrest|onset] [--onset-window P] [--onset-peak-fraction F] [--creep-exponent N] [--damping F] [--local-damping A] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
 // Exit codes: 0 done, 2 bad input (one line FILE: KEY: message; also a command-line usage error
 // or an output directory that cannot be created; nothing written), 3 the strength-reduction
 // plan could not bracket the factor of safety, 4 the run diverged, 1 an internal error,
@@ -94,6 +94,10 @@ int run_main(int argc, char** argv) {
   fos->add_option("--onset-window", onset_window,
                   "onset criterion: window of the mean speeds, in fundamental periods (default 1)")
       ->check(CLI::Range(0.1, 100.0));
+  double onset_peak_fraction = sph::FosOptions{}.onset_peak_fraction;
+  fos->add_option("--onset-peak-fraction", onset_peak_fraction,
+                  "onset criterion: a speed rise counts from this fraction of the run's peak speed on (default 0.25)")
+      ->check(CLI::Range(0.0, 1.0));
   double creep_exponent = sph::FosOptions{}.creep_exponent_fail;
   fos->add_option("--creep-exponent", creep_exponent, "creep criterion: failed when log2(u(t)/u(t/2)) >= this (default 0.5)")
       ->check(CLI::Range(0.01, 1.0));
@@ -150,6 +154,7 @@ int run_main(int argc, char** argv) {
     fo.damping_fraction = damping;
     fo.local_damping = local_damping;
     fo.onset_window_periods = onset_window;
+    fo.onset_peak_fraction = onset_peak_fraction;
     if (criterion == "arrest" || criterion == "onset") {  // their own defaults (fos_analysis.h), where not given
       if (criterion == "arrest") sph::use_arrest_criterion(fo);
       else sph::use_onset_criterion(fo);

@@ -46,6 +46,7 @@ struct Criterion {
   double t_settle, t_max, damping;
   double local_damping;  // Cundall's alpha (SphSolver::set_local_damping)
   double onset_window;   // onset criterion: the window of the mean speeds (s)
+  double onset_peak_fraction;  // onset criterion: a rise counts from this fraction of the run's peak speed on
 };
 
 // The creep exponent of the displacement u since the run's start over the last octave of time:
@@ -126,7 +127,8 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
           verdict = "stable";
           reason = arrest ? "displacement arrested" : "displacement converged";
         } else if (c.kind == FosCriterion::onset &&
-                   accelerating(u_history, c.onset_window, c.arrest_from, c.converged_change / c.period)) {
+                   accelerating(u_history, c.onset_window, c.arrest_from, c.converged_change / c.period,
+                                c.onset_peak_fraction)) {
           verdict = "failed";
           reason = "the slope accelerates: mean speed over the last window above that over the window before";
         } else if (t >= c.t_settle) {
@@ -287,6 +289,7 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   c.damping = opt.damping_fraction * geo.critical_damping();
   c.local_damping = opt.local_damping;
   c.onset_window = opt.onset_window_periods * period;
+  c.onset_peak_fraction = opt.onset_peak_fraction;
 
   slope::srm::SolverInfo info;
   info.solver = "sph";
@@ -312,13 +315,15 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
         {"text", "feature-point displacement u since the run's start, with Cundall's local damping: "
                  "failed as soon as the mean speed over the last onset_window exceeds that over the "
                  "window before (the slope accelerates: a mechanism drives it), both windows after "
-                 "arrest_from, while it moves faster than converged_change per fundamental period; "
+                 "arrest_from, while it moves faster than converged_change per fundamental period and "
+                 "at least onset_peak_fraction of its largest one-window mean speed so far; "
                  "stable as soon as, from arrest_from on, |u(t) - u(t/2)| < converged_change (at "
                  "rest); failed as soon as delta = E|du|/(gamma H^2) since the geostatic state "
                  "exceeds delta_fail (runaway); at t_settle (a cap), failed when n = log2(u(t)/u(t/2)) "
                  ">= creep_exponent_fail, else stable"},
         {"onset_window_s", c.onset_window},
         {"onset_window_periods", opt.onset_window_periods},
+        {"onset_peak_fraction", opt.onset_peak_fraction},
         {"creep_exponent_fail", c.creep_exponent_fail},
         {"converged_change", c.converged_change},
         {"arrest_from_s", c.arrest_from}};

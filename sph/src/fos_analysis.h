@@ -47,6 +47,7 @@ struct FosOptions {
   double converged_change = 1e-3;    // creep, arrest: |u(t) - u(t/2)| below this (normalised) is converged
   double arrest_from_periods = 2.0;  // arrest, onset: the convergence and onset tests start after this many periods
   double onset_window_periods = 1.0; // onset: the window of the mean speeds, in fundamental periods
+  double onset_peak_fraction = 0.25; // onset: a rise counts while the speed is at least this fraction of the run's peak
   double delta_fail = 5.0;          // failure threshold on E |du| / (gamma H^2) (creep: runaway)
   double settle_fraction = 0.02;    // threshold: stable when the last window moved less than this * delta_fail
   double damping_fraction = 0.25;   // of critical damping, during the SRF runs

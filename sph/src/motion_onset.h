@@ -9,7 +9,10 @@
 //
 // and over the window before it, v0 = (u(t - w) - u(t - 2w)) / w, the slope accelerates at t
 // when v1 > v0 (by more than a relative 1e-9, so that equal speeds stay equal under round-off)
-// while it moves, v1 > min_speed. After a strength reduction a slope below its
+// while it moves: v1 > min_speed and v1 >= peak_fraction times the largest one-window mean speed
+// of the run so far (its first response). The last condition keeps the residual motion of a
+// slope coming to rest out: at dx 0.1 m on the one-crack slope runs far below the FOS
+// rise again at 5-8 % of their first response's speed (docs/fos.md). After a strength reduction a slope below its
 // limit load is pushed by an unbalanced force that falls as the stresses redistribute, so its
 // speed falls after the first response; a mechanism keeps driving the sliding mass, whose speed
 // then rises again. With w one fundamental period the oscillation of the fundamental mode
@@ -37,16 +40,31 @@ inline double value_at(const DisplacementHistory& h, double t) {
   return b[0] > a[0] ? a[1] + (b[1] - a[1]) * (t - a[0]) / (b[0] - a[0]) : b[1];
 }
 
-// Whether the slope accelerates at the last sample's time t: v1 > v0 (1 + 1e-9) and v1 > min_speed, with
-// v1, v0 the mean speeds over [t - w, t] and [t - 2w, t - w]. False while t - 2w < from (the
-// first response to the strength reduction is not judged).
-inline bool accelerating(const DisplacementHistory& h, double window, double from, double min_speed) {
+// The mean speed over the window ending at t: (u(t) - u(t - w)) / w.
+inline double mean_speed(const DisplacementHistory& h, double t, double window) {
+  return (value_at(h, t) - value_at(h, t - window)) / window;
+}
+
+// The largest mean speed over one window ending at a sample time t >= w (0 if none).
+inline double peak_mean_speed(const DisplacementHistory& h, double window) {
+  double peak = 0.0;
+  for (const auto& s : h)
+    if (s[0] >= window) peak = std::max(peak, mean_speed(h, s[0], window));
+  return peak;
+}
+
+// Whether the slope accelerates at the last sample's time t: v1 > v0 (1 + 1e-9), v1 > min_speed
+// and v1 >= peak_fraction * peak_mean_speed, with v1, v0 the mean speeds over [t - w, t] and
+// [t - 2w, t - w]. False while t - 2w < from (the first response to the strength reduction is
+// not judged).
+inline bool accelerating(const DisplacementHistory& h, double window, double from, double min_speed,
+                         double peak_fraction = 0.0) {
   if (h.empty() || window <= 0.0) return false;
   const double t = h.back()[0];
   if (t - 2.0 * window < from) return false;
-  const double u1 = h.back()[1], u0 = value_at(h, t - window), u00 = value_at(h, t - 2.0 * window);
-  const double v1 = (u1 - u0) / window, v0 = (u0 - u00) / window;
-  return v1 > v0 + 1e-9 * std::abs(v0) && v1 > min_speed;
+  const double v1 = mean_speed(h, t, window), v0 = mean_speed(h, t - window, window);
+  if (!(v1 > v0 + 1e-9 * std::abs(v0) && v1 > min_speed)) return false;
+  return peak_fraction <= 0.0 || v1 >= peak_fraction * peak_mean_speed(h, window);
 }
 
 }  // namespace sph

@@ -14,13 +14,14 @@ using sph::accelerating;
 using sph::DisplacementHistory;
 
 // The first sample time at which the history u(t), sampled every 0.1 up to t_end, counts as
-// accelerating (window 1, tests from `from` on, min_speed); NAN if never.
-double first_onset(const std::function<double(double)>& u, double t_end, double from, double min_speed) {
+// accelerating (window 1, tests from `from` on, min_speed, peak_fraction); NAN if never.
+double first_onset(const std::function<double(double)>& u, double t_end, double from, double min_speed,
+                   double peak_fraction = 0.0) {
   DisplacementHistory h;
   for (int k = 0; k <= static_cast<int>(std::lround(t_end * 10)); ++k) {
     const double t = 0.1 * k;
     h.push_back({t, u(t)});
-    if (accelerating(h, 1.0, from, min_speed)) return t;
+    if (accelerating(h, 1.0, from, min_speed, peak_fraction)) return t;
   }
   return NAN;
 }
@@ -69,4 +70,15 @@ TEST(MotionOnset, TheFirstResponseIsNotJudged) {
 TEST(MotionOnset, MotionBelowTheMinimumSpeedIsRest) {
   EXPECT_TRUE(std::isnan(first_onset([](double s) { return 2e-6 * s * s; }, 200.0, 2.0, 1.013e-3)));
   EXPECT_NEAR(first_onset([](double s) { return 2e-6 * s * s; }, 300.0, 2.0, 1.013e-3), 253.8, 1e-9);
+}
+
+// Speed 1 up to t = 3 (the first response), 0.1 up to t = 6, then 0.15: a rise at 15 % of the
+// peak speed 1. At t = 6.1 the last window moved 0.9 * 0.1 + 0.1 * 0.15 = 0.105 against 0.1:
+// an onset where a rise counts from a tenth of the peak on, none where from a quarter on.
+TEST(MotionOnset, ARiseFarBelowTheFirstResponsesSpeedIsNotAnOnset) {
+  auto u = [](double t) { return t <= 3.0 ? t : t <= 6.0 ? 3.0 + 0.1 * (t - 3.0) : 3.3 + 0.15 * (t - 6.0); };
+  EXPECT_NEAR(first_onset(u, 20.0, 2.0, 0.0, 0.1), 6.1, 1e-9);
+  EXPECT_TRUE(std::isnan(first_onset(u, 20.0, 2.0, 0.0, 0.25)));
+  const DisplacementHistory h{{0.0, 0.0}, {1.0, 1.0}, {2.0, 2.0}, {3.0, 3.0}, {4.0, 3.1}};
+  EXPECT_DOUBLE_EQ(sph::peak_mean_speed(h, 1.0), 1.0);
 }

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Grid-convergence studies of the factor of safety (ctest gci_studies, label full): Griffiths &
 # Lane Example 1 and the one-crack slope, SPH and FEM at three resolutions each, GCI per study
-# and the two solvers compared (gci_study.py). Writes OUT/<slope>_<solver>.json and
-# OUT/<slope>_comparison.json; reruns reuse finished runs in OUT/work.
+# and the two solvers compared (gci_study.py); the SPH studies once with the default (creep)
+# criterion and once with the onset criterion (solver name sph_onset). Writes
+# OUT/<slope>_<solver>.json and OUT/<slope>_<sph|sph_onset>_comparison.json; reruns reuse
+# finished runs in OUT/work.
 #   run_studies.sh BUILD_DIR OUT_DIR
-# Exit 1 when a run fails or when, on a slope, the extrapolated FOS of the two solvers differ
+# Exit 1 when a run fails or when, on a slope, the extrapolated FOS of SPH (either criterion) and FEM differ
 # by more than 0.02 or by more than their combined uncertainty, or a finer check run falls
 # outside its study's band.
 set -euo pipefail
@@ -14,10 +16,12 @@ build=$(cd "${1:?usage: run_studies.sh BUILD_DIR OUT_DIR}" && pwd)
 out=${2:?usage: run_studies.sh BUILD_DIR OUT_DIR}
 mkdir -p "$out/work"
 py=/usr/bin/python3
-study() {  # slope scene solver values...
+study() {  # slope scene solver values...   (solver sph_onset: SPH with --criterion onset)
   local slope=$1 scene=$2 solver=$3; shift 3
-  local t0=$SECONDS
-  "$py" "$here/gci_study.py" --build "$build" --scene "$scenes/$scene" --solver "$solver" --values "$@" \
+  local t0=$SECONDS opt=()
+  local exe=$solver
+  if [ "$solver" = sph_onset ]; then exe=sph; opt=(--option=--criterion=onset); fi
+  "$py" "$here/gci_study.py" --build "$build" --scene "$scenes/$scene" --solver "$exe" "${opt[@]}" --values "$@" \
     --work "$out/work/${slope}_$solver" --out "$out/${slope}_$solver.json" > /dev/null
   echo "gci_studies: $slope $solver ($*) in $((SECONDS - t0)) s"
 }
@@ -31,14 +35,19 @@ study gl griffiths_lane_ex1.toml fem 2.0 1.0 0.5
 # SPH checks its band with a fourth, finer run at dx 0.02 m (2/100).
 study one_crack slope_one_crack.toml sph 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
 study one_crack slope_one_crack.toml fem 0.2 0.1 0.05 --set "strength_reduction.tolerance = 0.01"
+# The same SPH studies under the onset criterion (docs/fos.md, The onset criterion).
+study gl griffiths_lane_ex1.toml sph_onset 1.0 0.5 0.25
+study one_crack slope_one_crack.toml sph_onset 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
 status=0
-for slope in gl one_crack; do
-  "$py" "$here/gci_study.py" --compare "$out/${slope}_sph.json" "$out/${slope}_fem.json" \
-    --out "$out/${slope}_comparison.json" > /dev/null
-  "$py" - "$out" "$slope" <<'PY' || status=1
+for pair in gl:sph one_crack:sph gl:sph_onset one_crack:sph_onset; do
+  slope=${pair%%:*} sph=${pair#*:}
+  "$py" "$here/gci_study.py" --compare "$out/${slope}_$sph.json" "$out/${slope}_fem.json" \
+    --out "$out/${slope}_${sph}_comparison.json" > /dev/null
+  "$py" - "$out" "$slope" "$sph" <<'PY' || status=1
 import json, os, sys
-out, slope = sys.argv[1:3]
-c = json.load(open(os.path.join(out, f"{slope}_comparison.json")))
+out, slope, sph = sys.argv[1:4]
+c = json.load(open(os.path.join(out, f"{slope}_{sph}_comparison.json")))
+slope = f"{slope} ({sph})"
 for s in ("sph", "fem"):
     g = c[s]
     print(f"{slope} {s.upper()}: h {g['h']} FOS {[round(f, 4) for f in g['f']]} order {g['observed_order']:.2f} "
