@@ -25,20 +25,58 @@ import math
 P_MAX = 2.0
 
 
-def observed_order(f1, f2, f3, r21, r32, iterations=200):
+def observed_order(f1, f2, f3, r21, r32, iterations=200, p_high=30.0):
+    """The observed order p and the sign s of e32 / e21. With a non-constant ratio the order
+    solves F(p) = p ln r21 - |ln|e32/e21| + q(p)| = 0: by the fixed-point iteration, and where
+    that does not settle (it can run away, r21^p overflowing) by bisection on (0, p_high].
+    Where no positive p solves it (e.g. r21 = 1.25, r32 = 1.78: any f0 + C h^p has
+    e32/e21 >= ln r32 / ln r21 = 2.58, a ratio of 1.43 fits none) p = 0: no order is observed."""
     e21, e32 = f2 - f1, f3 - f2
     if e21 == 0 or e32 == 0:
         return math.nan, 0
     s = 1 if e32 / e21 > 0 else -1
-    p = abs(math.log(abs(e32 / e21))) / math.log(r21)
-    for _ in range(iterations):
-        q = math.log((r21 ** p - s) / (r32 ** p - s)) if p > 0 else 0.0
-        p_new = abs(math.log(abs(e32 / e21)) + q) / math.log(r21)
-        if abs(p_new - p) < 1e-12:
+    ln_ratio = math.log(abs(e32 / e21))
+    p = abs(ln_ratio) / math.log(r21)
+    if r21 == r32:
+        return p, s
+
+    def q(p):
+        return math.log((r21 ** p - s) / (r32 ** p - s)) if p > 0 else 0.0
+
+    try:
+        for _ in range(iterations):
+            p_new = abs(ln_ratio + q(p)) / math.log(r21)
+            if abs(p_new - p) < 1e-12:
+                return p_new, s
             p = p_new
-            break
-        p = p_new
-    return p, s
+    except (OverflowError, ValueError, ZeroDivisionError):
+        pass
+
+    def F(p):
+        try:
+            return p * math.log(r21) - abs(ln_ratio + q(p))
+        except (OverflowError, ValueError, ZeroDivisionError):
+            return math.nan
+
+    # Bisection over a grid of starting intervals (F may be undefined near p = 0 for s < 0).
+    grid = [p_high * k / 300 for k in range(1, 301)]
+    for a, b in zip(grid, grid[1:]):
+        fa, fb = F(a), F(b)
+        if math.isnan(fa) or math.isnan(fb) or fa * fb > 0:
+            continue
+        for _ in range(200):
+            m = 0.5 * (a + b)
+            fm = F(m)
+            if math.isnan(fm):
+                break
+            if fa * fm <= 0:
+                b = m
+            else:
+                a, fa = m, fm
+            if b - a < 1e-13:
+                break
+        return 0.5 * (a + b), s
+    return 0.0, s
 
 
 def gci(h, f, u=None, p_max=P_MAX):

@@ -25,6 +25,18 @@ for f0, c, p, hs in [(1.4, 0.3, 2.0, (0.5, 1.0, 2.0)), (3.5, -0.2, 1.0, (0.04, 0
     # GCI is Fs times the relative error estimate of the fine solution: it must cover it.
     fine = f0 + c * min(hs) ** p
     check(f"GCI/(|f1-f0|/|f1|) = 1.25  {tag}", r["gci_fine"] / (abs(fine - f0) / abs(fine)), 1.25, 1e-9)
+# A non-constant ratio whose fixed-point iteration runs away (before: OverflowError): the
+# one-crack onset FOS at dx 0.02, 0.025, 2/45 (3.4043, 3.4170, 3.4352; r21 1.25, r32 1.78).
+# Any f0 + C h^p with these ratios has e32/e21 >= ln(1.78)/ln(1.25) = 2.58; 1.43 fits no
+# positive order, so none is observed and nothing is extrapolated.
+r = gci((0.02, 0.025, 0.0444444444444444), (3.4043, 3.4170, 3.4352))
+check("no order for a ratio no power fits: observed order", r["observed_order"], 0.0, 0.0)
+check("no order for a ratio no power fits: no extrapolation", float(r["extrapolated"] is None), 1.0, 0.0)
+# With a non-constant ratio that a power fits, the bisection or iteration recovers it.
+for p_true in (0.8, 1.7, 3.0):
+    hs = (0.02, 0.025, 0.0444444444444444)
+    r = gci(hs, [3.4 + 0.5 * h ** p_true for h in hs])
+    check(f"order, ratios 1.25 / 1.78, p = {p_true}", r["observed_order"], p_true, 1e-8)
 # An order above P_MAX = 2 (here 4): extrapolated with order 2 and Fs = 3, and the band of the
 # fine solution must still cover the exact value.
 hs, f0, c = (0.5, 1.0, 2.0), 1.4, 0.3
