@@ -89,8 +89,8 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
   };
   std::vector<std::array<double, 2>> history{{0.0, normalised_distance(s, ux0, uy0)}};
   std::vector<std::array<double, 2>> u_history{{0.0, 0.0}};
-  // Samples of the feature point: 50 per t_settle; for the arrest criterion, whose t_settle
-  // is only a cap, 10 per period.
+  // Samples of the feature point: 50 per t_settle; for the arrest and onset criteria, whose
+  // t_settle is only a cap, 10 per period.
   const bool event_judged = c.kind == FosCriterion::arrest || c.kind == FosCriterion::onset;
   const double sample = std::max(event_judged ? 0.1 * c.period : c.t_settle / 50.0, 1e-4);
   double next_sample = sample;
@@ -297,55 +297,50 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   const LatticeCover cover = lattice_cover(scene, scene.sph.dx);
   info.resolution = {{"dx", scene.sph.dx}, {"h", geo.smoothing_length()}, {"particles", geo.real_count()},
                      {"lattice_cover_m", {cover.cover_x, cover.cover_y}}, {"lattice_fits", cover.fits()}};
-  // The criterion's own fields first, then those both criteria share.
-  if (c.kind == FosCriterion::arrest)
-    info.criterion = {
-        {"name", "arrest"},
-        {"text", "feature-point displacement u since the run's start, with Cundall's local damping: "
-                 "stable as soon as, from arrest_from on, |u(t) - u(t/2)| < converged_change (the "
-                 "slope has come to rest); failed as soon as delta = E|du|/(gamma H^2) since the "
-                 "geostatic state exceeds delta_fail (runaway); at t_settle (a cap), failed when "
-                 "n = log2(u(t)/u(t/2)) >= creep_exponent_fail, else stable"},
-        {"creep_exponent_fail", c.creep_exponent_fail},
-        {"converged_change", c.converged_change},
-        {"arrest_from_s", c.arrest_from}};
-  else if (c.kind == FosCriterion::onset)
-    info.criterion = {
-        {"name", "onset"},
-        {"text", "feature-point displacement u since the run's start, with Cundall's local damping: "
-                 "failed as soon as the mean speed over the last onset_window exceeds that over the "
-                 "window before (the slope accelerates: a mechanism drives it), both windows after "
-                 "arrest_from, while it moves faster than converged_change per fundamental period and "
-                 "at least onset_peak_fraction of its largest one-window mean speed so far; "
-                 "stable as soon as, from arrest_from on, |u(t) - u(t/2)| < converged_change (at "
-                 "rest); failed as soon as delta = E|du|/(gamma H^2) since the geostatic state "
-                 "exceeds delta_fail (runaway); at t_settle (a cap), failed when n = log2(u(t)/u(t/2)) "
-                 ">= creep_exponent_fail, else stable"},
-        {"onset_window_s", c.onset_window},
-        {"onset_window_periods", opt.onset_window_periods},
-        {"onset_peak_fraction", opt.onset_peak_fraction},
-        {"creep_exponent_fail", c.creep_exponent_fail},
-        {"converged_change", c.converged_change},
-        {"arrest_from_s", c.arrest_from}};
-  else if (c.kind == FosCriterion::creep)
-    info.criterion = {
-        {"name", "creep"},
-        {"text", "creep exponent of the feature point's displacement u since the run's start, "
-                 "n = log2(u(t)/u(t/2)), at t = t_settle: failed when n >= creep_exponent_fail "
-                 "(the displacement grows at least as fast as the square root of time; steady flow "
-                 "gives 1, a converged displacement 0), else stable; stable earlier when, from "
-                 "t_settle/2 on, |u(t) - u(t/2)| < converged_change; failed as soon as delta = "
-                 "E|du|/(gamma H^2) since the geostatic state exceeds delta_fail (runaway)"},
-        {"creep_exponent_fail", c.creep_exponent_fail},
-        {"converged_change", c.converged_change}};
+  // The criterion's name and text, its own fields, then those the criteria share.
+  const char* arrest_text =
+      "feature-point displacement u since the run's start, with Cundall's local damping: "
+      "stable as soon as, from arrest_from on, |u(t) - u(t/2)| < converged_change (the "
+      "slope has come to rest); failed as soon as delta = E|du|/(gamma H^2) since the "
+      "geostatic state exceeds delta_fail (runaway); at t_settle (a cap), failed when "
+      "n = log2(u(t)/u(t/2)) >= creep_exponent_fail, else stable";
+  const char* onset_text =
+      "feature-point displacement u since the run's start, with Cundall's local damping: "
+      "failed as soon as the mean speed over the last onset_window exceeds that over the "
+      "window before (the slope accelerates: a mechanism drives it), both windows after "
+      "arrest_from, while it moves faster than converged_change per fundamental period and "
+      "at least onset_peak_fraction of its largest one-window mean speed so far; "
+      "stable as soon as, from arrest_from on, |u(t) - u(t/2)| < converged_change (at "
+      "rest); failed as soon as delta = E|du|/(gamma H^2) since the geostatic state "
+      "exceeds delta_fail (runaway); at t_settle (a cap), failed when n = log2(u(t)/u(t/2)) "
+      ">= creep_exponent_fail, else stable";
+  const char* creep_text =
+      "creep exponent of the feature point's displacement u since the run's start, "
+      "n = log2(u(t)/u(t/2)), at t = t_settle: failed when n >= creep_exponent_fail "
+      "(the displacement grows at least as fast as the square root of time; steady flow "
+      "gives 1, a converged displacement 0), else stable; stable earlier when, from "
+      "t_settle/2 on, |u(t) - u(t/2)| < converged_change; failed as soon as delta = "
+      "E|du|/(gamma H^2) since the geostatic state exceeds delta_fail (runaway)";
+  const char* threshold_text =
+      "feature-point displacement since the geostatic state, delta = E|du|/(gamma H^2): "
+      "failed when delta > delta_fail; stable when, after t_settle, delta changed by less "
+      "than settle_fraction * delta_fail over the last t_settle/2; at t_max still moving "
+      "is failed";
+  switch (c.kind) {
+    case FosCriterion::arrest: info.criterion = {{"name", "arrest"}, {"text", arrest_text}}; break;
+    case FosCriterion::onset: info.criterion = {{"name", "onset"}, {"text", onset_text}}; break;
+    case FosCriterion::creep: info.criterion = {{"name", "creep"}, {"text", creep_text}}; break;
+    case FosCriterion::threshold: info.criterion = {{"name", "threshold"}, {"text", threshold_text}}; break;
+  }
+  if (c.kind == FosCriterion::onset)
+    info.criterion.update({{"onset_window_s", c.onset_window},
+                           {"onset_window_periods", opt.onset_window_periods},
+                           {"onset_peak_fraction", opt.onset_peak_fraction}});
+  if (c.kind == FosCriterion::threshold)
+    info.criterion["settle_fraction"] = opt.settle_fraction;
   else
-    info.criterion = {
-        {"name", "threshold"},
-        {"text", "feature-point displacement since the geostatic state, delta = E|du|/(gamma H^2): "
-                 "failed when delta > delta_fail; stable when, after t_settle, delta changed by less "
-                 "than settle_fraction * delta_fail over the last t_settle/2; at t_max still moving "
-                 "is failed"},
-        {"settle_fraction", opt.settle_fraction}};
+    info.criterion.update({{"creep_exponent_fail", c.creep_exponent_fail}, {"converged_change", c.converged_change}});
+  if (c.kind == FosCriterion::arrest || c.kind == FosCriterion::onset) info.criterion["arrest_from_s"] = c.arrest_from;
   info.criterion.update({{"delta_fail", c.delta_fail},
                          {"u_ref_m", c.u_ref},
                          {"t_settle_s", c.t_settle},

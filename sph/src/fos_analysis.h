@@ -15,6 +15,8 @@
 // The `threshold` criterion (before): failed as soon as delta > delta_fail; stable as soon as
 // t >= t_settle and delta changed by less than settle_fraction * delta_fail over the last
 // t_settle / 2; at t_max = 4 t_settle still moving is failed.
+// `arrest` and `onset` (local damping; stable at rest, failed at a runaway, and for onset as
+// soon as the slope accelerates, motion_onset.h): below, and docs/fos.md.
 // t_settle = 10 periods of the fundamental mode, T1 = 4 H / c_p.
 // The runs carry light damping (a fraction of critical) so that a stable slope settles.
 #pragma once
