@@ -4,9 +4,11 @@ file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 set(GOOD ${SCENES}/gravity_column.toml)
 
+# The subcommand is ${sub} (run unless set before a call).
+set(sub run)
 function(expect_bad name key)
   set(out ${WORK}/out_${name})
-  execute_process(COMMAND ${SLOPE_SPH} run ${ARGN} --out ${out} --quiet
+  execute_process(COMMAND ${SLOPE_SPH} ${sub} ${ARGN} --out ${out} --quiet
                   RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE stdout)
   string(STRIP "${err}" err)
   string(REGEX MATCHALL "\n" lines "${err}")
@@ -40,6 +42,12 @@ expect_bad(dx_too_large "sph.dx" ${GOOD} --set "sph.dx = 5.0")
 expect_bad(crack_outside "crack[0]" ${GOOD} --set "crack = [{from = [1.0, 1.0], to = [1.0, 3.0], width = 0.04}]")
 expect_bad(srf_no_bracket "strength_reduction.max" ${GOOD} --set "strength_reduction = {min = 2.0, max = 1.0}")
 expect_bad(missing_file "nonexistent.toml" ${WORK}/nonexistent.toml)
+# Options of `fos` out of range or unknown: the usage line names the option.
+set(sub fos)
+expect_bad(onset_window_range "--onset-window" ${SCENES}/griffiths_lane_ex1.toml --criterion onset --onset-window 0)
+expect_bad(onset_fraction_range "--onset-peak-fraction" ${SCENES}/griffiths_lane_ex1.toml --criterion onset --onset-peak-fraction 2)
+expect_bad(unknown_criterion "--criterion" ${SCENES}/griffiths_lane_ex1.toml --criterion onsett)
+set(sub run)
 
 # A strength-reduction plan that cannot bracket: exit 3, a message saying what was tried, and
 # fos.json holding the runs made.
