@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Grid-convergence studies of the factor of safety (ctest gci_studies, label full): Griffiths &
 # Lane Example 1 and the one-crack slope, SPH and FEM at three resolutions each, GCI per study
-# and the two solvers compared (gci_study.py); the SPH studies once with the default (creep)
-# criterion and once with the onset criterion (solver name sph_onset). Writes
-# OUT/<slope>_<solver>.json and OUT/<slope>_<sph|sph_onset>_comparison.json; reruns reuse
-# finished runs in OUT/work.
+# and the two solvers compared (gci_study.py); the SPH studies with the default (creep)
+# criterion, with the onset criterion (solver name sph_onset) and with the onset criterion and
+# the kernel correction (sph_onset_bl). Writes OUT/<slope>_<solver>.json and
+# OUT/<slope>_<sph variant>_comparison.json; reruns reuse finished runs in OUT/work.
 #   run_studies.sh BUILD_DIR OUT_DIR
 # Exit 1 when a run fails or when, on a slope, the extrapolated FOS of SPH (either criterion) and FEM differ
 # by more than 0.02 or by more than their combined uncertainty, or a finer check run falls
@@ -16,11 +16,15 @@ build=$(cd "${1:?usage: run_studies.sh BUILD_DIR OUT_DIR}" && pwd)
 out=${2:?usage: run_studies.sh BUILD_DIR OUT_DIR}
 mkdir -p "$out/work"
 py=/usr/bin/python3
-study() {  # slope scene solver values...   (solver sph_onset: SPH with --criterion onset)
+study() {  # slope scene solver values...   (solver sph_onset: SPH with --criterion onset;
+            # sph_onset_bl: the same with sph.kernel_correction = "bonet_lok")
   local slope=$1 scene=$2 solver=$3; shift 3
   local t0=$SECONDS opt=()
   local exe=$solver
-  if [ "$solver" = sph_onset ]; then exe=sph; opt=(--option=--criterion=onset); fi
+  case $solver in
+    sph_onset) exe=sph; opt=(--option=--criterion=onset) ;;
+    sph_onset_bl) exe=sph; opt=(--option=--criterion=onset --set 'sph.kernel_correction = "bonet_lok"') ;;
+  esac
   "$py" "$here/gci_study.py" --build "$build" --scene "$scenes/$scene" --solver "$exe" "${opt[@]}" --values "$@" \
     --work "$out/work/${slope}_$solver" --out "$out/${slope}_$solver.json" > /dev/null
   echo "gci_studies: $slope $solver ($*) in $((SECONDS - t0)) s"
@@ -38,8 +42,11 @@ study one_crack slope_one_crack.toml fem 0.2 0.1 0.05 --set "strength_reduction.
 # The same SPH studies under the onset criterion (docs/fos.md, The onset criterion).
 study gl griffiths_lane_ex1.toml sph_onset 1.0 0.5 0.25
 study one_crack slope_one_crack.toml sph_onset 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
+# And with the kernel correction (docs/fos.md, Smoothing ratio and kernel correction).
+study gl griffiths_lane_ex1.toml sph_onset_bl 1.0 0.5 0.25
+study one_crack slope_one_crack.toml sph_onset_bl 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
 status=0
-for pair in gl:sph one_crack:sph gl:sph_onset one_crack:sph_onset; do
+for pair in gl:sph one_crack:sph gl:sph_onset one_crack:sph_onset gl:sph_onset_bl one_crack:sph_onset_bl; do
   slope=${pair%%:*} sph=${pair#*:}
   "$py" "$here/gci_study.py" --compare "$out/${slope}_$sph.json" "$out/${slope}_fem.json" \
     --out "$out/${slope}_${sph}_comparison.json" > /dev/null
