@@ -59,6 +59,9 @@ double creep_exponent(const std::vector<std::array<double, 2>>& u, double t, dou
   return std::log2(b / a);
 }
 
+// arrest and onset: judged by events (at rest, runaway, onset), t_settle only a cap.
+bool judged_by_events(FosCriterion k) { return k == FosCriterion::arrest || k == FosCriterion::onset; }
+
 struct Start {
   double srf = -INFINITY;
   std::shared_ptr<const SphSolver::State> state;
@@ -91,8 +94,8 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
   std::vector<std::array<double, 2>> u_history{{0.0, 0.0}};
   // Samples of the feature point: 50 per t_settle; for the arrest and onset criteria, whose
   // t_settle is only a cap, 10 per period.
-  const bool event_judged = c.kind == FosCriterion::arrest || c.kind == FosCriterion::onset;
-  const double sample = std::max(event_judged ? 0.1 * c.period : c.t_settle / 50.0, 1e-4);
+  const bool arrest = judged_by_events(c.kind);
+  const double sample = std::max(arrest ? 0.1 * c.period : c.t_settle / 50.0, 1e-4);
   double next_sample = sample;
   std::string verdict, reason;
   double exponent = NAN;
@@ -120,7 +123,6 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
         // speed over the last window exceeds that over the window before, both after
         // arrest_from, while the slope moves (motion_onset.h). At t_settle, judged by the creep
         // exponent.
-        const bool arrest = event_judged;
         const double change = u_history.back()[1] - value_at(u_history, 0.5 * t);
         if (t >= (arrest ? c.arrest_from : 0.5 * c.t_settle) && std::abs(change) < c.converged_change) {
           exponent = 0.0;
@@ -298,22 +300,21 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   info.resolution = {{"dx", scene.sph.dx}, {"h", geo.smoothing_length()}, {"particles", geo.real_count()},
                      {"lattice_cover_m", {cover.cover_x, cover.cover_y}}, {"lattice_fits", cover.fits()}};
   // The criterion's name and text, its own fields, then those the criteria share.
-  const char* arrest_text =
-      "feature-point displacement u since the run's start, with Cundall's local damping: "
+  const std::string local_damping_runs =
+      "feature-point displacement u since the run's start, with Cundall's local damping: ";
+  const std::string arrest_rules =
       "stable as soon as, from arrest_from on, |u(t) - u(t/2)| < converged_change (the "
       "slope has come to rest); failed as soon as delta = E|du|/(gamma H^2) since the "
       "geostatic state exceeds delta_fail (runaway); at t_settle (a cap), failed when "
       "n = log2(u(t)/u(t/2)) >= creep_exponent_fail, else stable";
-  const char* onset_text =
-      "feature-point displacement u since the run's start, with Cundall's local damping: "
+  const std::string arrest_text = local_damping_runs + arrest_rules;
+  const std::string onset_text =
+      local_damping_runs +
       "failed as soon as the mean speed over the last onset_window exceeds that over the "
       "window before (the slope accelerates: a mechanism drives it), both windows after "
       "arrest_from, while it moves faster than converged_change per fundamental period and "
-      "at least onset_peak_fraction of its largest one-window mean speed so far; "
-      "stable as soon as, from arrest_from on, |u(t) - u(t/2)| < converged_change (at "
-      "rest); failed as soon as delta = E|du|/(gamma H^2) since the geostatic state "
-      "exceeds delta_fail (runaway); at t_settle (a cap), failed when n = log2(u(t)/u(t/2)) "
-      ">= creep_exponent_fail, else stable";
+      "at least onset_peak_fraction of its largest one-window mean speed so far; " +
+      arrest_rules;
   const char* creep_text =
       "creep exponent of the feature point's displacement u since the run's start, "
       "n = log2(u(t)/u(t/2)), at t = t_settle: failed when n >= creep_exponent_fail "
@@ -340,7 +341,7 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
     info.criterion["settle_fraction"] = opt.settle_fraction;
   else
     info.criterion.update({{"creep_exponent_fail", c.creep_exponent_fail}, {"converged_change", c.converged_change}});
-  if (c.kind == FosCriterion::arrest || c.kind == FosCriterion::onset) info.criterion["arrest_from_s"] = c.arrest_from;
+  if (judged_by_events(c.kind)) info.criterion["arrest_from_s"] = c.arrest_from;
   info.criterion.update({{"delta_fail", c.delta_fail},
                          {"u_ref_m", c.u_ref},
                          {"t_settle_s", c.t_settle},

@@ -35,9 +35,9 @@ namespace {
 
 std::string scene_path(const std::string& name) { return std::string(SLOPE_SCENES) + "/" + name; }
 
-// `arrest`: the arrest criterion with its defaults (fos_analysis.h) instead of the creep one.
-// `setup` (optional) changes the options last; `overrides` are further scene keys.
-nlohmann::json sph_fos(const std::string& file, double dx, bool arrest = false,
+// `setup` (optional) changes the options from the defaults (the creep criterion), e.g.
+// sph::use_arrest_criterion; `overrides` are further scene keys.
+nlohmann::json sph_fos(const std::string& file, double dx,
                        const std::function<void(sph::FosOptions&)>& setup = {},
                        const std::vector<std::string>& overrides = {}) {
   std::ostringstream d;
@@ -47,7 +47,6 @@ nlohmann::json sph_fos(const std::string& file, double dx, bool arrest = false,
   const slope::Scene scene = slope::read_scene(scene_path(file), keys);
   sph::FosOptions opt;
   opt.quiet = true;
-  if (arrest) sph::use_arrest_criterion(opt);
   if (setup) setup(opt);
   const nlohmann::json j = sph::run_factor_of_safety(scene, opt);
   const nlohmann::json& det = j["details"];
@@ -78,7 +77,8 @@ std::string resolution(double dx) {
 }
 
 void check_griffiths_lane(double dx, bool arrest = false) {
-  const nlohmann::json j = sph_fos("griffiths_lane_ex1.toml", dx, arrest);
+  const nlohmann::json j = sph_fos("griffiths_lane_ex1.toml", dx,
+                                   arrest ? sph::use_arrest_criterion : std::function<void(sph::FosOptions&)>{});
   ASSERT_TRUE(j["bracketed"].get<bool>()) << j.value("message", "");
   EXPECT_LE(j["bracket"][1].get<double>() - j["bracket"][0].get<double>(), j["plan"]["tolerance"].get<double>() + 1e-9);
   namespace pub = slope::published;
@@ -110,7 +110,7 @@ namespace {
 void check_onset_sensitivity(const std::string& file, const std::string& name, double dx,
                              const std::vector<std::string>& overrides) {
   auto fos = [&](const std::function<void(sph::FosOptions&)>& change) {
-    return sph_fos(file, dx, false,
+    return sph_fos(file, dx,
                    [&](sph::FosOptions& o) {
                      sph::use_onset_criterion(o);
                      change(o);
