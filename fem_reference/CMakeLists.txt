@@ -28,6 +28,13 @@ target_link_libraries(test_fem_return_mapping PRIVATE GTest::gtest GTest::gtest_
 target_compile_options(test_fem_return_mapping PRIVATE ${SLOPE_WARNINGS})
 gtest_discover_tests(test_fem_return_mapping PROPERTIES LABELS quick DISCOVERY_TIMEOUT 60)
 
+# The dilatation projection of the B-bar elements on hand-made cells (no deal.II).
+add_executable(test_fem_dilatation_projection tests/test_dilatation_projection.cc)
+target_include_directories(test_fem_dilatation_projection PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_fem_dilatation_projection PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_options(test_fem_dilatation_projection PRIVATE ${SLOPE_WARNINGS})
+gtest_discover_tests(test_fem_dilatation_projection PROPERTIES LABELS quick DISCOVERY_TIMEOUT 60)
+
 set(SLOPE_FEM_SCENES ${PROJECT_SOURCE_DIR}/verification/scenes)
 set(SLOPE_FEM_WORK ${CMAKE_BINARY_DIR}/fem_test_output)
 

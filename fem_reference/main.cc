@@ -105,6 +105,11 @@ json scene_info(const Scene& s, const fem::SolveResult& r) {
             {"integration", s.fem.integration == FemIntegration::full
                                 ? (s.fem.degree == 2 ? "full, 3x3 Gauss" : "full, 2x2 Gauss")
                                 : "reduced, 2x2 Gauss"},
+            {"volumetric_strain", s.fem.volumetric_strain == FemVolumetricStrain::cell_mean
+                                      ? "cell mean (B-bar, constant dilatation per cell)"
+                                  : s.fem.volumetric_strain == FemVolumetricStrain::cell_linear
+                                      ? "cell linear (B-bar, dilatation projected onto linear functions per cell)"
+                                      : "at each Gauss point"},
             {"element_size", r.element_size},
             {"cells", r.n_cells},
             {"dofs", r.n_dofs}}},

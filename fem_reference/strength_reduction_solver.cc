@@ -63,8 +63,24 @@
 // the Q8 element through, Newton's method stalls well below collapse and the FOS falls with
 // the number of load steps (1.363, 1.340, 1.316 for 2, 10, 20 steps on Example 1); with 3x3
 // points it is 1.387 for 4 and for 20 steps (docs/fem_reference.md).
+//
+// Volumetric strain (fem.volumetric_strain). With 3x3 points every Gauss point of a Q8 cell
+// imposes its own constraint tr(eps) = 0 once the material flows plastically without dilatancy
+// (psi = 0): nine constraints against about six degrees of freedom per cell in a large mesh, so
+// the mechanism locks and the limit load is over-estimated (Nagtegaal, Parks & Rice 1974).
+// "cell_mean" is the B-bar element of Hughes (1980) with a constant dilatation per cell:
+//     eps_bar(u) = eps(u) + (theta_bar(u) - theta(u)) / 3 * 1,   theta = tr eps,
+//     theta_bar(u) = (1 / |K|) int_K theta(u) dx,
+// used for the strain increment of the return mapping, for B_i in the residual and for both
+// sides of the tangent; eps_bar_zz = (theta_bar - theta) / 3 is not zero at a Gauss point, only
+// its cell mean is. One constraint per cell (the Q8/P0 pair) removes the locking, but the
+// pressure is then constant per cell (an O(h) error in the stress, 5 % in sigma_xx of the
+// gravity column at h 0.1). "cell_linear" projects theta onto the linear functions of the cell
+// instead (dilatation_projection.h; the Q8/P1 pair, three constraints per cell): linear
+// dilatation fields, the gravity column's among them, are reproduced exactly.
 #include "atomic_file.h"
 #include "constitutive.h"
+#include "dilatation_projection.h"
 #include "fem_solver.h"
 #include "mesh.h"
 #include "reference_solutions.h"
@@ -144,11 +160,22 @@ struct AssemblyScratch {
         eps_old(quadrature.size()),
         B(fe.n_dofs_per_cell()),
         CB(fe.n_dofs_per_cell()),
+        div(fe.n_dofs_per_cell() * quadrature.size()),
+        div_bar(fe.n_dofs_per_cell() * quadrature.size()),
+        theta(quadrature.size()),
+        theta_bar(quadrature.size()),
+        points(quadrature.size()),
+        weights(quadrature.size()),
         dofs(fe.n_dofs_per_cell()),
         cell_rhs(fe.n_dofs_per_cell()) {}
   FEValues<2> fe_values;
   std::vector<SymmetricTensor<2, 2>> eps_now, eps_old;  // eps(u), eps(u_n) at the Gauss points
   std::vector<Mandel> B, CB;                            // eps(phi_i), C eps(phi_j)
+  // B-bar only: div phi_i at point q (i * nq + q) and its projection, the increment's dilatation
+  // at the points, and the points and weights the projection is built from.
+  std::vector<double> div, div_bar, theta, theta_bar;
+  std::vector<std::array<double, 2>> points;
+  std::vector<double> weights;
   std::vector<types::global_dof_index> dofs;
   Vector<double> cell_rhs;
 };
@@ -245,6 +272,8 @@ private:
   const Elasticity elasticity;
   DruckerPrager dp;
   const bool plastic;
+  const bool b_bar;                 // fem.volumetric_strain is "cell_mean" or "cell_linear"
+  const DilatationSpace dilatation;  // the space theta is projected onto (B-bar only)
   Tensor<1, 2> body_force;  // rho g, N/m^3
 
   typename Algebra::Tria triangulation;
@@ -283,6 +312,9 @@ StrengthReductionSolver<Algebra>::StrengthReductionSolver(const Scene& scene_, d
                                                 scene_.material.poisson_ratio,
                                                 scene_.plane == PlaneMode::stress)),
       plastic(scene_.material.model == MaterialModel::drucker_prager),
+      b_bar(scene_.fem.volumetric_strain != FemVolumetricStrain::gauss_point),
+      dilatation(scene_.fem.volumetric_strain == FemVolumetricStrain::cell_linear ? DilatationSpace::linear
+                                                                                 : DilatationSpace::constant),
       triangulation(make_triangulation<typename Algebra::Tria>(mpi_communicator)),
       fe(FE_Q<2>(scene_.fem.degree), 2),
       dof_handler(triangulation),
@@ -437,6 +469,7 @@ void StrengthReductionSolver<Algebra>::compute_external_force_norm() {
 // x_q with weight JxW_q, the return mapping of constitutive.h turns the strain increment
 // eps(u) - eps(u_n) and the converged stress sigma_n into sigma_{n+1} and its tangent C; the
 // result is stored as the point's trial state, and with the Mandel vectors B_i = eps(phi_i)
+// (B-bar eps_bar(phi_i) with fem.volumetric_strain "cell_mean" or "cell_linear")
 //     (-R)_i += (lambda phi_i . rho g - B_i . sigma_{n+1}) JxW_q,
 //     K_ij   += B_i . (C B_j) JxW_q        (C replaced by D for Tangent::initial).
 template <class Algebra>
@@ -458,16 +491,48 @@ void StrengthReductionSolver<Algebra>::integrate_cell(const DoFHandler<2>::activ
   cell_rhs = 0;
   if (cell_matrix) *cell_matrix = 0;
   const MandelMatrix D = slope::fem::elastic_tangent(elasticity);
+
+  // B-bar: theta_bar = P theta of the increment's dilatation and of every div phi_i, with the
+  // cell's projection P (dilatation_projection.h).
+  std::vector<double>& theta_bar = scratch.theta_bar;
+  if (b_bar) {
+    for (unsigned int q = 0; q < nq; ++q) {
+      const Point<2>& x = fe_values.quadrature_point(q);
+      scratch.points[q] = {x[0], x[1]};
+      scratch.weights[q] = fe_values.JxW(q);
+      scratch.theta[q] = trace(scratch.eps_now[q] - scratch.eps_old[q]);
+      for (unsigned int i = 0; i < dpc; ++i) scratch.div[i * nq + q] = fe_values[displacement].divergence(i, q);
+    }
+    const std::vector<double> P = dilatation_projection(scratch.points, scratch.weights, dilatation);
+    std::fill(theta_bar.begin(), theta_bar.end(), 0.0);
+    for (unsigned int q = 0; q < nq; ++q)
+      for (unsigned int r = 0; r < nq; ++r) theta_bar[q] += P[q * nq + r] * scratch.theta[r];
+    for (unsigned int i = 0; i < dpc; ++i)
+      for (unsigned int q = 0; q < nq; ++q) {
+        double d = 0.0;
+        for (unsigned int r = 0; r < nq; ++r) d += P[q * nq + r] * scratch.div[i * nq + r];
+        scratch.div_bar[i * nq + q] = d;
+      }
+  }
+  // eps_bar = eps + (theta_bar - theta) / 3 on the three normal components (Mandel).
+  auto bar = [](Mandel m, double theta, double theta_bar) {
+    for (int k = 0; k < 3; ++k) m[k] += (theta_bar - theta) / 3.0;
+    return m;
+  };
   for (unsigned int q = 0; q < nq; ++q) {
     PointHistory& point = *history[q];
-    const ConstitutiveResult r = update_stress(elasticity, dp, plastic, point.converged_stress,
-                                               to_mandel(scratch.eps_now[q] - scratch.eps_old[q]));
+    Mandel d_eps = to_mandel(scratch.eps_now[q] - scratch.eps_old[q]);
+    if (b_bar) d_eps = bar(d_eps, scratch.theta[q], theta_bar[q]);
+    const ConstitutiveResult r = update_stress(elasticity, dp, plastic, point.converged_stress, d_eps);
     point.stress = r.stress;
     point.eps_p = point.converged_eps_p + r.delta_eps_p;
     n_apex += r.type == ReturnType::apex;
     n_plastic += r.type == ReturnType::smooth_cone;
     const double JxW = fe_values.JxW(q);
-    for (unsigned int i = 0; i < dpc; ++i) B[i] = to_mandel(fe_values[displacement].symmetric_gradient(i, q));
+    for (unsigned int i = 0; i < dpc; ++i) {
+      B[i] = to_mandel(fe_values[displacement].symmetric_gradient(i, q));
+      if (b_bar) B[i] = bar(B[i], scratch.div[i * nq + q], scratch.div_bar[i * nq + q]);
+    }
     for (unsigned int i = 0; i < dpc; ++i) {
       cell_rhs(i) += (load_factor * (fe_values[displacement].value(i, q) * body_force) -
                       dot(B[i], r.stress)) * JxW;

@@ -42,6 +42,10 @@ enum class CrackFaceModel { kernel, cut };
 enum class SrfPlan { bisect, paper };
 enum class VerificationCase { none, gravity_column };
 enum class FemIntegration { full, reduced };
+// Volumetric part of the strain at a Gauss point: its own (gauss_point), or its projection on
+// the cell, onto constants (cell_mean) or linear functions (cell_linear): the B-bar elements,
+// docs/fem_reference.md.
+enum class FemVolumetricStrain { gauss_point, cell_mean, cell_linear };
 
 // A pre-crack: an open, traction-free slot of given width around the segment a-b.
 struct Crack {
@@ -105,6 +109,7 @@ struct FemSettings {
   double jump_factor = 10.0;  // SRM second failure signal: |u_feature| > jump_factor |u_feature(SRF_0)|
   FemIntegration integration = FemIntegration::full;  // Gauss points per direction: degree+1 (full), degree (reduced)
   double max_cells = 1e6;     // ceiling on the cell count estimated from the element size
+  FemVolumetricStrain volumetric_strain = FemVolumetricStrain::gauss_point;
 };
 
 struct StrengthReduction {

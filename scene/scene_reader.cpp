@@ -355,6 +355,10 @@ void read_fem(TableReader& r, FemSettings& f) {
   f.jump_factor = r.number("jump_factor", f.jump_factor);
   f.integration = r.choice<FemIntegration>("integration", f.integration,
                                            {{"full", FemIntegration::full}, {"reduced", FemIntegration::reduced}});
+  f.volumetric_strain = r.choice<FemVolumetricStrain>(
+      "volumetric_strain", f.volumetric_strain,
+      {{"gauss_point", FemVolumetricStrain::gauss_point}, {"cell_mean", FemVolumetricStrain::cell_mean},
+       {"cell_linear", FemVolumetricStrain::cell_linear}});
   if (!(f.element_size >= 0)) r.fail("element_size", "must be >= 0");
   if (!(f.tolerance > 0 && f.tolerance < 1)) r.fail("tolerance", "must be in (0, 1)");
   if (!(f.max_cells >= 1 && f.max_cells <= 1e9))
@@ -567,6 +571,8 @@ Scene read_scene_text(const std::string& text, const std::string& path, const st
   {
     TableReader r(path, "fem", section("fem"));
     read_fem(r, s.fem);
+    if (s.fem.volumetric_strain != FemVolumetricStrain::gauss_point && s.plane == PlaneMode::stress)
+      r.fail("volumetric_strain", "cell_mean and cell_linear need plane strain (plane stress has no volumetric constraint to relax)");
   }
   {
     TableReader r(path, "strength_reduction", section("strength_reduction"));

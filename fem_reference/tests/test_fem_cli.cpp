@@ -21,7 +21,9 @@
 
 #include <sys/wait.h>
 
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -40,16 +42,26 @@ namespace {
 
 // ---- gravity column -----------------------------------------------------------------------------
 
-void check_gravity_column(const std::string& scene, bool required) {
+// Runs the column (with `overrides` as --set arguments) and returns the relative L2 errors
+// {sigma_xx, sigma_yy}; when `tolerance` > 0 each must be within it.
+std::array<double, 2> check_gravity_column(const std::string& scene, bool required,
+                                           const std::vector<std::string>& overrides = {},
+                                           const std::string& tag = "", double tolerance = 5e-3) {
   const fs::path path = kScenes / scene;
   if (!fs::exists(path)) {
-    if (required) FAIL() << path << " is missing";
-    GTEST_SKIP() << path << " is missing (optional)";
+    if (required) ADD_FAILURE() << path << " is missing";
+    return {1.0, 1.0};
   }
-  const fs::path out = kWork / "column" / fs::path(scene).stem();
-  const RunOutcome r = run_fem({"run", path.string()}, out);
-  std::printf("%s: exit code %d\n", scene.c_str(), r.exit_code);
-  ASSERT_EQ(r.exit_code, 0) << "stderr: " << trimmed(r.err);
+  const fs::path out = kWork / "column" / (fs::path(scene).stem().string() + tag);
+  std::vector<std::string> args{"run", path.string()};
+  for (const std::string& o : overrides) {
+    args.push_back("--set");
+    args.push_back(o);
+  }
+  const RunOutcome r = run_fem(args, out);
+  std::printf("%s%s: exit code %d\n", scene.c_str(), tag.c_str(), r.exit_code);
+  EXPECT_EQ(r.exit_code, 0) << "stderr: " << trimmed(r.err);
+  if (r.exit_code != 0) return {1.0, 1.0};
 
   const json s = read_json(out / "summary.json");
   const json& v = s.at("verification");
@@ -57,20 +69,58 @@ void check_gravity_column(const std::string& scene, bool required) {
               s.at("mesh").at("cells").get<int>(), s.at("mesh").at("element_size").get<double>(),
               s.at("mesh").at("dofs").get<int>(), v.at("k0").get<double>(), s.at("run").at("iterations").get<int>(),
               r.wall_s);
-  for (const char* key : {"sigma_yy_rel_l2", "sigma_xx_rel_l2"}) {
-    const double e = v.at(key).get<double>();
-    std::printf("%s: %-16s measured %.3e  tol 5.0e-03\n", scene.c_str(), key, e);
-    EXPECT_LE(e, 5e-3) << key;
+  const std::array<double, 2> errors{v.at("sigma_xx_rel_l2").get<double>(), v.at("sigma_yy_rel_l2").get<double>()};
+  for (int k = 0; k < 2; ++k) {
+    const char* key = k == 0 ? "sigma_xx_rel_l2" : "sigma_yy_rel_l2";
+    std::printf("%s%s: %-16s measured %.3e", scene.c_str(), tag.c_str(), key, errors[k]);
+    if (tolerance > 0) {
+      std::printf("  tol %.1e", tolerance);
+      EXPECT_LE(errors[k], tolerance) << key;
+    }
+    std::printf("\n");
   }
   const fs::path vtu = out / "solution.vtu";
   const auto vtu_size = fs::exists(vtu) ? fs::file_size(vtu) : 0;
   std::printf("%s: solution.vtu %ju bytes\n", scene.c_str(), static_cast<uintmax_t>(vtu_size));
   EXPECT_GT(vtu_size, 0u) << "solution.vtu written";
+  return errors;
 }
 
 TEST(FemGravityColumn, PlaneStrain) { check_gravity_column("gravity_column.toml", true); }
 
-TEST(FemGravityColumn, PlaneStress) { check_gravity_column("gravity_column_plane_stress.toml", false); }
+TEST(FemGravityColumn, PlaneStress) {
+  if (!fs::exists(kScenes / "gravity_column_plane_stress.toml")) GTEST_SKIP() << "scene missing (optional)";
+  check_gravity_column("gravity_column_plane_stress.toml", false);
+}
+
+// The B-bar element with the dilatation projected onto linear functions per cell keeps the
+// column's linear dilatation, so it is exact like the standard element (same tolerance).
+TEST(FemGravityColumn, PlaneStrainCellLinear) {
+  check_gravity_column("gravity_column.toml", true, {"fem.volumetric_strain = 'cell_linear'"}, "_cell_linear");
+}
+
+// With the cell mean the pressure is constant per cell: sigma_yy stays exact (equilibrium of the
+// column fixes it), sigma_xx carries an O(h) error. Measured 0.0542 at h 0.1 and 0.0271 at
+// h 0.05: first order to four digits. Asserted: sigma_yy within the column's tolerance, the
+// observed order of the sigma_xx error between 0.9 and 1.1, and that error at most 0.1 at h 0.1
+// (an element that ignored the key would give round-off and order 0/0; a projection of the
+// wrong sign or weight a different error and order).
+TEST(FemGravityColumn, PlaneStrainCellMeanFirstOrder) {
+  std::array<double, 2> e[2];
+  const double h[2] = {0.1, 0.05};
+  for (int k = 0; k < 2; ++k) {
+    e[k] = check_gravity_column("gravity_column.toml", true,
+                                {"fem.volumetric_strain = 'cell_mean'", "fem.element_size = " + std::to_string(h[k])},
+                                "_cell_mean_h" + std::to_string(k), 0.0);
+    EXPECT_LE(e[k][1], 5e-3) << "sigma_yy at h " << h[k];
+  }
+  const double order = std::log(e[0][0] / e[1][0]) / std::log(h[0] / h[1]);
+  std::printf("cell_mean: sigma_xx error %.4e (h %g), %.4e (h %g): observed order %.3f, expected [0.9, 1.1]\n",
+              e[0][0], h[0], e[1][0], h[1], order);
+  EXPECT_LE(e[0][0], 0.1);
+  EXPECT_GE(order, 0.9);
+  EXPECT_LE(order, 1.1);
+}
 
 // ---- bad input ----------------------------------------------------------------------------------
 
@@ -89,6 +139,10 @@ const std::vector<BadInput> kBadInputs = {
     {"PlanMaxBelowOne", "fos", "griffiths_lane_ex1.toml", {"strength_reduction.max = 0.5"}, "strength_reduction.max"},
     {"ElementSizeTooLarge", "run", "griffiths_lane_ex1.toml", {"fem.element_size = 50.0"}, "fem.element_size"},
     {"PlaneStressPlastic", "fos", "griffiths_lane_ex1.toml", {"loading.plane = 'stress'"}, "loading.plane"},
+    {"VolumetricStrainUnknown", "run", "gravity_column.toml", {"fem.volumetric_strain = 'average'"},
+     "fem.volumetric_strain"},
+    {"VolumetricStrainPlaneStress", "run", "gravity_column.toml",
+     {"loading.plane = 'stress'", "fem.volumetric_strain = 'cell_linear'"}, "fem.volumetric_strain"},
     {"MissingSceneFile", "run", nullptr, {}, "<file>"},
 };
 
