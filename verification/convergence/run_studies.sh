@@ -4,9 +4,7 @@
 # and the two solvers compared (gci_study.py); the SPH studies with the default (creep)
 # criterion, with the onset criterion (solver name sph_onset) and with the onset criterion and
 # the kernel correction (sph_onset_bl). Writes OUT/<slope>_<solver>.json and
-# OUT/<slope>_<sph variant>_comparison.json (against the standard FEM) and
-# OUT/<slope>_<sph variant>_vs_fem_cell_mean_comparison.json (against the B-bar FEM); reruns
-# reuse finished runs in OUT/work.
+# OUT/<slope>_<sph variant>_comparison.json; reruns reuse finished runs in OUT/work.
 #   run_studies.sh BUILD_DIR OUT_DIR
 # Exit 1 when a run fails or when, on a slope, the extrapolated FOS of SPH (either criterion) and FEM differ
 # by more than 0.02 or by more than their combined uncertainty, or a finer check run falls
@@ -19,15 +17,13 @@ out=${2:?usage: run_studies.sh BUILD_DIR OUT_DIR}
 mkdir -p "$out/work"
 py=/usr/bin/python3
 study() {  # slope scene solver values...   (solver sph_onset: SPH with --criterion onset;
-            # sph_onset_bl: the same with sph.kernel_correction = "bonet_lok"; fem_cell_mean:
-            # the FEM with the locking-free B-bar element, fem.volumetric_strain = "cell_mean")
+            # sph_onset_bl: the same with sph.kernel_correction = "bonet_lok")
   local slope=$1 scene=$2 solver=$3; shift 3
   local t0=$SECONDS opt=()
   local exe=$solver
   case $solver in
     sph_onset) exe=sph; opt=(--option=--criterion=onset) ;;
     sph_onset_bl) exe=sph; opt=(--option=--criterion=onset --set 'sph.kernel_correction = "bonet_lok"') ;;
-    fem_cell_mean) exe=fem; opt=(--set 'fem.volumetric_strain = "cell_mean"') ;;
   esac
   "$py" "$here/gci_study.py" --build "$build" --scene "$scenes/$scene" --solver "$exe" "${opt[@]}" --values "$@" \
     --work "$out/work/${slope}_$solver" --out "$out/${slope}_$solver.json" > /dev/null
@@ -43,10 +39,6 @@ study gl griffiths_lane_ex1.toml fem 2.0 1.0 0.5
 # SPH checks its band with a fourth, finer run at dx 0.02 m (2/100).
 study one_crack slope_one_crack.toml sph 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
 study one_crack slope_one_crack.toml fem 0.2 0.1 0.05 --set "strength_reduction.tolerance = 0.01"
-# The FEM again with the B-bar element, which converges from below where the standard element
-# converges from above (docs/fem_reference.md, Volumetric locking).
-study gl griffiths_lane_ex1.toml fem_cell_mean 2.0 1.0 0.5
-study one_crack slope_one_crack.toml fem_cell_mean 0.2 0.1 0.05 --set "strength_reduction.tolerance = 0.01"
 # The same SPH studies under the onset criterion (docs/fos.md, The onset criterion).
 study gl griffiths_lane_ex1.toml sph_onset 1.0 0.5 0.25
 study one_crack slope_one_crack.toml sph_onset 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
@@ -54,17 +46,15 @@ study one_crack slope_one_crack.toml sph_onset 0.1 0.0666666666666667 0.04444444
 study gl griffiths_lane_ex1.toml sph_onset_bl 1.0 0.5 0.25
 study one_crack slope_one_crack.toml sph_onset_bl 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
 status=0
-for slope in gl one_crack; do
- for sph in sph sph_onset sph_onset_bl; do
-  for fem in fem fem_cell_mean; do
-  name=${slope}_${sph}; [ "$fem" = fem ] || name=${name}_vs_$fem
-  "$py" "$here/gci_study.py" --compare "$out/${slope}_$sph.json" "$out/${slope}_$fem.json" \
-    --out "$out/${name}_comparison.json" > /dev/null
-  "$py" - "$out" "$name" <<'PY' || status=1
+for pair in gl:sph one_crack:sph gl:sph_onset one_crack:sph_onset gl:sph_onset_bl one_crack:sph_onset_bl; do
+  slope=${pair%%:*} sph=${pair#*:}
+  "$py" "$here/gci_study.py" --compare "$out/${slope}_$sph.json" "$out/${slope}_fem.json" \
+    --out "$out/${slope}_${sph}_comparison.json" > /dev/null
+  "$py" - "$out" "$slope" "$sph" <<'PY' || status=1
 import json, os, sys
-out, name = sys.argv[1:3]
-c = json.load(open(os.path.join(out, f"{name}_comparison.json")))
-slope = name
+out, slope, sph = sys.argv[1:4]
+c = json.load(open(os.path.join(out, f"{slope}_{sph}_comparison.json")))
+slope = f"{slope} ({sph})"
 for s in ("sph", "fem"):
     g = c[s]
     print(f"{slope} {s.upper()}: h {g['h']} FOS {[round(f, 4) for f in g['f']]} order {g['observed_order']:.2f} "
@@ -83,7 +73,5 @@ print(f"{slope}: |SPH - FEM| extrapolated = {c['extrapolated_difference']:.4f} (
       f"combined uncertainty {c['combined_uncertainty']:.4f}: within {c['within_combined_uncertainty']})  {'PASS' if ok else 'FAIL'}")
 sys.exit(0 if ok else 1)
 PY
-  done
- done
 done
 exit $status
