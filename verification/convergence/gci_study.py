@@ -17,6 +17,7 @@ lies in the band of the finest of the three (a comparison fails when it does not
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -26,18 +27,27 @@ from gci import gci  # noqa: E402
 
 
 def run_fos(build, solver, scene, key, value, extra, work, options=()):
+    # A finished run is reused only when it was made with the same arguments (recorded beside
+    # its fos.json): a study whose settings changed (a tolerance, an option) runs afresh.
     out = os.path.join(work, f"{solver}_{value}")
     path = os.path.join(out, "fos.json")
-    if not os.path.isfile(path):
+    args = ["fos", scene, "--out", out, "--set", f"{key} = {value}"] + \
+           [a for e in extra for a in ("--set", e)] + list(options) + (["--quiet"] if solver == "sph" else [])
+    record = os.path.join(work, f"{solver}_{value}.args.json")
+    reusable = os.path.isfile(path) and os.path.isfile(record) and json.load(open(record)) == args
+    if not reusable:
+        if os.path.isdir(out):
+            shutil.rmtree(out)
         exe = os.path.join(build, "bin", f"slope-{solver}")
-        cmd = [exe, "fos", scene, "--out", out, "--set", f"{key} = {value}"] + \
-              [a for e in extra for a in ("--set", e)] + list(options) + (["--quiet"] if solver == "sph" else [])
+        cmd = [exe] + args
         t0 = time.monotonic()
         p = subprocess.run(cmd, capture_output=True, text=True)
         print(f"{solver} {key} = {value}: exit {p.returncode}, {time.monotonic() - t0:.1f} s", flush=True)
         if p.returncode != 0:
             print(p.stderr, file=sys.stderr)
             return None
+        with open(record, "w") as f:
+            json.dump(args, f)
     with open(path) as f:
         return json.load(f)
 

@@ -31,7 +31,14 @@ study() {  # slope scene solver values...   (solver sph_onset: SPH with --criter
 }
 # Spacings that divide the domain's bounding box, so that every resolution carries the same
 # slope (docs/verification.md, Resolution studies): G&L 32 m x 10 m, one-crack 4 m x 2 m.
-study gl griffiths_lane_ex1.toml sph 1.0 0.5 0.25
+# Griffiths & Lane: SPH at dx 0.5, 0.25, 0.125 m (20 to 80 particle rows over H; dx 1.0 lies
+# outside the asymptotic range, and the earlier triple 1.0, 0.5, 0.25 extrapolated to a value
+# that dx 0.125 contradicts, docs/fos.md), searched to tolerance 0.0025 so that the
+# differences between resolutions (0.003-0.012) stand above the bisection's half-width. The
+# FEM at h 2, 1, 0.5: below 0.5 its iteration ceiling decides the verdict
+# (docs/fem_reference.md).
+gl_sph_tol=(--set "strength_reduction.tolerance = 0.0025")
+study gl griffiths_lane_ex1.toml sph 0.5 0.25 0.125 "${gl_sph_tol[@]}"
 study gl griffiths_lane_ex1.toml fem 2.0 1.0 0.5
 # One crack: refinement ratio 1.5 from dx 0.1 m (0.1, 2/30, 2/45), searched to tolerance 0.01
 # (the scene's 0.05 leaves +-0.0125 of bisection noise, as large as the differences), both
@@ -40,10 +47,10 @@ study gl griffiths_lane_ex1.toml fem 2.0 1.0 0.5
 study one_crack slope_one_crack.toml sph 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
 study one_crack slope_one_crack.toml fem 0.2 0.1 0.05 --set "strength_reduction.tolerance = 0.01"
 # The same SPH studies under the onset criterion (docs/fos.md, The onset criterion).
-study gl griffiths_lane_ex1.toml sph_onset 1.0 0.5 0.25
+study gl griffiths_lane_ex1.toml sph_onset 0.5 0.25 0.125 "${gl_sph_tol[@]}"
 study one_crack slope_one_crack.toml sph_onset 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
 # And with the kernel correction (docs/fos.md, Smoothing ratio and kernel correction).
-study gl griffiths_lane_ex1.toml sph_onset_bl 1.0 0.5 0.25
+study gl griffiths_lane_ex1.toml sph_onset_bl 0.5 0.25 0.125 "${gl_sph_tol[@]}"
 study one_crack slope_one_crack.toml sph_onset_bl 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
 status=0
 for pair in gl:sph one_crack:sph gl:sph_onset one_crack:sph_onset gl:sph_onset_bl one_crack:sph_onset_bl; do
