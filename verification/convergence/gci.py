@@ -19,6 +19,11 @@ bisection bracket. It is added to the discretisation band of the fine solution:
 s < 0 is oscillatory convergence: the order is reported, but there is no extrapolation and no
 GCI (the three-grid estimate assumes the asymptotic, monotonic range); e21 = 0 or e32 = 0 means
 two solutions agree to the digit, and no order can be observed (then q = P_MAX, Fs = 3).
+s > 0 with differences that grow under refinement (|e21| > |e32| at a constant ratio: no
+f0 + C h^p with p > 0 fits) is divergence, "divergent": the outer absolute value of Celik's
+formula would turn ln|e32/e21| < 0 into a positive order and extrapolate a sequence that has
+not entered its asymptotic range, so for s > 0 the order is solved without it and p = 0 (no
+extrapolation) when it is not positive.
 """
 import math
 
@@ -36,16 +41,21 @@ def observed_order(f1, f2, f3, r21, r32, iterations=200, p_high=30.0):
         return math.nan, 0
     s = 1 if e32 / e21 > 0 else -1
     ln_ratio = math.log(abs(e32 / e21))
-    p = abs(ln_ratio) / math.log(r21)
+    # Monotonic (s > 0): the signed formula, whose root is negative for a divergent sequence;
+    # oscillatory: Celik's absolute value (its order is only reported).
+    signed = (lambda x: x) if s > 0 else abs
+    p = signed(ln_ratio) / math.log(r21)
     if r21 == r32:
-        return p, s
+        return max(p, 0.0), s
 
     def q(p):
         return math.log((r21 ** p - s) / (r32 ** p - s)) if p > 0 else 0.0
 
     try:
         for _ in range(iterations):
-            p_new = abs(ln_ratio + q(p)) / math.log(r21)
+            p_new = signed(ln_ratio + q(p)) / math.log(r21)
+            if p_new <= 0:
+                break
             if abs(p_new - p) < 1e-12:
                 return p_new, s
             p = p_new
@@ -54,7 +64,7 @@ def observed_order(f1, f2, f3, r21, r32, iterations=200, p_high=30.0):
 
     def F(p):
         try:
-            return p * math.log(r21) - abs(ln_ratio + q(p))
+            return p * math.log(r21) - signed(ln_ratio + q(p))
         except (OverflowError, ValueError, ZeroDivisionError):
             return math.nan
 
@@ -88,7 +98,7 @@ def gci(h, f, u=None, p_max=P_MAX):
     p, s = observed_order(f1, f2, f3, r21, r32)
     exact_pair = f1 == f2 or f2 == f3
     out = {"h": [h1, h2, h3], "f": [f1, f2, f3], "r21": r21, "r32": r32, "observed_order": p,
-           "convergence": "none" if exact_pair else ("monotonic" if s > 0 else "oscillatory"),
+           "convergence": "none" if exact_pair else ("oscillatory" if s < 0 else ("monotonic" if p > 0 else "divergent")),
            "search_uncertainty": u1}
     if (not exact_pair and (p <= 0 or s < 0)) or (exact_pair and f1 != f2 and f2 == f3):
         out.update(order_used=None, fs=None, extrapolated=None, gci_fine=None, uncertainty=None, band=None)

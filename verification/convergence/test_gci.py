@@ -59,5 +59,16 @@ check("equal fine pair: uncertainty = u1", r["uncertainty"], 0.005, 1e-15)
 osc = gci((1, 2, 4), [1.0, 1.1, 0.95])
 print(f"oscillatory sequence: {osc['convergence']}, order {osc['observed_order']:.3f}")
 failures += osc["convergence"] != "oscillatory" or osc["extrapolated"] is not None
+# Differences that grow under refinement (Griffiths & Lane by SPH, creep, dx 0.5, 0.25, 0.125:
+# 1.3269, 1.3348, 1.3475): divergent, no extrapolation, at a constant ratio and at a varying one.
+for hs in ((0.125, 0.25, 0.5), (0.125, 0.2, 0.5)):
+    div = gci(hs, [1.3475, 1.3348, 1.3269])
+    print(f"growing differences, h {hs}: {div['convergence']}, order {div['observed_order']:.3f}, "
+          f"extrapolated {div['extrapolated']}")
+    failures += div["convergence"] != "divergent" or div["extrapolated"] is not None
+# The mirror image (differences shrinking) stays monotonic with a positive order.
+conv = gci((0.125, 0.25, 0.5), [1.3475, 1.3348, 1.3127])
+print(f"shrinking differences: {conv['convergence']}, order {conv['observed_order']:.3f}")
+failures += conv["convergence"] != "monotonic" or not conv["observed_order"] > 0
 print(f"{'PASSED' if failures == 0 else 'FAILED'}: {failures} failure(s)")
 sys.exit(1 if failures else 0)
