@@ -28,7 +28,7 @@ enum class DilatationSpace { constant = 1, linear = 3 };
 inline std::vector<double> dilatation_projection(const std::vector<std::array<double, 2>>& points,
                                                  const std::vector<double>& weights, DilatationSpace space) {
   const size_t nq = points.size();
-  if (weights.size() != nq || nq == 0) throw std::invalid_argument("dilatation_projection: points and weights differ");
+  if (weights.size() != nq || nq == 0) throw std::invalid_argument("dilatation_projection: needs one weight per point and at least one point");
   const int n = static_cast<int>(space);
   double volume = 0.0, xc = 0.0, yc = 0.0;
   for (size_t q = 0; q < nq; ++q) {

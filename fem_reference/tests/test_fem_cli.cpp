@@ -44,12 +44,12 @@ namespace {
 
 // Runs the column (with `overrides` as --set arguments) and returns the relative L2 errors
 // {sigma_xx, sigma_yy}; when `tolerance` > 0 each must be within it.
-std::array<double, 2> check_gravity_column(const std::string& scene, bool required,
+std::array<double, 2> check_gravity_column(const std::string& scene,
                                            const std::vector<std::string>& overrides = {},
                                            const std::string& tag = "", double tolerance = 5e-3) {
   const fs::path path = kScenes / scene;
   if (!fs::exists(path)) {
-    if (required) ADD_FAILURE() << path << " is missing";
+    ADD_FAILURE() << path << " is missing";
     return {1.0, 1.0};
   }
   const fs::path out = kWork / "column" / (fs::path(scene).stem().string() + tag);
@@ -86,17 +86,17 @@ std::array<double, 2> check_gravity_column(const std::string& scene, bool requir
   return errors;
 }
 
-TEST(FemGravityColumn, PlaneStrain) { check_gravity_column("gravity_column.toml", true); }
+TEST(FemGravityColumn, PlaneStrain) { check_gravity_column("gravity_column.toml"); }
 
 TEST(FemGravityColumn, PlaneStress) {
   if (!fs::exists(kScenes / "gravity_column_plane_stress.toml")) GTEST_SKIP() << "scene missing (optional)";
-  check_gravity_column("gravity_column_plane_stress.toml", false);
+  check_gravity_column("gravity_column_plane_stress.toml");
 }
 
 // The B-bar element with the dilatation projected onto linear functions per cell keeps the
 // column's linear dilatation, so it is exact like the standard element (same tolerance).
 TEST(FemGravityColumn, PlaneStrainCellLinear) {
-  check_gravity_column("gravity_column.toml", true, {"fem.volumetric_strain = 'cell_linear'"}, "_cell_linear");
+  check_gravity_column("gravity_column.toml", {"fem.volumetric_strain = 'cell_linear'"}, "_cell_linear");
 }
 
 // With the cell mean the pressure is constant per cell: sigma_yy stays exact (equilibrium of the
@@ -109,7 +109,7 @@ TEST(FemGravityColumn, PlaneStrainCellMeanFirstOrder) {
   std::array<double, 2> e[2];
   const double h[2] = {0.1, 0.05};
   for (int k = 0; k < 2; ++k) {
-    e[k] = check_gravity_column("gravity_column.toml", true,
+    e[k] = check_gravity_column("gravity_column.toml",
                                 {"fem.volumetric_strain = 'cell_mean'", "fem.element_size = " + std::to_string(h[k])},
                                 "_cell_mean_h" + std::to_string(k), 0.0);
     EXPECT_LE(e[k][1], 5e-3) << "sigma_yy at h " << h[k];

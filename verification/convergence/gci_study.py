@@ -34,7 +34,10 @@ def run_fos(build, solver, scene, key, value, extra, work, options=()):
     args = ["fos", scene, "--out", out, "--set", f"{key} = {value}"] + \
            [a for e in extra for a in ("--set", e)] + list(options) + (["--quiet"] if solver == "sph" else [])
     record = os.path.join(work, f"{solver}_{value}.args.json")
-    reusable = os.path.isfile(path) and os.path.isfile(record) and json.load(open(record)) == args
+    reusable = False
+    if os.path.isfile(path) and os.path.isfile(record):
+        with open(record) as f:
+            reusable = json.load(f) == args
     if not reusable:
         if os.path.isdir(out):
             shutil.rmtree(out)
