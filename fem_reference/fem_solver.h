@@ -39,7 +39,8 @@ struct SolveResult {
   int initial_stiffness_steps = 0;  // of those, iterations that fell back to the initial
                                     // (elastic) stiffness because the line search along the
                                     // consistent-tangent direction found no decrease of |R|
-  int load_steps_done = 0;       // converged load steps
+  int load_steps_done = 0;       // converged load steps (increments)
+  int load_step_cuts = 0;        // increments restarted at half size (fem.load_step_cuts)
   double final_residual = 0.0;   // relative residual of the last iteration
   std::array<double, 2> feature_displacement{0.0, 0.0};
   double feature_displacement_norm = 0.0;

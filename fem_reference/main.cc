@@ -84,6 +84,7 @@ json run_record(const fem::SolveResult& r) {
   return {{"converged", r.converged},
           {"iterations", r.iterations},
           {"load_steps_converged", r.load_steps_done},
+          {"load_step_cuts", r.load_step_cuts},
           {"final_relative_residual", r.final_residual},
           {"feature_displacement", {r.feature_displacement[0], r.feature_displacement[1]}},
           {"feature_displacement_norm", r.feature_displacement_norm},
@@ -100,8 +101,10 @@ json scene_info(const Scene& s, const fem::SolveResult& r) {
           {"mc_fit", to_string(s.material.fit)},
           {"drucker_prager_srf1", {{"alpha_phi", dp.alpha_phi}, {"k_c", dp.k_c}, {"alpha_psi", dp.alpha_psi}}},
           {"mesh",
-           {{"element", s.fem.degree == 2 ? "8-node serendipity quadrilateral (FE_Q(2), centre node constrained)"
-                                          : "4-node bilinear quadrilateral"},
+           {{"element", s.fem.degree == 1 ? "4-node bilinear quadrilateral"
+                        : s.fem.quadratic == FemQuadratic::serendipity
+                            ? "8-node serendipity quadrilateral (FE_Q(2), centre node constrained)"
+                            : "9-node Lagrange quadrilateral (FE_Q(2))"},
             {"integration", s.fem.integration == FemIntegration::full
                                 ? (s.fem.degree == 2 ? "full, 3x3 Gauss" : "full, 2x2 Gauss")
                                 : "reduced, 2x2 Gauss"},

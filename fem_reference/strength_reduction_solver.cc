@@ -413,7 +413,7 @@ template <class Algebra>
 void StrengthReductionSolver<Algebra>::make_constraints() {
   constraints.clear();
   if constexpr (Algebra::distributed) constraints.reinit(locally_relevant_dofs);
-  if (scene.fem.degree == 2) {
+  if (scene.fem.degree == 2 && scene.fem.quadratic == FemQuadratic::serendipity) {
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
     for (const auto& cell : dof_handler.active_cell_iterators()) {
       if (cell->is_artificial()) continue;  // N ranks: locally owned and ghost cells
@@ -659,8 +659,9 @@ bool StrengthReductionSolver<Algebra>::solve_newton(double load_factor, int step
   result.iterations += it;
   result.final_residual = residual / (load_factor * external_force_norm);
   if (options.verbose)
-    pcout << "  SRF " << std::fixed << std::setprecision(4) << srf << " load step " << step << "/"
-              << n_steps << ": " << (converged ? "converged" : "NOT converged") << " in " << it
+    pcout << "  SRF " << std::fixed << std::setprecision(4) << srf << " load step " << step
+              << (step > n_steps || scene.fem.load_step_cuts > 0 ? "" : "/" + std::to_string(n_steps))
+              << " (lambda " << load_factor << "): " << (converged ? "converged" : "NOT converged") << " in " << it
               << " iterations, |R|/|F| = " << std::scientific << std::setprecision(2)
               << result.final_residual << std::defaultfloat << std::endl;
   return converged;
@@ -693,16 +694,37 @@ void StrengthReductionSolver<Algebra>::reset_trial_state() {
 }
 
 // Gravity in scene.fem.load_steps equal increments, lambda = 1/N, 2/N, ..., 1, each solved by
-// Newton's method from the last converged state; stops at the first load step that does not
-// converge (the SRF has failed). True when all converged.
+// Newton's method from the last converged state. With fem.load_step_cuts = m > 0 an increment
+// that does not converge is restarted from the last converged state at half its size, at most m
+// times in a row (smallest increment 1/(N 2^m)); after a converged increment the next one
+// doubles again, up to 1/N. The SRF has failed at the first increment that does not converge
+// at its smallest size: the slope cannot carry lambda + d_lambda of its weight. True when all
+// converged.
 template <class Algebra>
 bool StrengthReductionSolver<Algebra>::solve_load_steps() {
   const int n_steps = scene.fem.load_steps;
-  for (int step = 1; step <= n_steps; ++step) {
-    const double lambda = static_cast<double>(step) / n_steps;
-    if (!solve_newton(lambda, step, n_steps)) return false;
+  const double full_step = 1.0 / n_steps;
+  const double smallest = full_step / std::ldexp(1.0, scene.fem.load_step_cuts);
+  double lambda = 0.0;
+  double d_lambda = full_step;
+  int step = 0;
+  while (lambda < 1.0 - 1e-12) {
+    d_lambda = std::min(d_lambda, 1.0 - lambda);
+    ++step;
+    if (!solve_newton(lambda + d_lambda, step, n_steps)) {
+      if (d_lambda <= smallest * (1.0 + 1e-9)) return false;
+      // restart the increment from u_n at half its size
+      owned_solution = converged_solution;
+      solution = owned_solution;
+      reset_trial_state();
+      d_lambda *= 0.5;
+      ++result.load_step_cuts;
+      continue;
+    }
+    lambda += d_lambda;
     accept_load_step();
     ++result.load_steps_done;
+    d_lambda = std::min(2.0 * d_lambda, full_step);
   }
   return true;
 }

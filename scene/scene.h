@@ -46,6 +46,9 @@ enum class FemIntegration { full, reduced };
 // the cell, onto constants (cell_mean) or linear functions (cell_linear): the B-bar elements,
 // docs/fem_reference.md.
 enum class FemVolumetricStrain { gauss_point, cell_mean, cell_linear };
+// Quadratic quadrilateral (fem.degree = 2): the 8-node serendipity element (centre node
+// constrained) or the 9-node Lagrange element (centre node free).
+enum class FemQuadratic { serendipity, lagrange };
 
 // A pre-crack: an open, traction-free slot of given width around the segment a-b.
 struct Crack {
@@ -106,10 +109,12 @@ struct FemSettings {
   int max_iterations = 1000;
   double tolerance = 1e-6;    // relative residual of the Newton iterations
   int load_steps = 5;
+  int load_step_cuts = 0;     // halvings of a load increment that does not converge; 0: none
   double jump_factor = 10.0;  // SRM second failure signal: |u_feature| > jump_factor |u_feature(SRF_0)|
   FemIntegration integration = FemIntegration::full;  // Gauss points per direction: degree+1 (full), degree (reduced)
   double max_cells = 1e6;     // ceiling on the cell count estimated from the element size
   FemVolumetricStrain volumetric_strain = FemVolumetricStrain::gauss_point;
+  FemQuadratic quadratic = FemQuadratic::serendipity;  // degree 2: Q8 or Q9
 };
 
 struct StrengthReduction {

@@ -351,6 +351,7 @@ void read_fem(TableReader& r, FemSettings& f) {
   f.max_iterations = r.integer("max_iterations", f.max_iterations, 1, 1000000);
   f.tolerance = r.number("tolerance", f.tolerance);
   f.load_steps = r.integer("load_steps", f.load_steps, 1, 100000);
+  f.load_step_cuts = r.integer("load_step_cuts", f.load_step_cuts, 0, 20);
   f.max_cells = r.number("max_cells", f.max_cells);
   f.jump_factor = r.number("jump_factor", f.jump_factor);
   f.integration = r.choice<FemIntegration>("integration", f.integration,
@@ -359,6 +360,8 @@ void read_fem(TableReader& r, FemSettings& f) {
       "volumetric_strain", f.volumetric_strain,
       {{"gauss_point", FemVolumetricStrain::gauss_point}, {"cell_mean", FemVolumetricStrain::cell_mean},
        {"cell_linear", FemVolumetricStrain::cell_linear}});
+  f.quadratic = r.choice<FemQuadratic>("quadratic", f.quadratic,
+                                       {{"serendipity", FemQuadratic::serendipity}, {"lagrange", FemQuadratic::lagrange}});
   if (!(f.element_size >= 0)) r.fail("element_size", "must be >= 0");
   if (!(f.tolerance > 0 && f.tolerance < 1)) r.fail("tolerance", "must be in (0, 1)");
   if (!(f.max_cells >= 1 && f.max_cells <= 1e9))
@@ -366,6 +369,8 @@ void read_fem(TableReader& r, FemSettings& f) {
   if (!(f.jump_factor > 1)) r.fail("jump_factor", "must be > 1 (got " + format_number(f.jump_factor) + ")");
   if (f.integration == FemIntegration::reduced && f.degree < 2)
     r.fail("integration", "reduced integration needs degree = 2 (one Gauss point would leave hourglass modes)");
+  if (f.quadratic == FemQuadratic::lagrange && f.degree != 2)
+    r.fail("quadratic", "chooses the quadratic element and needs degree = 2 (got degree " + std::to_string(f.degree) + ")");
   r.finish();
 }
 

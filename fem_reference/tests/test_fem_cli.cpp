@@ -99,6 +99,17 @@ TEST(FemGravityColumn, PlaneStrainCellLinear) {
   check_gravity_column("gravity_column.toml", {"fem.volumetric_strain = 'cell_linear'"}, "_cell_linear");
 }
 
+// The 9-node Lagrange element with the dilatation projected onto linear functions (the Q9/P1
+// pair) is exact too; its summary must name the element it used.
+TEST(FemGravityColumn, PlaneStrainLagrangeCellLinear) {
+  check_gravity_column("gravity_column.toml", {"fem.quadratic = 'lagrange'", "fem.volumetric_strain = 'cell_linear'"},
+                       "_q9_cell_linear");
+  const json s = read_json(kWork / "column" / "gravity_column_q9_cell_linear" / "summary.json");
+  const std::string element = s.at("mesh").at("element").get<std::string>();
+  std::printf("element: %s\n", element.c_str());
+  EXPECT_NE(element.find("9-node"), std::string::npos);
+}
+
 // With the cell mean the pressure is constant per cell: sigma_yy stays exact (equilibrium of the
 // column fixes it), sigma_xx carries an O(h) error. Measured 0.0542 at h 0.1 and 0.0271 at
 // h 0.05: first order to four digits. Asserted: sigma_yy within the column's tolerance, the
@@ -122,6 +133,37 @@ TEST(FemGravityColumn, PlaneStrainCellMeanFirstOrder) {
   EXPECT_LE(order, 1.1);
 }
 
+// ---- load-step cuts ------------------------------------------------------------------------------
+
+// fem.load_step_cuts: an increment that does not converge is restarted at half its size. Griffiths
+// & Lane at h 2 and SRF 1.38 (below its FOS at this mesh, 1.3844) in one load step of at most 8
+// Newton iterations: without cuts the step does not converge (measured: |R|/|F| 6.5e-3 after 6,
+// not converged after 8, exit 1); with up to 4 cuts it must converge, having cut at least once
+// (measured: 2 cuts, 3 increments, 36 iterations). A solver that ignored the key fails the second
+// half; one that cut without restarting from the converged state would not reach |R| <= tol.
+TEST(FemLoadStepCuts, ARestartedIncrementConverges) {
+  const fs::path scene = kScenes / "griffiths_lane_ex1.toml";
+  const std::vector<std::string> common{"run", scene.string(), "--set", "fem.element_size = 2.0",
+                                        "--set", "strength_reduction.srf = 1.38", "--set", "fem.load_steps = 1",
+                                        "--set", "fem.max_iterations = 8"};
+  const RunOutcome without = run_fem(common, kWork / "cuts" / "none");
+  std::printf("no cuts: exit code %d (expected 1, not converged)\n", without.exit_code);
+  EXPECT_EQ(without.exit_code, 1);
+  std::vector<std::string> args = common;
+  args.insert(args.end(), {"--set", "fem.load_step_cuts = 4"});
+  const RunOutcome with = run_fem(args, kWork / "cuts" / "four");
+  ASSERT_EQ(with.exit_code, 0) << trimmed(with.err);
+  const json run = read_json(kWork / "cuts" / "four" / "summary.json").at("run");
+  std::printf("4 cuts allowed: converged %d, %d cut(s), %d increments, %d Newton iterations, |R|/|F| %.2e\n",
+              run.at("converged").get<bool>(), run.at("load_step_cuts").get<int>(),
+              run.at("load_steps_converged").get<int>(), run.at("iterations").get<int>(),
+              run.at("final_relative_residual").get<double>());
+  EXPECT_TRUE(run.at("converged").get<bool>());
+  EXPECT_GE(run.at("load_step_cuts").get<int>(), 1);
+  EXPECT_GE(run.at("load_steps_converged").get<int>(), 2);
+  EXPECT_LE(run.at("final_relative_residual").get<double>(), 1e-6);
+}
+
 // ---- bad input ----------------------------------------------------------------------------------
 
 struct BadInput {
@@ -143,6 +185,10 @@ const std::vector<BadInput> kBadInputs = {
      "fem.volumetric_strain"},
     {"VolumetricStrainPlaneStress", "run", "gravity_column.toml",
      {"loading.plane = 'stress'", "fem.volumetric_strain = 'cell_linear'"}, "fem.volumetric_strain"},
+    {"QuadraticUnknown", "run", "gravity_column.toml", {"fem.quadratic = 'cubic'"}, "fem.quadratic"},
+    {"LagrangeNeedsDegreeTwo", "run", "gravity_column.toml", {"fem.degree = 1", "fem.quadratic = 'lagrange'"},
+     "fem.quadratic"},
+    {"NegativeLoadStepCuts", "run", "gravity_column.toml", {"fem.load_step_cuts = -1"}, "fem.load_step_cuts"},
     {"MissingSceneFile", "run", nullptr, {}, "<file>"},
 };
 
