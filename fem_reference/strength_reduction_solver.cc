@@ -703,28 +703,29 @@ void StrengthReductionSolver<Algebra>::reset_trial_state() {
 template <class Algebra>
 bool StrengthReductionSolver<Algebra>::solve_load_steps() {
   const int n_steps = scene.fem.load_steps;
-  const double full_step = 1.0 / n_steps;
-  const double smallest = full_step / std::ldexp(1.0, scene.fem.load_step_cuts);
-  double lambda = 0.0;
-  double d_lambda = full_step;
+  // lambda in units of the smallest increment, so that without cuts lambda = step / N exactly
+  const long long full_step = 1LL << scene.fem.load_step_cuts;
+  const long long total = full_step * n_steps;
+  long long done = 0;
+  long long increment = full_step;
   int step = 0;
-  while (lambda < 1.0 - 1e-12) {
-    d_lambda = std::min(d_lambda, 1.0 - lambda);
+  while (done < total) {
+    increment = std::min(increment, total - done);
     ++step;
-    if (!solve_newton(lambda + d_lambda, step, n_steps)) {
-      if (d_lambda <= smallest * (1.0 + 1e-9)) return false;
+    if (!solve_newton(static_cast<double>(done + increment) / static_cast<double>(total), step, n_steps)) {
+      if (increment == 1) return false;
       // restart the increment from u_n at half its size
       owned_solution = converged_solution;
       solution = owned_solution;
       reset_trial_state();
-      d_lambda *= 0.5;
+      increment /= 2;
       ++result.load_step_cuts;
       continue;
     }
-    lambda += d_lambda;
+    done += increment;
     accept_load_step();
     ++result.load_steps_done;
-    d_lambda = std::min(2.0 * d_lambda, full_step);
+    increment = std::min(2 * increment, full_step);
   }
   return true;
 }
