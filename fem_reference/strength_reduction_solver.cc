@@ -26,6 +26,7 @@
 //         solve_newton_system()               K du = -R (UMFPACK; MUMPS on N > 1 ranks)
 //         compute_nonlinear_residual()        -R only, for the line search
 //       accept_load_step()                  the trial state becomes the converged one
+//       (or reset_trial_state() and half the increment, fem.load_step_cuts)
 //     postprocess()                       feature displacement, plastic points,
 //                                         compute_column_errors(), extract_failure_surface()
 //     output_results()                    solution.vtu (N > 1: .pvtu + one .vtu per rank)
