@@ -41,6 +41,7 @@ struct SolveResult {
                                     // consistent-tangent direction found no decrease of |R|
   int load_steps_done = 0;       // converged load steps (increments)
   int load_step_cuts = 0;        // increments restarted at half size (fem.load_step_cuts)
+  double lambda_converged = 0.0; // fraction of gravity of the last converged increment
   double final_residual = 0.0;   // relative residual of the last iteration
   std::array<double, 2> feature_displacement{0.0, 0.0};
   double feature_displacement_norm = 0.0;
@@ -52,6 +53,7 @@ struct SolveResult {
   // Mesh figures.
   unsigned int n_cells = 0;
   unsigned int n_dofs = 0;
+  unsigned int n_constrained_dofs = 0;  // centre nodes of Q8 cells, walls
   double element_size = 0.0;
   // How it ran: MPI ranks (1: the serial program), the linear solver, the solution file written
   // (options.vtu_path; on N > 1 ranks the .pvtu record beside it, with one .vtu per rank).

@@ -85,6 +85,7 @@ json run_record(const fem::SolveResult& r) {
           {"iterations", r.iterations},
           {"load_steps_converged", r.load_steps_done},
           {"load_step_cuts", r.load_step_cuts},
+          {"lambda_converged", r.lambda_converged},
           {"final_relative_residual", r.final_residual},
           {"feature_displacement", {r.feature_displacement[0], r.feature_displacement[1]}},
           {"feature_displacement_norm", r.feature_displacement_norm},
@@ -115,11 +116,13 @@ json scene_info(const Scene& s, const fem::SolveResult& r) {
                                       : "at each Gauss point"},
             {"element_size", r.element_size},
             {"cells", r.n_cells},
-            {"dofs", r.n_dofs}}},
+            {"dofs", r.n_dofs},
+            {"constrained_dofs", r.n_constrained_dofs}}},
           {"fem",
            {{"max_iterations", s.fem.max_iterations},
             {"tolerance", s.fem.tolerance},
-            {"load_steps", s.fem.load_steps}}}};
+            {"load_steps", s.fem.load_steps},
+            {"load_step_cuts", s.fem.load_step_cuts}}}};
 }
 
 // The second failure signal (reported beside the primary one, not used for the FOS): a run is
@@ -190,12 +193,14 @@ int command_fos(const Scene& s, const fs::path& dir, bool timing) {
   info.batch = 1;
   info.criterion = {
       {"text", "failure = Newton's method does not reach |R| <= fem.tolerance * |F_ext| within "
-               "fem.max_iterations iterations in a load step (gravity in fem.load_steps increments, "
+               "fem.max_iterations iterations in a load step (gravity in fem.load_steps increments, each "
+               "retried at half size up to fem.load_step_cuts times; failure at the smallest, "
                "strength c/SRF, tan(phi)/SRF). Second signal (reported, not used): feature-point "
                "displacement above fem.jump_factor times that of the smallest converged SRF."},
       {"max_iterations", s.fem.max_iterations},
       {"tolerance", s.fem.tolerance},
-      {"load_steps", s.fem.load_steps}};
+      {"load_steps", s.fem.load_steps},
+      {"load_step_cuts", s.fem.load_step_cuts}};
   const bool root = fem::MpiSession::rank() == 0;
   auto write_partial = [&](const std::vector<srm::SrfRun>& runs) {
     if (root) srm::write_json_atomically((dir / "fos.json").string(), srm::partial_fos_json(s, info, runs));

@@ -399,6 +399,7 @@ void StrengthReductionSolver<Algebra>::setup_system() {
   unsigned int n_constrained = 0;  // constrained dofs (each counted by its owner)
   for (const types::global_dof_index i : locally_owned_dofs) n_constrained += constraints.is_constrained(i) ? 1 : 0;
   n_constrained = mpi_sum(n_constrained, mpi_communicator);
+  result.n_constrained_dofs = n_constrained;
   if (options.verbose)
     pcout << "dofs: " << dof_handler.n_dofs() << " (" << n_constrained << " constrained)\n";
 }
@@ -726,6 +727,7 @@ bool StrengthReductionSolver<Algebra>::solve_load_steps() {
     done += increment;
     accept_load_step();
     ++result.load_steps_done;
+    result.lambda_converged = static_cast<double>(done) / static_cast<double>(total);
     increment = std::min(2 * increment, full_step);
   }
   return true;

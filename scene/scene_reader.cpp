@@ -369,6 +369,9 @@ void read_fem(TableReader& r, FemSettings& f) {
   if (!(f.jump_factor > 1)) r.fail("jump_factor", "must be > 1 (got " + format_number(f.jump_factor) + ")");
   if (f.integration == FemIntegration::reduced && f.degree < 2)
     r.fail("integration", "reduced integration needs degree = 2 (one Gauss point would leave hourglass modes)");
+  if (f.quadratic == FemQuadratic::lagrange && f.integration == FemIntegration::reduced)
+    r.fail("integration", "reduced integration of the 9-node element (quadratic = \"lagrange\") leaves zero-energy modes "
+                          "(12 strain samples for 15 deformation modes); use full");
   if (f.quadratic == FemQuadratic::lagrange && f.degree != 2)
     r.fail("quadratic", "chooses the quadratic element and needs degree = 2 (got degree " + std::to_string(f.degree) + ")");
   r.finish();

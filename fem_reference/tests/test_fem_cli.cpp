@@ -100,14 +100,21 @@ TEST(FemGravityColumn, PlaneStrainCellLinear) {
 }
 
 // The 9-node Lagrange element with the dilatation projected onto linear functions (the Q9/P1
-// pair) is exact too; its summary must name the element it used.
+// pair) is exact too. That alone does not show the centre nodes are free (Q8 is exact as well):
+// against a Q8 run of the same mesh it must have exactly two fewer
+// constrained dofs per cell (the two components of each centre node), and name the element.
 TEST(FemGravityColumn, PlaneStrainLagrangeCellLinear) {
+  check_gravity_column("gravity_column.toml", {"fem.volumetric_strain = 'cell_linear'"}, "_q8_cell_linear");
   check_gravity_column("gravity_column.toml", {"fem.quadratic = 'lagrange'", "fem.volumetric_strain = 'cell_linear'"},
                        "_q9_cell_linear");
-  const json s = read_json(kWork / "column" / "gravity_column_q9_cell_linear" / "summary.json");
-  const std::string element = s.at("mesh").at("element").get<std::string>();
-  std::printf("element: %s\n", element.c_str());
-  EXPECT_NE(element.find("9-node"), std::string::npos);
+  const json q8 = read_json(kWork / "column" / "gravity_column_q8_cell_linear" / "summary.json").at("mesh");
+  const json q9 = read_json(kWork / "column" / "gravity_column_q9_cell_linear" / "summary.json").at("mesh");
+  const int cells = q9.at("cells").get<int>();
+  const int c8 = q8.at("constrained_dofs").get<int>(), c9 = q9.at("constrained_dofs").get<int>();
+  std::printf("element: %s; constrained dofs %d (Q8: %d), %d cells\n", q9.at("element").get<std::string>().c_str(), c9,
+              c8, cells);
+  EXPECT_EQ(c8 - c9, 2 * cells);
+  EXPECT_NE(q9.at("element").get<std::string>().find("9-node"), std::string::npos);
 }
 
 // With the cell mean the pressure is constant per cell: sigma_yy stays exact (equilibrium of the
@@ -136,11 +143,11 @@ TEST(FemGravityColumn, PlaneStrainCellMeanFirstOrder) {
 // ---- load-step cuts ------------------------------------------------------------------------------
 
 // fem.load_step_cuts: an increment that does not converge is restarted at half its size. Griffiths
-// & Lane at h 2 and SRF 1.38 (below its FOS at this mesh, 1.3844) in one load step of at most 8
-// Newton iterations: without cuts the step does not converge (measured: |R|/|F| 6.5e-3 after 6,
-// not converged after 8, exit 1); with up to 4 cuts it must converge, having cut at least once
-// (measured: 2 cuts, 3 increments, 36 iterations). A solver that ignored the key fails the second
-// half; one that cut without restarting from the converged state would not reach |R| <= tol.
+// & Lane at h 2 and SRF 1.38 (below the standard element's FOS at this mesh, 1.4344) in one load
+// step of at most 8 Newton iterations: without cuts the step does not converge (measured: |R|/|F|
+// 6.5e-3 after 6, not converged after 8, exit 1); with up to 4 cuts it must converge to the full
+// weight, having cut at least once (measured: 2 cuts, 3 increments, 36 iterations). A solver that
+// ignored the key fails the second half.
 TEST(FemLoadStepCuts, ARestartedIncrementConverges) {
   const fs::path scene = kScenes / "griffiths_lane_ex1.toml";
   const std::vector<std::string> common{"run", scene.string(), "--set", "fem.element_size = 2.0",
@@ -162,6 +169,7 @@ TEST(FemLoadStepCuts, ARestartedIncrementConverges) {
   EXPECT_GE(run.at("load_step_cuts").get<int>(), 1);
   EXPECT_GE(run.at("load_steps_converged").get<int>(), 2);
   EXPECT_LE(run.at("final_relative_residual").get<double>(), 1e-6);
+  EXPECT_EQ(run.at("lambda_converged").get<double>(), 1.0);
 }
 
 // ---- bad input ----------------------------------------------------------------------------------
@@ -188,6 +196,8 @@ const std::vector<BadInput> kBadInputs = {
     {"QuadraticUnknown", "run", "gravity_column.toml", {"fem.quadratic = 'cubic'"}, "fem.quadratic"},
     {"LagrangeNeedsDegreeTwo", "run", "gravity_column.toml", {"fem.degree = 1", "fem.quadratic = 'lagrange'"},
      "fem.quadratic"},
+    {"LagrangeReducedIntegration", "run", "gravity_column.toml",
+     {"fem.quadratic = 'lagrange'", "fem.integration = 'reduced'"}, "fem.integration"},
     {"NegativeLoadStepCuts", "run", "gravity_column.toml", {"fem.load_step_cuts = -1"}, "fem.load_step_cuts"},
     {"MissingSceneFile", "run", nullptr, {}, "<file>"},
 };
