@@ -93,6 +93,14 @@ json run_record(const fem::SolveResult& r) {
           {"plastic_gauss_points", r.plastic_points}};
 }
 
+// The nonlinear solver's settings, as summary.json's "fem" block and fos.json's criterion state them.
+json newton_settings(const Scene& s) {
+  return {{"max_iterations", s.fem.max_iterations},
+          {"tolerance", s.fem.tolerance},
+          {"load_steps", s.fem.load_steps},
+          {"load_step_cuts", s.fem.load_step_cuts}};
+}
+
 json scene_info(const Scene& s, const fem::SolveResult& r) {
   const auto dp = drucker_prager_constants(s.material, 1.0);
   return {{"scene", s.name},
@@ -118,11 +126,7 @@ json scene_info(const Scene& s, const fem::SolveResult& r) {
             {"cells", r.n_cells},
             {"dofs", r.n_dofs},
             {"constrained_dofs", r.n_constrained_dofs}}},
-          {"fem",
-           {{"max_iterations", s.fem.max_iterations},
-            {"tolerance", s.fem.tolerance},
-            {"load_steps", s.fem.load_steps},
-            {"load_step_cuts", s.fem.load_step_cuts}}}};
+          {"fem", newton_settings(s)}};
 }
 
 // The second failure signal (reported beside the primary one, not used for the FOS): a run is
@@ -191,16 +195,13 @@ int command_fos(const Scene& s, const fs::path& dir, bool timing) {
   srm::SolverInfo info;
   info.solver = "fem";
   info.batch = 1;
-  info.criterion = {
-      {"text", "failure = Newton's method does not reach |R| <= fem.tolerance * |F_ext| within "
-               "fem.max_iterations iterations in a load step (gravity in fem.load_steps increments, each "
-               "retried at half size up to fem.load_step_cuts times; failure at the smallest, "
-               "strength c/SRF, tan(phi)/SRF). Second signal (reported, not used): feature-point "
-               "displacement above fem.jump_factor times that of the smallest converged SRF."},
-      {"max_iterations", s.fem.max_iterations},
-      {"tolerance", s.fem.tolerance},
-      {"load_steps", s.fem.load_steps},
-      {"load_step_cuts", s.fem.load_step_cuts}};
+  info.criterion = newton_settings(s);
+  info.criterion["text"] =
+      "failure = Newton's method does not reach |R| <= fem.tolerance * |F_ext| within "
+      "fem.max_iterations iterations in a load step (gravity in fem.load_steps increments, each "
+      "retried at half size up to fem.load_step_cuts times; failure at the smallest, "
+      "strength c/SRF, tan(phi)/SRF). Second signal (reported, not used): feature-point "
+      "displacement above fem.jump_factor times that of the smallest converged SRF.";
   const bool root = fem::MpiSession::rank() == 0;
   auto write_partial = [&](const std::vector<srm::SrfRun>& runs) {
     if (root) srm::write_json_atomically((dir / "fos.json").string(), srm::partial_fos_json(s, info, runs));

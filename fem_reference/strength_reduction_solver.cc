@@ -662,7 +662,7 @@ bool StrengthReductionSolver<Algebra>::solve_newton(double load_factor, int step
   result.final_residual = residual / (load_factor * external_force_norm);
   if (options.verbose)
     pcout << "  SRF " << std::fixed << std::setprecision(4) << srf << " load step " << step
-              << (step > n_steps || scene.fem.load_step_cuts > 0 ? "" : "/" + std::to_string(n_steps))
+              << (scene.fem.load_step_cuts > 0 ? "" : "/" + std::to_string(n_steps))
               << " (lambda " << load_factor << "): " << (converged ? "converged" : "NOT converged") << " in " << it
               << " iterations, |R|/|F| = " << std::scientific << std::setprecision(2)
               << result.final_residual << std::defaultfloat << std::endl;
