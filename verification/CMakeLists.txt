@@ -110,6 +110,13 @@ add_test(NAME fos_resume_warm_start
                  ${SLOPE_SCENES}/griffiths_lane_ex1.toml ${CMAKE_CURRENT_BINARY_DIR}/fos_resume_warm_start
                  --set "sph.dx = 1.0" --warm-start)
 set_tests_properties(fos_resume_warm_start PROPERTIES LABELS "quick;cli" TIMEOUT 300)
+# `slope-sph fos --fields` writes each SRF run's final state (checked against the run's record)
+# and reports/plot_srf_run.py draws its mechanism (Griffiths & Lane at dx = 1 m, about 10 s).
+add_test(NAME fos_fields
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/fos_fields.py $<TARGET_FILE:slope-sph>
+                 ${SLOPE_SCENES}/griffiths_lane_ex1.toml ${CMAKE_CURRENT_BINARY_DIR}/fos_fields --set "sph.dx = 1.0"
+                 --criterion onset)
+set_tests_properties(fos_fields PROPERTIES LABELS "quick;cli" TIMEOUT 300)
 
 # The factor-of-safety search over 2 MPI ranks gives the single-process fos.json (Griffiths &
 # Lane at dx = 1 m, about 15 s).

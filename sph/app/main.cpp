@@ -115,6 +115,9 @@ int run_main(int argc, char** argv) {
   fos->add_flag("--warm-start", warm_start,
                 "start each SRF run from the end state of the largest stable SRF run so far (default: from the "
                 "geostatic state)");
+  bool fields = false;
+  fos->add_flag("--fields", fields,
+                "write the final particle fields of every SRF run to DIR/runs/srf_<SRF>/ (fields.h5, fields.xdmf)");
   fos->add_flag("--quiet", quiet, "no progress lines");
   fos->add_flag("--resume", resume, "reuse the finished SRF runs of DIR/fos_runs.json");
 
@@ -148,6 +151,7 @@ int run_main(int argc, char** argv) {
     fo.delta_fail = delta_fail;
     fo.settle_periods = settle_periods;
     fo.warm_start = warm_start;
+    fo.write_fields = fields;
     fo.criterion = criterion == "threshold" ? sph::FosCriterion::threshold : sph::FosCriterion::creep;
     fo.interpolate_search = !bisect_only;
     fo.creep_exponent_fail = creep_exponent;

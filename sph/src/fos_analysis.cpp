@@ -3,6 +3,7 @@
 #include "atomic_file.h"
 
 #include "failure_path.h"
+#include "field_writer.h"
 #include "fos_result.h"
 #include "geostatic_stage.h"
 #include "motion_onset.h"
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -404,6 +406,24 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
     return {-INFINITY, geostatic_ptr};
   };
 
+  // --fields: the final state of each run as one snapshot (real particles and dummies), its
+  // directory named in the run's record, and the geostatic state in runs/geostatic/, from which
+  // the runs' own displacements are measured. Each rank writes the runs it ran.
+  const bool write_fields = opt.write_fields && !opt.out_dir.empty();
+  auto write_snapshot = [&](const std::string& name, const SphSolver::State& state) {
+    const std::string dir = opt.out_dir + "/" + name;
+    std::filesystem::create_directories(dir);
+    FieldWriter writer(dir, true);
+    writer.write(state.particles, state.time);
+  };
+  if (write_fields && root) write_snapshot("runs/geostatic", geostatic);
+  auto write_run_fields = [&](slope::srm::SrfRun& run, const SphSolver::State& end) {
+    char name[32];
+    std::snprintf(name, sizeof name, "runs/srf_%.4f", run.srf);
+    write_snapshot(name, end);
+    run.details["fields"] = std::string(name) + "/fields.xdmf";
+  };
+
   auto run_batch = [&](const std::vector<double>& srfs) {
     std::vector<slope::srm::SrfRun> results(srfs.size());
     std::vector<SphSolver::State> end_states(srfs.size());
@@ -424,8 +444,9 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
     for (size_t k : mine)
       threads.emplace_back([&, k]() {
         omp_set_num_threads(inner);
-        results[k] = run_one_srf(scene, start_for(srfs[k]), ux0, uy0, srfs[k], c,
-                                 opt.warm_start ? &end_states[k] : nullptr);
+        const bool keep = opt.warm_start || write_fields;
+        results[k] = run_one_srf(scene, start_for(srfs[k]), ux0, uy0, srfs[k], c, keep ? &end_states[k] : nullptr);
+        if (write_fields) write_run_fields(results[k], end_states[k]);
       });
     for (auto& t : threads) t.join();
     if (ranks > 1) {

@@ -60,6 +60,8 @@ struct FosOptions {
   bool warm_start = false;          // start each run from the largest stable SRF's end state
                                     // (false: every run from the geostatic state; docs/fos.md
                                     // says why it is off by default)
+  bool write_fields = false;        // the final particle fields of every SRF run, to
+                                    // out_dir/runs/srf_<SRF>/fields.{h5,xdmf} (field_writer.h)
 };
 
 // The arrest criterion with its defaults: no viscous damping, Cundall's alpha 0.8 (the value
