@@ -446,9 +446,11 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
         omp_set_num_threads(inner);
         const bool keep = opt.warm_start || write_fields;
         results[k] = run_one_srf(scene, start_for(srfs[k]), ux0, uy0, srfs[k], c, keep ? &end_states[k] : nullptr);
-        if (write_fields) write_run_fields(results[k], end_states[k]);
       });
     for (auto& t : threads) t.join();
+    // After the join, one at a time: HDF5 is not thread-safe, and an error reaches the caller.
+    if (write_fields)
+      for (size_t k : mine) write_run_fields(results[k], end_states[k]);
     if (ranks > 1) {
       nlohmann::json local = nlohmann::json::array();
       for (size_t k : mine) local.push_back({k, slope::srm::encode_run(results[k])});

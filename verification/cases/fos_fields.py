@@ -3,7 +3,8 @@
 
 Usage: fos_fields.py SLOPE_SPH SCENE WORKDIR [slope-sph fos options...]
 
-1. The search with --fields: every run record names runs/srf_<SRF>/fields.xdmf, next to it a
+1. The search with --fields (two runs at a time, so that two runs' snapshots are written after
+   one batch): every run record names runs/srf_<SRF>/fields.xdmf, next to it a
    fields.h5 of one snapshot; runs/geostatic/fields.h5 holds the geostatic state.
 2. Each run's snapshot is its final state: its time is the geostatic time plus the run's
    simulated time, and one real particle has moved, from the geostatic state, by exactly the
@@ -33,7 +34,7 @@ def fail(msg):
 
 def search(exe, scene, out, extra):
     shutil.rmtree(out, ignore_errors=True)
-    cmd = [exe, "fos", scene, "--out", out, "--quiet", "--parallel", "1"] + extra
+    cmd = [exe, "fos", scene, "--out", out, "--quiet", "--parallel", "2"] + extra
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         fail(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()}")
