@@ -31,6 +31,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace slope;
 namespace srm = slope::srm;
+using srm::srf_tag;
 
 namespace {
 
@@ -69,12 +70,6 @@ std::string one_line(std::string text) {
     if (c == '\n' || c == '\r') c = ' ';
   while (!text.empty() && text.back() == ' ') text.pop_back();
   return text;
-}
-
-std::string srf_tag(double srf) {
-  std::ostringstream t;
-  t << std::fixed << std::setprecision(4) << srf;
-  return t.str();
 }
 
 double unit_weight(const Scene& s) { return s.material.density * std::hypot(s.gravity[0], s.gravity[1]); }

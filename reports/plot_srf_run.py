@@ -7,9 +7,10 @@ run's final state). Usage:
 
     plot_srf_run.py FOS_DIR SRF [--out FILE.png] [--window x0 x1 y0 y1]
 
-Left: eps_p (logarithmic, from 1e-5); right: |u| of the run, since the geostatic state
-(runs/geostatic/, written by the same search): the displacement field the mechanism moves. With --window only the particles inside it are
-drawn (e.g. the toe corner). Prints the largest eps_p and |u| and where they are.
+Top: eps_p (logarithmic, from 1e-5); bottom: |u| of the run, since the geostatic state
+(runs/geostatic/, written by the same search): the displacement field the mechanism moves.
+With --window only the particles inside it are drawn (e.g. the toe corner). Prints the largest
+eps_p and |u| and where they are.
 """
 import argparse
 import json
@@ -49,8 +50,7 @@ def main():
     time, f = results.read_snapshots(h5)[-1]
     # The run's own displacement: less that of the geostatic state, particle by particle (id).
     _, g = results.read_snapshots(os.path.join(a.fos_dir, "runs", "geostatic", "fields.h5"))[-1]
-    order = np.argsort(g["id"])
-    at = order[np.searchsorted(g["id"], f["id"], sorter=order)]
+    at = results.index_by_id(g["id"], f["id"])
     x0, y0, eps = f["x0"], f["y0"], f["eps_p"]
     u = np.hypot(f["ux"] - g["ux"][at], f["uy"] - g["uy"][at])
     keep = np.ones_like(x0, dtype=bool)

@@ -139,6 +139,14 @@ def read_snapshots(h5path, with_dummy=False):
     return snaps
 
 
+def index_by_id(reference_ids, ids):
+    """Where each of `ids` sits in `reference_ids` (two snapshots of the same particles, in the
+    orders the cell sort left them): reference_field[index_by_id(ref["id"], f["id"])] is aligned
+    with f."""
+    order = np.argsort(reference_ids)
+    return order[np.searchsorted(reference_ids, ids, sorter=order)]
+
+
 def fem_cells(vtu_path):
     """Cell-mean fields of a slope-fem VTU at the cell centres: (centres (n, 2), {name: (n,)}).
 

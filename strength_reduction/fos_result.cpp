@@ -47,6 +47,12 @@ nlohmann::json runs_json(const std::vector<SrfRun>& runs) {
 
 }  // namespace
 
+std::string srf_tag(double srf) {
+  char tag[32];
+  std::snprintf(tag, sizeof tag, "%.4f", srf);
+  return tag;
+}
+
 nlohmann::json run_json(const SrfRun& run) {
   nlohmann::json j = {{"srf", run.srf},
                       {"failed", run.failed},

@@ -35,6 +35,9 @@ nlohmann::json partial_fos_json(const Scene& scene, const SolverInfo& solver,
                                 const std::vector<SrfRun>& runs);
 // The record of one run (as it appears in fos.json's "runs").
 nlohmann::json run_json(const SrfRun& run);
+// An SRF as the name of its run's outputs and progress lines, both solvers: 4 decimals
+// ("3.4531": slope-fem's solution_3.4531.vtu, slope-sph's runs/srf_3.4531/).
+std::string srf_tag(double srf);
 
 // A run, losslessly, for handing it between processes (MPI ranks): encode then decode gives
 // the same SrfRun (doubles round-trip exactly through JSON's shortest representation).

@@ -418,10 +418,9 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   };
   if (write_fields && root) write_snapshot("runs/geostatic", geostatic);
   auto write_run_fields = [&](slope::srm::SrfRun& run, const SphSolver::State& end) {
-    char name[32];
-    std::snprintf(name, sizeof name, "runs/srf_%.4f", run.srf);
+    const std::string name = "runs/srf_" + slope::srm::srf_tag(run.srf);
     write_snapshot(name, end);
-    run.details["fields"] = std::string(name) + "/fields.xdmf";
+    run.details["fields"] = name + "/fields.xdmf";
   };
 
   auto run_batch = [&](const std::vector<double>& srfs) {

@@ -53,7 +53,6 @@ def main():
     if not os.path.isfile(geo_h5):
         fail(f"{geo_h5} missing")
     t_geo, geo = results.read_snapshots(geo_h5)[-1]
-    order = np.argsort(geo["id"])
     runs = with_fields["runs"]
     for r in runs:
         if "fields" not in r:
@@ -68,7 +67,7 @@ def main():
         t, f = snaps[0]
         if abs(t - (t_geo + r["simulated_time"])) > 1e-9:
             fail(f"{h5}: time {t}, expected {t_geo} + {r['simulated_time']}")
-        at = order[np.searchsorted(geo["id"], f["id"], sorter=order)]
+        at = results.index_by_id(geo["id"], f["id"])
         dx, dy = f["x"] - geo["x"][at], f["y"] - geo["y"][at]
         want = r["final_displacement"]
         err = np.hypot(dx - want[0], dy - want[1]).min()
