@@ -22,8 +22,8 @@ the report fixture; not within the tolerance).
 "before=--criterion threshold --equal-spacing"), in the same invocation; the ratio uses the
 first SPH case of each scene (the default, without extra arguments).
 --studies DIR: take the converged FOS from the GCI studies in DIR (the output of
-verification/convergence/run_studies.sh: <slope>_<solver>.json, SPH with its default creep
-criterion) wherever they extrapolate, instead of the values recorded below from the last run of
+verification/convergence/run_studies.sh: <slope>_<solver>.json, SPH with its defaults, the
+onset criterion and the kernel correction) wherever they extrapolate, instead of the values recorded below from the last run of
 those studies.
 Writes OUT_DIR/time_to_fos.json (schema slope-time-to-fos/1) and prints a table.
 Standard library only.
@@ -40,8 +40,14 @@ SRC = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENES = os.path.join(SRC, "verification", "scenes")
 
 # The converged FOS of each solver and SPH criterion (fos.json criterion.name; docs/fos.md,
-# section Solution verification) and its source.
+# section Solution verification) and its source. The threshold and creep values were measured
+# with the uncorrected kernel (the default before 2026-12-20; the "before" variant sets it), the
+# onset value with the corrected one (the default). The one-crack onset FOS has no converged
+# value: no SPH sequence converges there at h/dx 1.2 (docs/fos.md).
 CONVERGED = {
+    ("griffiths_lane_ex1", "sph", "onset"): (1.3352, "Richardson extrapolation, corrected SPH dx 0.5, 0.25, 0.125 m "
+                                                      "at tolerance 0.0025 (GCI study of 2026-12-19, docs/fos.md; band "
+                                                      "+-0.0068)"),
     ("griffiths_lane_ex1", "sph", "threshold"): (1.3416, "Richardson extrapolation, SPH dx 1, 0.7, 0.5 m (GCI 0.60 %)"),
     ("griffiths_lane_ex1", "sph", "creep"): (1.3360, "Richardson extrapolation, SPH dx 1, 0.5, 0.25 m (GCI study of "
                                                       "2026-12-14, docs/fos.md; band +-0.0075)"),
@@ -101,7 +107,7 @@ def studies_converged(directory):
         if g.get("extrapolated") is None:
             continue
         scene = os.path.splitext(study["scene"])[0]
-        crit = "creep" if study["solver"] == "sph" else ""
+        crit = "onset" if study["solver"] == "sph" else ""
         spacings = ", ".join(f"{h:g}" for h in sorted(g["h"], reverse=True))
         found[(scene, study["solver"], crit)] = (
             g["extrapolated"], f"Richardson extrapolation of the GCI study {name}, {study['parameter']} {spacings} "

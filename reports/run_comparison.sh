@@ -141,11 +141,11 @@ for dx in "${col_dx[@]}"; do
   step "column_sph_treated_dx$dx" column_sph -- "${S[@]}" "$scenes/gravity_column.toml" --out @OUT \
     --set "sph.dx = $dx"
 done
-# The corrected scheme (sph.kernel_correction = "bonet_lok") at every dx, for the
-# accuracy-against-cost figure.
+# The paper's uncorrected scheme (sph.kernel_correction = "none"; the default is "bonet_lok")
+# at every dx, for the accuracy-against-cost figure.
 for dx in "${col_dx[@]}"; do
-  step "column_sph_bonetlok_dx$dx" column_sph -- "${S[@]}" "$scenes/gravity_column.toml" --out @OUT \
-    --set "sph.dx = $dx" --set 'sph.kernel_correction = "bonet_lok"'
+  step "column_sph_uncorrected_dx$dx" column_sph -- "${S[@]}" "$scenes/gravity_column.toml" --out @OUT \
+    --set "sph.dx = $dx" --set 'sph.kernel_correction = "none"'
 done
 step "column_sph_untreated_dx$col_fine" column_sph -- "${S[@]}" "$scenes/gravity_column.toml" \
   --out @OUT --set "sph.dx = $col_fine" --set 'sph.boundary_treatment = "untreated"'
@@ -180,8 +180,8 @@ for dx in "${gl_sph_dx[@]}"; do
     --set "sph.dx = $dx"
 done
 for dx in "${gl_sph_dx[@]}"; do
-  step "glbonetlok_sph_fos_dx$dx" fos_sph -- "${F[@]}" "$scenes/griffiths_lane_ex1.toml" --out @OUT \
-    --set "sph.dx = $dx" --set 'sph.kernel_correction = "bonet_lok"'
+  step "gluncorrected_sph_fos_dx$dx" fos_sph -- "${F[@]}" "$scenes/griffiths_lane_ex1.toml" --out @OUT \
+    --set "sph.dx = $dx" --set 'sph.kernel_correction = "none"'
 done
 for dx in "${one_sph_dx[@]}"; do
   step "one_crack_sph_fos_dx$dx" fos_sph -- "${F[@]}" "$scenes/slope_one_crack.toml" \
@@ -194,8 +194,10 @@ finish_steps
 #    both slopes, back to back, alone (after the steps above); --quick: coarse resolutions.
 if [ $bench -eq 1 ]; then
   ttf=(/usr/bin/python3 "$src/benchmarks/time_to_fos.py" --build "$build" --out @OUT)
-  # Full: also the search as it was before the creep criterion (docs/fos.md), for comparison.
-  if [ $quick -eq 1 ]; then ttf+=(--quick); else ttf+=(--report --variant "before=--criterion threshold --equal-spacing"); fi
+  # Full: also the search as it was before the creep criterion (docs/fos.md), uncorrected, for
+  # comparison.
+  if [ $quick -eq 1 ]; then ttf+=(--quick); else
+    ttf+=(--report --variant "before=--criterion threshold --equal-spacing --set sph.kernel_correction=\"none\""); fi
   step time_to_fos bench -- "${ttf[@]}"
 fi
 

@@ -83,7 +83,7 @@ struct SphSettings {
   double dx = 0.0;                 // m, initial particle spacing
   double h_over_dx = 1.2;          // smoothing length h = h_over_dx * dx
   KernelType kernel = KernelType::cubic_spline;
-  KernelCorrection kernel_correction = KernelCorrection::none;
+  KernelCorrection kernel_correction = KernelCorrection::bonet_lok;
   double cfl = 0.3;                // dt = cfl * h / (c_p + max |v|)
   double viscosity_alpha = 0.1;    // Monaghan artificial viscosity, linear term
   double viscosity_beta = 0.0;     // quadratic term

@@ -14,23 +14,23 @@ def threads_text(runs):
 
 
 def fig_accuracy_cost(ctx):
-    col_s = column_runs(ctx, "treated")
-    col_c = column_runs(ctx, "bonetlok")
+    col_s = column_runs(ctx, "uncorrected")  # sph.kernel_correction = "none"
+    col_c = column_runs(ctx, "treated")      # the default, "bonet_lok"
     col_f = fem_column_runs(ctx)
-    gl_f, gl_s, _ = fos_inputs(ctx, "gl")
-    gl_c = fos_inputs(ctx, "glbonetlok")[1]
+    gl_f, gl_c, _ = fos_inputs(ctx, "gl")
+    gl_s = fos_inputs(ctx, "gluncorrected")[1]
     pub = published(ctx)
     chart = pub.get(P.GL_CHART)
     cap = ["Accuracy against cost."]
-    if (gl_f or gl_s) and chart is None:
+    if (gl_f or gl_s or gl_c) and chart is None:
         cap.append(f"G&L panel not available: no published chart value ({esc(pub.missing or P.GL_CHART)}).")
-        gl_f, gl_s = [], []
-    if not (col_s or col_f or gl_f or gl_s):
+        gl_f, gl_s, gl_c = [], [], []
+    if not (col_s or col_c or col_f or gl_f or gl_s or gl_c):
         raise NotAvailable("no column or G&L runs" + (f"; {pub.missing}" if pub.missing else ""))
-    ncols = (1 if (col_s or col_f) else 0) + (1 if (gl_f or gl_s) else 0)
+    ncols = (1 if (col_s or col_c or col_f) else 0) + (1 if (gl_f or gl_s or gl_c) else 0)
     fig, axes = plt.subplots(1, ncols, figsize=(7.5 * ncols, 5.2), squeeze=False)
     axs = list(axes[0])
-    if col_s or col_f:
+    if col_s or col_c or col_f:
         ax = axs.pop(0)
         if col_s:
             w = [s["wall_time_s"] for _, _, s in col_s]
@@ -44,7 +44,7 @@ def fig_accuracy_cost(ctx):
         if col_c:
             w = [s["wall_time_s"] for _, _, s in col_c]
             e = [s["verification"]["sigma_yy_rel_l2"] for _, _, s in col_c]
-            ax.plot(w, e, "s--", color="tab:purple", label="SPH, Bonet-Lok corrected")
+            ax.plot(w, e, "s--", color="tab:purple", label="SPH, Bonet-Lok corrected (default)")
             for (dx, _, s), wi, ei in zip(col_c, w, e):
                 ax.annotate(f"dx = {dx:g}", (wi, ei), textcoords="offset points", xytext=(5, -12), fontsize=8)
             cap.append(f"Corrected SPH (kernel_correction = bonet_lok): from {e[0]:.4f} to {e[-1]:.4f}, "
@@ -59,16 +59,16 @@ def fig_accuracy_cost(ctx):
                        "space), so its points show only the cost.")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("wall time (s), one run" + threads_text(col_s))
+        ax.set_xlabel("wall time (s), one run" + threads_text(col_s + col_c))
         ax.set_ylabel("relative L2 error of $\\sigma_{yy}$ (-)")
         ax.set_title("gravity column against the exact solution")
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8, loc="center right")
         ax.margins(x=0.25, y=0.15)
-    if gl_f or gl_s:
+    if gl_f or gl_s or gl_c:
         ax = axs.pop(0)
-        for runs, lab, mk, col in ((gl_f, "FEM Q8", "^-", "tab:green"), (gl_s, "SPH", "o-", "tab:blue"),
-                                   (gl_c, "SPH, Bonet-Lok corrected", "s--", "tab:purple")):
+        for runs, lab, mk, col in ((gl_f, "FEM Q8", "^-", "tab:green"), (gl_s, "SPH, uncorrected", "o-", "tab:blue"),
+                                   (gl_c, "SPH, Bonet-Lok corrected (default)", "s--", "tab:purple")):
             pts = [r for r in runs if r.fos is not None]
             if not pts:
                 continue
@@ -81,7 +81,7 @@ def fig_accuracy_cost(ctx):
             if len(pts) > 1:
                 cap.append(f"G&L, {lab}: the FOS goes from {pts[0].fos:.3f} ({pts[0].resolution_text}) to "
                            f"{pts[-1].fos:.3f} ({pts[-1].resolution_text}) with refinement.")
-        if not gl_s:
+        if not (gl_s or gl_c):
             ax.text(0.98, 0.98, "SPH: not available (slope-sph fos not run)", transform=ax.transAxes,
                     va="top", ha="right", fontsize=9, color="tab:blue")
         ax.set_xscale("log")

@@ -138,9 +138,11 @@ def fig_srf_histories(ctx):
         ax.legend(fontsize=7, ncol=2, loc="upper left")
         caps.append(f"{title}: {res.srf_runs} SRF runs, {res.wall_time_s:.0f} s wall")
     cap = ("SPH strength-reduction runs of slope-sph fos: the crest displacement since the geostatic state "
-           "against time, one line per SRF (solid: stable, dashed: failed). Under the creep criterion a run is "
-           "judged at t_settle by its creep exponent log2(u(t)/u(t/2)) (stopping earlier once converged or past "
-           "delta_fail); under the threshold criterion it stops once it has settled or passed delta_fail. "
+           "against time, one line per SRF (solid: stable, dashed: failed). Under the onset criterion (the "
+           "default) a run with local damping is stable once at rest and failed as soon as the slope accelerates "
+           "after its first response; under the creep criterion it is judged at t_settle by its creep exponent "
+           "log2(u(t)/u(t/2)) (stopping earlier once converged or past delta_fail); under the threshold criterion "
+           "it stops once it has settled or passed delta_fail. "
            + "; ".join(caps) + ".")
     return fig, cap
 

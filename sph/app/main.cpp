@@ -1,7 +1,7 @@
 // slope-sph: command-line front end of the SPH solver.
 //   slope-sph run SCENE --out DIR [--set key=value ...] [--threads N] [--quiet] [--resume]
 //   slope-sph fos SCENE --out DIR [--set key=value ...] [--parallel N] [--quiet] [--resume] [--warm-start]
-//                 [--criterion creep|threshold|arrest|onset] [--onset-window P] [--onset-peak-fraction F] [--creep-exponent N] [--damping F] [--local-damping A] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
+//                 [--criterion onset|arrest|creep|threshold] [--onset-window P] [--onset-peak-fraction F] [--creep-exponent N] [--damping F] [--local-damping A] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
 // Exit codes: 0 done, 2 bad input (one line FILE: KEY: message; also a command-line usage error
 // or an output directory that cannot be created; nothing written), 3 the strength-reduction
 // plan could not bracket the factor of safety, 4 the run diverged, 1 an internal error,
@@ -80,15 +80,17 @@ int run_main(int argc, char** argv) {
   fos->add_option("--out", out_dir, "output directory (created)")->required();
   fos->add_option("--set", overrides, "override a scene key, e.g. --set sph.dx=0.08");
   fos->add_option("--parallel", parallel, "SRF runs at a time (default: the number of cores)");
-  // The stability criterion's two parameters (docs/fos.md), for sensitivity studies.
-  double delta_fail = sph::FosOptions{}.delta_fail, settle_periods = sph::FosOptions{}.settle_periods;
+  // The stability criterion and its parameters (docs/fos.md), for sensitivity studies. A value
+  // not given is the chosen criterion's own default (fos_analysis.h).
+  double delta_fail = sph::FosOptions{}.delta_fail, settle_periods = 0.0;
   fos->add_option("--delta-fail", delta_fail, "failure threshold on E|du|/(gamma H^2) (default 5)")
       ->check(CLI::Range(1e-3, 1e6));
-  fos->add_option("--settle-periods", settle_periods, "settle window t_settle in fundamental periods (default 10)")
+  fos->add_option("--settle-periods", settle_periods,
+                  "t_settle in fundamental periods (default: onset, arrest 160, a cap; creep, threshold 10)")
       ->check(CLI::Range(1e-2, 1e4));
-  std::string criterion = "creep";
+  std::string criterion = "onset";
   fos->add_option("--criterion", criterion,
-                  "how a run is judged: creep (default), threshold, arrest or onset (docs/fos.md)")
+                  "how a run is judged: onset (default), arrest, creep or threshold (docs/fos.md)")
       ->check(CLI::IsMember({"creep", "threshold", "arrest", "onset"}));
   double onset_window = sph::FosOptions{}.onset_window_periods;
   fos->add_option("--onset-window", onset_window,
@@ -101,12 +103,14 @@ int run_main(int argc, char** argv) {
   double creep_exponent = sph::FosOptions{}.creep_exponent_fail;
   fos->add_option("--creep-exponent", creep_exponent, "creep criterion: failed when log2(u(t)/u(t/2)) >= this (default 0.5)")
       ->check(CLI::Range(0.01, 1.0));
-  double damping = sph::FosOptions{}.damping_fraction;
-  fos->add_option("--damping", damping, "damping of the SRF runs, fraction of critical (default 0.25)")
+  double damping = 0.0;
+  fos->add_option("--damping", damping,
+                  "viscous damping of the SRF runs, fraction of critical (default: onset, arrest 0; creep, threshold 0.25)")
       ->check(CLI::Range(0.0, 10.0));
-  double local_damping = sph::FosOptions{}.local_damping;
+  double local_damping = 0.0;
   fos->add_option("--local-damping", local_damping,
-                  "Cundall's local damping alpha of the SRF runs, in [0, 0.99] (default 0: off)")
+                  "Cundall's local damping alpha of the SRF runs, in [0, 0.99] (default: onset, arrest 0.8; creep, "
+                  "threshold 0: off)")
       ->check(CLI::Range(0.0, 0.99));
   bool bisect_only = false;
   fos->add_flag("--equal-spacing", bisect_only,
@@ -149,23 +153,18 @@ int run_main(int argc, char** argv) {
     fo.out_dir = out_dir;
     fo.parallel_runs = parallel;
     fo.delta_fail = delta_fail;
-    fo.settle_periods = settle_periods;
     fo.warm_start = warm_start;
     fo.write_fields = fields;
-    fo.criterion = criterion == "threshold" ? sph::FosCriterion::threshold : sph::FosCriterion::creep;
+    if (criterion == "onset") sph::use_onset_criterion(fo);
+    else if (criterion == "arrest") sph::use_arrest_criterion(fo);
+    else sph::use_creep_criterion(fo, criterion == "threshold" ? sph::FosCriterion::threshold : sph::FosCriterion::creep);
+    if (fos->count("--damping") > 0) fo.damping_fraction = damping;
+    if (fos->count("--local-damping") > 0) fo.local_damping = local_damping;
+    if (fos->count("--settle-periods") > 0) fo.settle_periods = settle_periods;
     fo.interpolate_search = !bisect_only;
     fo.creep_exponent_fail = creep_exponent;
-    fo.damping_fraction = damping;
-    fo.local_damping = local_damping;
     fo.onset_window_periods = onset_window;
     fo.onset_peak_fraction = onset_peak_fraction;
-    if (criterion == "arrest" || criterion == "onset") {  // their own defaults (fos_analysis.h), where not given
-      if (criterion == "arrest") sph::use_arrest_criterion(fo);
-      else sph::use_onset_criterion(fo);
-      if (fos->count("--damping") > 0) fo.damping_fraction = damping;
-      if (fos->count("--local-damping") > 0) fo.local_damping = local_damping;
-      if (fos->count("--settle-periods") > 0) fo.settle_periods = settle_periods;
-    }
     fo.quiet = quiet;
     fo.resume = resume;
     const nlohmann::json j = sph::run_factor_of_safety(scene, fo);

@@ -6,19 +6,19 @@
 // feature point (the crest). The search over those verdicts and fos.json belong
 // to the shared module strength_reduction/ (srf_search.h, fos_result.h).
 //
-// Judgement of one SRF run (docs/fos.md), by default (`creep`) on the creep exponent of the
-// feature point's displacement u since the run's start (normalised by gamma H^2 / E),
-// n(t) = log2(u(t) / u(t/2)):
+// Judgement of one SRF run (docs/fos.md), by default (`onset`) with Cundall's local damping:
+// stable once at rest, failed as soon as the slope accelerates after its first response
+// (motion_onset.h) or delta exceeds delta_fail. `creep`, on the creep exponent of the feature
+// point's displacement u since the run's start (normalised by gamma H^2 / E),
+// n(t) = log2(u(t) / u(t/2)), with light viscous damping:
 //   failed   when n >= creep_exponent_fail (0.5) at t = t_settle, else stable;
 //   stable   earlier, from t_settle / 2 on, once |u(t) - u(t/2)| < converged_change;
 //   failed   as soon as delta = E |du| / (gamma H^2) since the geostatic state > delta_fail.
 // The `threshold` criterion (before): failed as soon as delta > delta_fail; stable as soon as
 // t >= t_settle and delta changed by less than settle_fraction * delta_fail over the last
 // t_settle / 2; at t_max = 4 t_settle still moving is failed.
-// `arrest` and `onset` (local damping; stable at rest, failed at a runaway, and for onset as
-// soon as the slope accelerates, motion_onset.h): below, and docs/fos.md.
-// t_settle = 10 periods of the fundamental mode, T1 = 4 H / c_p.
-// The runs carry light damping (a fraction of critical) so that a stable slope settles.
+// `arrest`: onset's runs, failed only at a runaway. Below, and docs/fos.md.
+// t_settle (creep: 10, onset and arrest: a cap of 160) periods of the fundamental mode, T1 = 4 H / c_p.
 #pragma once
 
 #include "scene.h"
@@ -29,13 +29,14 @@
 
 namespace sph {
 
-// How one SRF run is judged (docs/fos.md): `creep` (default) by the creep exponent of the
-// feature point's displacement at t_settle, `threshold` by the displacement threshold and its
-// convergence over a window (the criterion before; kept for comparison).
-// `arrest`: with Cundall's local damping, run until the displacement has stopped (stable) or
-// run away (failed), t_settle only a cap.
-// `onset`: as `arrest`, and failed as soon as the slope accelerates (motion_onset.h): the mean
-// speed over one window exceeds that over the window before.
+// How one SRF run is judged (docs/fos.md):
+// `onset` (default): with Cundall's local damping, stable once at rest, failed as soon as the
+// slope accelerates (motion_onset.h): the mean speed over one window exceeds that over the
+// window before; t_settle only a cap. Its FOS does not move with delta_fail or the cap.
+// `arrest`: the same runs, failed only when the displacement runs away.
+// `creep` (the default before 2026-12-20) by the creep exponent of the feature point's
+// displacement at t_settle, `threshold` by the displacement threshold and its convergence
+// over a window (kept for comparison).
 enum class FosCriterion { creep, threshold, arrest, onset };
 
 struct FosOptions {
@@ -44,7 +45,9 @@ struct FosOptions {
   bool quiet = false;
   bool resume = false;     // reuse the finished SRF runs of out_dir/fos_runs.json and the
                            // geostatic state of out_dir/fos_geostatic.bin
-  FosCriterion criterion = FosCriterion::creep;
+  // The defaults are the onset criterion's (use_onset_criterion); use_creep_criterion and
+  // use_arrest_criterion set those of the others.
+  FosCriterion criterion = FosCriterion::onset;
   double creep_exponent_fail = 0.5;  // creep: failed when log2(u(t)/u(t/2)) >= this at t_settle
   double converged_change = 1e-3;    // creep, arrest: |u(t) - u(t/2)| below this (normalised) is converged
   double arrest_from_periods = 2.0;  // arrest, onset: the convergence and onset tests start after this many periods
@@ -52,9 +55,9 @@ struct FosOptions {
   double onset_peak_fraction = 0.25; // onset: a rise counts while the speed is at least this fraction of the run's peak
   double delta_fail = 5.0;          // failure threshold on E |du| / (gamma H^2) (creep: runaway)
   double settle_fraction = 0.02;    // threshold: stable when the last window moved less than this * delta_fail
-  double damping_fraction = 0.25;   // of critical damping, during the SRF runs
-  double local_damping = 0.0;       // Cundall's local damping alpha of the SRF runs (0: off)
-  double settle_periods = 10.0;     // t_settle in fundamental periods
+  double damping_fraction = 0.0;    // of critical damping, during the SRF runs (creep: 0.25)
+  double local_damping = 0.8;       // Cundall's local damping alpha of the SRF runs (0: off; creep: 0)
+  double settle_periods = 160.0;    // t_settle in fundamental periods (creep: 10; onset, arrest: a cap)
   double max_over_settle = 4.0;     // threshold: t_max / t_settle (creep: t_max = t_settle)
   bool interpolate_search = true;   // place bisection points by the runs' creep exponents
   bool warm_start = false;          // start each run from the largest stable SRF's end state
@@ -64,21 +67,30 @@ struct FosOptions {
                                     // out_dir/runs/srf_<SRF>/fields.{h5,xdmf} (field_writer.h)
 };
 
-// The arrest criterion with its defaults: no viscous damping, Cundall's alpha 0.8 (the value
-// of explicit finite-difference codes for static problems), a cap t_settle of 160 periods
-// (every run near the FOS decided before it in the measurements of docs/fos.md).
-inline void use_arrest_criterion(FosOptions& o) {
-  o.criterion = FosCriterion::arrest;
+// The onset criterion with its defaults (those of FosOptions): no viscous damping, Cundall's
+// alpha 0.8 (the value of explicit finite-difference codes for static problems), a cap t_settle
+// of 160 periods (every run near the FOS decided before it in the measurements of docs/fos.md);
+// failed as soon as the slope accelerates after its first response.
+inline void use_onset_criterion(FosOptions& o) {
+  o.criterion = FosCriterion::onset;
   o.damping_fraction = 0.0;
   o.local_damping = 0.8;
   o.settle_periods = 160.0;
 }
 
-// The onset criterion: the arrest criterion's runs (and defaults), judged failed as soon as the
-// slope accelerates after its first response (docs/fos.md, The onset criterion).
-inline void use_onset_criterion(FosOptions& o) {
-  use_arrest_criterion(o);
-  o.criterion = FosCriterion::onset;
+// The arrest criterion: the onset criterion's runs, failed only when they run away.
+inline void use_arrest_criterion(FosOptions& o) {
+  use_onset_criterion(o);
+  o.criterion = FosCriterion::arrest;
+}
+
+// The creep criterion with its defaults: 25 % of critical viscous damping, no local damping,
+// t_settle 10 periods; `threshold` runs the same way.
+inline void use_creep_criterion(FosOptions& o, FosCriterion kind = FosCriterion::creep) {
+  o.criterion = kind;
+  o.damping_fraction = 0.25;
+  o.local_damping = 0.0;
+  o.settle_periods = 10.0;
 }
 
 // Runs the procedure; returns fos.json's content (schema in docs/fos.md). ["bracketed"] false:

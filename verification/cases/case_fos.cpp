@@ -3,12 +3,12 @@
 //     widened by 0.06 below (SPH converges from below with refinement: docs/fos.md) and 0.03
 //     above, i.e. [1.30, 1.45].
 //     The same band for the arrest criterion (local damping, runs until at rest or run away).
-//   - The same slope by SPH (dx = 0.5 m) and by the FEM reference (run here, h = 0.5 m): FOS
-//     differ by at most 0.03, the accuracy goal at the suite's resolutions. A comparison of two
-//     solvers is only as tight as the sum of their discretisation errors: against their own
-//     Richardson-extrapolated FOS (docs/fos.md, Solution verification) SPH at dx = 0.5 m is
-//     0.005 low and the FEM 0.025 high at h = 0.5 m but 0.050 high at h = 1 m, so h = 1 m
-//     could not meet 0.03 even against an exact SPH.
+//   - The same slope by SPH (dx = 0.5 m) and by the FEM reference (run here, h = 0.5 m, the
+//     Q9/P1 element): FOS differ by at most 0.03, the accuracy goal at the suite's resolutions.
+//     A comparison of two solvers is only as tight as the sum of their discretisation errors:
+//     against the FEM's Richardson-extrapolated FOS 1.3344 (docs/fos.md, Solution verification)
+//     the standard element is 0.025 high at h = 0.5 m and 0.050 high at h = 1 m, Q9/P1 0.006
+//     high at h = 0.5 m; the corrected onset SPH at dx = 0.5 m is 0.011 low.
 //   - The one-crack slope: SPH FOS within 10 % of Bishop's simplified method (run here, the
 //     project's LEM) — the spread that separates the methods on this slope (docs/fos.md).
 //   - The onset criterion's verdict does not depend on its displacement threshold or its
@@ -35,8 +35,8 @@ namespace {
 
 std::string scene_path(const std::string& name) { return std::string(SLOPE_SCENES) + "/" + name; }
 
-// `setup` (optional) changes the options from the defaults (the creep criterion), e.g.
-// sph::use_arrest_criterion; `overrides` are further scene keys.
+// `setup` (optional) changes the options from the defaults (the onset criterion), e.g.
+// sph::use_creep_criterion; `overrides` are further scene keys.
 nlohmann::json sph_fos(const std::string& file, double dx,
                        const std::function<void(sph::FosOptions&)>& setup = {},
                        const std::vector<std::string>& overrides = {}) {
@@ -76,28 +76,33 @@ std::string resolution(double dx) {
   return r.str();
 }
 
-void check_griffiths_lane(double dx, bool arrest = false) {
-  const nlohmann::json j = sph_fos("griffiths_lane_ex1.toml", dx,
-                                   arrest ? sph::use_arrest_criterion : std::function<void(sph::FosOptions&)>{});
+// `name` names the record; `setup` chooses the criterion (none: the default, onset).
+void check_griffiths_lane(double dx, const std::string& name = "griffiths_lane_ex1_sph",
+                          const std::function<void(sph::FosOptions&)>& setup = {}) {
+  const nlohmann::json j = sph_fos("griffiths_lane_ex1.toml", dx, setup);
   ASSERT_TRUE(j["bracketed"].get<bool>()) << j.value("message", "");
   EXPECT_LE(j["bracket"][1].get<double>() - j["bracket"][0].get<double>(), j["plan"]["tolerance"].get<double>() + 1e-9);
   namespace pub = slope::published;
   std::ostringstream ref;
   ref << "published: " << pub::griffiths_lane_fe_fos.source << " " << pub::griffiths_lane_fe_fos.value << "; "
       << pub::griffiths_lane_bishop_fos.source << " " << pub::griffiths_lane_bishop_fos.value;
-  verification::expect_record({arrest ? "griffiths_lane_ex1_sph_arrest" : "griffiths_lane_ex1_sph", "fos",
-                               j["fos"].get<double>(), "range",
-                               pub::griffiths_lane_fe_low.value - 0.06, pub::griffiths_lane_fe_high.value + 0.03,
-                               ref.str(), resolution(dx), j["wall_time_s"].get<double>()});
+  verification::expect_record({name, "fos", j["fos"].get<double>(), "range", pub::griffiths_lane_fe_low.value - 0.06,
+                               pub::griffiths_lane_fe_high.value + 0.03, ref.str(), resolution(dx),
+                               j["wall_time_s"].get<double>()});
 }
 
 }  // namespace
 
 TEST(FactorOfSafety, GriffithsLaneExample1) { check_griffiths_lane(0.5); }
 
-// The same band for the arrest criterion (docs/fos.md, The arrest criterion): every run with
-// Cundall's local damping until it comes to rest or runs away.
-TEST(FactorOfSafety, GriffithsLaneExample1ArrestCriterion) { check_griffiths_lane(0.5, true); }
+// The same band for the other criteria (docs/fos.md): creep (the default before 2026-12-20:
+// light viscous damping, judged at t_settle) and arrest (onset's runs, failed only on a runaway).
+TEST(FactorOfSafety, GriffithsLaneExample1CreepCriterion) {
+  check_griffiths_lane(0.5, "griffiths_lane_ex1_sph_creep", [](sph::FosOptions& o) { sph::use_creep_criterion(o); });
+}
+TEST(FactorOfSafety, GriffithsLaneExample1ArrestCriterion) {
+  check_griffiths_lane(0.5, "griffiths_lane_ex1_sph_arrest", sph::use_arrest_criterion);
+}
 
 TEST(FactorOfSafetyFull, GriffithsLaneExample1Fine) { check_griffiths_lane(0.25); }
 
@@ -168,13 +173,15 @@ TEST(FactorOfSafety, OneCrackSlopeAgreesWithLimitEquilibrium) {
 #ifdef SLOPE_FEM_BIN
 namespace {
 
-// The FEM reference's FOS of a scene; element_size 0 keeps the scene's own mesh.
-double fem_fos(const std::string& file, double element_size) {
+// The FEM reference's FOS of a scene; element_size 0 keeps the scene's own mesh; `keys` are
+// further scene keys for slope-fem (--set).
+double fem_fos(const std::string& file, double element_size, const std::vector<std::string>& keys = {}) {
   const std::filesystem::path out =
       std::filesystem::temp_directory_path() / ("slope_fem_fos_" + std::to_string(::getpid()));
   std::ostringstream cmd;
   cmd << SLOPE_FEM_BIN << " fos " << scene_path(file) << " --out " << out.string();
   if (element_size > 0) cmd << " --set \"fem.element_size = " << element_size << "\"";
+  for (const std::string& k : keys) cmd << " --set '" << k << "'";
   cmd << " > " << out.string() << ".log 2>&1";
   const int rc = std::system(cmd.str().c_str());
   EXPECT_EQ(rc, 0) << cmd.str();
@@ -190,11 +197,15 @@ double fem_fos(const std::string& file, double element_size) {
 
 }  // namespace
 
+// The FEM with its least-locking element, Q9/P1 (docs/fem_reference.md): at h = 0.5 m it lies
+// 0.006 above the standard element's three-grid extrapolation, where the standard element lies
+// 0.025 above it.
 TEST(FactorOfSafety, SphAgreesWithFemOnGriffithsLane) {
   const double sph = sph_fos("griffiths_lane_ex1.toml", 0.5)["fos"].get<double>();
-  const double fem = fem_fos("griffiths_lane_ex1.toml", 0.5);
+  const double fem =
+      fem_fos("griffiths_lane_ex1.toml", 0.5, {"fem.quadratic = \"lagrange\"", "fem.volumetric_strain = \"cell_linear\""});
   verification::expect_record({"griffiths_lane_ex1_sph_vs_fem", "abs_fos_difference", std::abs(sph - fem), "max", 0,
-                               0.03, "the other solver: FEM reference (h = 0.5 m)", resolution(0.5), 0.0});
+                               0.03, "the other solver: FEM reference (Q9/P1, h = 0.5 m)", resolution(0.5), 0.0});
 }
 
 // Both solvers at the scene's own resolution: SPH dx = 0.04 m, FEM h = 0.05 m. (At h = 0.1 m

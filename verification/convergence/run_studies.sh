@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Grid-convergence studies of the factor of safety (ctest gci_studies, label full): Griffiths &
 # Lane Example 1 and the one-crack slope, SPH and FEM at three resolutions each, GCI per study
-# and the two solvers compared (gci_study.py); the SPH studies with the default (creep)
-# criterion, with the onset criterion (solver name sph_onset) and with the onset criterion and
-# the kernel correction (sph_onset_bl). Writes OUT/<slope>_<solver>.json and
+# and the two solvers compared (gci_study.py); the SPH studies with the defaults (the onset
+# criterion and the kernel correction, solver name sph), with the onset criterion uncorrected
+# (sph_onset_none) and with the creep criterion uncorrected, the defaults before 2026-12-20
+# (sph_creep_none). Writes OUT/<slope>_<solver>.json and
 # OUT/<slope>_<sph variant>_comparison.json; reruns reuse finished runs in OUT/work.
 #   run_studies.sh BUILD_DIR OUT_DIR
-# Exit 1 when a run fails or when, on a slope, the extrapolated FOS of SPH (either criterion) and FEM differ
+# Exit 1 when a run fails or when, on a slope, the extrapolated FOS of an SPH variant and FEM differ
 # by more than 0.02 or by more than their combined uncertainty, or a finer check run falls
 # outside its study's band.
 set -euo pipefail
@@ -16,14 +17,14 @@ build=$(cd "${1:?usage: run_studies.sh BUILD_DIR OUT_DIR}" && pwd)
 out=${2:?usage: run_studies.sh BUILD_DIR OUT_DIR}
 mkdir -p "$out/work"
 py=/usr/bin/python3
-study() {  # slope scene solver values...   (solver sph_onset: SPH with --criterion onset;
-            # sph_onset_bl: the same with sph.kernel_correction = "bonet_lok")
+study() {  # slope scene solver values...   (sph_onset_none: SPH with sph.kernel_correction = "none";
+            # sph_creep_none: the same with --criterion creep)
   local slope=$1 scene=$2 solver=$3; shift 3
   local t0=$SECONDS opt=()
   local exe=$solver
   case $solver in
-    sph_onset) exe=sph; opt=(--option=--criterion=onset) ;;
-    sph_onset_bl) exe=sph; opt=(--option=--criterion=onset --set 'sph.kernel_correction = "bonet_lok"') ;;
+    sph_onset_none) exe=sph; opt=(--set 'sph.kernel_correction = "none"') ;;
+    sph_creep_none) exe=sph; opt=(--option=--criterion=creep --set 'sph.kernel_correction = "none"') ;;
   esac
   "$py" "$here/gci_study.py" --build "$build" --scene "$scenes/$scene" --solver "$exe" "${opt[@]}" --values "$@" \
     --work "$out/work/${slope}_$solver" --out "$out/${slope}_$solver.json" > /dev/null
@@ -46,14 +47,14 @@ study gl griffiths_lane_ex1.toml fem 2.0 1.0 0.5
 # SPH checks its band with a fourth, finer run at dx 0.02 m (2/100).
 study one_crack slope_one_crack.toml sph 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
 study one_crack slope_one_crack.toml fem 0.2 0.1 0.05 --set "strength_reduction.tolerance = 0.01"
-# The same SPH studies under the onset criterion (docs/fos.md, The onset criterion).
-study gl griffiths_lane_ex1.toml sph_onset 0.5 0.25 0.125 "${gl_sph_tol[@]}"
-study one_crack slope_one_crack.toml sph_onset 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
-# And with the kernel correction (docs/fos.md, Smoothing ratio and kernel correction).
-study gl griffiths_lane_ex1.toml sph_onset_bl 0.5 0.25 0.125 "${gl_sph_tol[@]}"
-study one_crack slope_one_crack.toml sph_onset_bl 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
+# The same SPH studies without the kernel correction, under the onset and under the creep
+# criterion (docs/fos.md, The onset criterion; Smoothing ratio and kernel correction).
+for v in sph_onset_none sph_creep_none; do
+  study gl griffiths_lane_ex1.toml $v 0.5 0.25 0.125 "${gl_sph_tol[@]}"
+  study one_crack slope_one_crack.toml $v 0.1 0.0666666666666667 0.0444444444444444 --set "strength_reduction.tolerance = 0.01" --check 0.02
+done
 status=0
-for pair in gl:sph one_crack:sph gl:sph_onset one_crack:sph_onset gl:sph_onset_bl one_crack:sph_onset_bl; do
+for pair in gl:sph one_crack:sph gl:sph_onset_none one_crack:sph_onset_none gl:sph_creep_none one_crack:sph_creep_none; do
   slope=${pair%%:*} sph=${pair#*:}
   "$py" "$here/gci_study.py" --compare "$out/${slope}_$sph.json" "$out/${slope}_fem.json" \
     --out "$out/${slope}_${sph}_comparison.json" > /dev/null
