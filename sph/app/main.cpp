@@ -1,7 +1,7 @@
 // slope-sph: command-line front end of the SPH solver.
 //   slope-sph run SCENE --out DIR [--set key=value ...] [--threads N] [--quiet] [--resume]
 //   slope-sph fos SCENE --out DIR [--set key=value ...] [--parallel N] [--quiet] [--resume] [--warm-start]
-//                 [--criterion onset|arrest|creep|threshold] [--onset-window P] [--onset-peak-fraction F] [--creep-exponent N] [--damping F] [--local-damping A] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
+//                 [--criterion onset|arrest|creep|threshold] [--onset-window P] [--onset-peak-fraction F] [--creep-exponent N] [--damping F] [--local-damping A] [--viscosity A] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
 // Exit codes: 0 done, 2 bad input (one line FILE: KEY: message; also a command-line usage error
 // or an output directory that cannot be created; nothing written), 3 the strength-reduction
 // plan could not bracket the factor of safety, 4 the run diverged, 1 an internal error,
@@ -112,6 +112,12 @@ int run_main(int argc, char** argv) {
                   "Cundall's local damping alpha of the SRF runs, in [0, 0.99] (default: onset, arrest 0.8; creep, "
                   "threshold 0: off)")
       ->check(CLI::Range(0.0, 0.99));
+  double viscosity = 0.0;
+  fos->add_option("--viscosity", viscosity,
+                  "Monaghan's linear artificial viscosity alpha of the SRF runs, in [0, 2] (default: onset, arrest "
+                  "1.0; creep, threshold the scene's sph.viscosity_alpha)")
+      ->check(CLI::Range(0.0, 2.0));  // the time step does not count the viscosity: 4 diverges
+
   bool bisect_only = false;
   fos->add_flag("--equal-spacing", bisect_only,
                 "bisect with equally spaced points (default: placed by the runs' creep exponents)");
@@ -160,6 +166,7 @@ int run_main(int argc, char** argv) {
     else sph::use_creep_criterion(fo, criterion == "threshold" ? sph::FosCriterion::threshold : sph::FosCriterion::creep);
     if (fos->count("--damping") > 0) fo.damping_fraction = damping;
     if (fos->count("--local-damping") > 0) fo.local_damping = local_damping;
+    if (fos->count("--viscosity") > 0) fo.viscosity_alpha = viscosity;
     if (fos->count("--settle-periods") > 0) fo.settle_periods = settle_periods;
     fo.interpolate_search = !bisect_only;
     fo.creep_exponent_fail = creep_exponent;

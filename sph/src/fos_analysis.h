@@ -57,6 +57,12 @@ struct FosOptions {
   double settle_fraction = 0.02;    // threshold: stable when the last window moved less than this * delta_fail
   double damping_fraction = 0.0;    // of critical damping, during the SRF runs (creep: 0.25)
   double local_damping = 0.8;       // Cundall's local damping alpha of the SRF runs (0: off; creep: 0)
+  // Monaghan's linear artificial viscosity of the SRF runs (< 0: the scene's sph.viscosity_alpha;
+  // creep: the scene's). 1.0 damps the 2 dx mode that tension behind the crest makes grow on fine
+  // lattices at h/dx 1.2 (the tensile instability; docs/fos.md, The tensile instability of the
+  // rest state); its viscous stress in the slow slide, ~ alpha c h rho / 8 times the strain
+  // rate, is below a pascal.
+  double viscosity_alpha = 1.0;
   double settle_periods = 160.0;    // t_settle in fundamental periods (creep: 10; onset, arrest: a cap)
   double max_over_settle = 4.0;     // threshold: t_max / t_settle (creep: t_max = t_settle)
   bool interpolate_search = true;   // place bisection points by the runs' creep exponents
@@ -69,12 +75,13 @@ struct FosOptions {
 
 // The onset criterion with its defaults (those of FosOptions): no viscous damping, Cundall's
 // alpha 0.8 (the value of explicit finite-difference codes for static problems), a cap t_settle
-// of 160 periods (every run near the FOS decided before it in the measurements of docs/fos.md);
-// failed as soon as the slope accelerates after its first response.
+// of 160 periods (every run near the FOS decided before it in the measurements of docs/fos.md),
+// artificial viscosity 1.0; failed as soon as the slope accelerates after its first response.
 inline void use_onset_criterion(FosOptions& o) {
   o.criterion = FosCriterion::onset;
   o.damping_fraction = 0.0;
   o.local_damping = 0.8;
+  o.viscosity_alpha = 1.0;
   o.settle_periods = 160.0;
 }
 
@@ -85,11 +92,12 @@ inline void use_arrest_criterion(FosOptions& o) {
 }
 
 // The creep criterion with its defaults: 25 % of critical viscous damping, no local damping,
-// t_settle 10 periods; `threshold` runs the same way.
+// the scene's artificial viscosity, t_settle 10 periods; `threshold` runs the same way.
 inline void use_creep_criterion(FosOptions& o, FosCriterion kind = FosCriterion::creep) {
   o.criterion = kind;
   o.damping_fraction = 0.25;
   o.local_damping = 0.0;
+  o.viscosity_alpha = -1.0;
   o.settle_periods = 10.0;
 }
 
