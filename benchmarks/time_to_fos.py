@@ -42,8 +42,9 @@ SCENES = os.path.join(SRC, "verification", "scenes")
 # The converged FOS of each solver and SPH criterion (fos.json criterion.name; docs/fos.md,
 # section Solution verification) and its source. The threshold and creep values were measured
 # with the uncorrected kernel (the default before 2026-12-20; the "before" variant sets it), the
-# onset value with the corrected one (the default). The one-crack onset FOS has no converged
-# value: no SPH sequence converges there at h/dx 1.2 (docs/fos.md).
+# onset value with the corrected one (the default), before the SRF runs' own viscosity (with it
+# the searches give 1.331-1.333 at dx 0.5, 0.25, 0.125). The one-crack onset FOS has no
+# converged value: no SPH sequence converges there through dx 0.0125 (docs/fos.md).
 CONVERGED = {
     ("griffiths_lane_ex1", "sph", "onset"): (1.3352, "Richardson extrapolation, corrected SPH dx 0.5, 0.25, 0.125 m "
                                                       "at tolerance 0.0025 (GCI study of 2026-12-19, docs/fos.md; band "

@@ -58,9 +58,9 @@ struct FosOptions {
   double damping_fraction = 0.0;    // of critical damping, during the SRF runs (creep: 0.25)
   double local_damping = 0.8;       // Cundall's local damping alpha of the SRF runs (0: off; creep: 0)
   // Monaghan's linear artificial viscosity of the SRF runs (< 0: the scene's sph.viscosity_alpha;
-  // creep: the scene's). 1.0 damps the 2 dx mode that tension behind the crest makes grow on fine
-  // lattices at h/dx 1.2 (the tensile instability; docs/fos.md, The tensile instability of the
-  // rest state); its viscous stress in the slow slide, ~ alpha c h rho / 8 times the strain
+  // creep: the scene's). 1.0 slows the 2 dx mode that tension behind the crest makes grow on
+  // fine lattices at h/dx 1.2 (the tensile instability; docs/fos.md, The tensile instability of
+  // the rest state); its viscous stress in the slow slide, ~ alpha c h rho / 8 times the strain
   // rate, is below a pascal.
   double viscosity_alpha = 1.0;
   double settle_periods = 160.0;    // t_settle in fundamental periods (creep: 10; onset, arrest: a cap)

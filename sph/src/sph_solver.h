@@ -65,7 +65,7 @@ public:
   // taken from the unbalanced force f of every real particle, per component; 0 switches it off.
   void set_local_damping(double alpha) { params_.local_damping = alpha; }
   // Monaghan's linear artificial viscosity alpha of real-real pairs (sph.viscosity_alpha at
-  // setup); the SRF runs raise it to damp the 2 dx tensile-instability mode (docs/fos.md).
+  // setup); the SRF runs raise it to slow the 2 dx tensile-instability mode (docs/fos.md).
   void set_viscosity_alpha(double alpha) { params_.alpha = alpha; }
   // Critical damping of the fundamental vertical mode, 2 omega_1, omega_1 = pi c_p / (2 H).
   double critical_damping() const;

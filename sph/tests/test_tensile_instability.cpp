@@ -12,8 +12,8 @@
 // inflection at q = 2/3, where W'' > 0) drives the mode in tension (T > 0) and restores it in
 // compression. The runs below are those of a strength-reduction run (Cundall's local damping
 // 0.8, no viscous damping) at the stress measured behind the crest of the one-crack slope at
-// SRF 3.37 (sigma_xx about 8 kPa in the top rows, docs/fos.md): the sawtooth grows without
-// bound with the scene's artificial viscosity 0.1 and stays bounded with the SRF runs' 1.0.
+// SRF 3.37 (sigma_xx about 8 kPa in the top rows, docs/fos.md): over 4 periods the sawtooth
+// grows 312-fold with the scene's artificial viscosity 0.1 and 10-fold with the SRF runs' 1.0.
 #include "scene.h"
 #include "sph_solver.h"
 
@@ -97,13 +97,15 @@ TEST(TensileInstability, SawtoothGrowsInTensionWithTheSceneViscosity) {
   EXPECT_GT(g.at4, 2.0 * g.at2);
 }
 
-// Bounded: about 10 times the initial after 2 and after 4 periods (measured 2026-12-20; 5 with
-// alpha 2). Above alpha 3 the explicit step, which does not count the viscosity, is unstable
-// (alpha 4 diverges here): hence the bound of slope-sph fos --viscosity.
-TEST(TensileInstability, SrfRunViscosityBoundsTheSawtoothInTension) {
+// Slowed, not stopped: about 10 times the initial after 2 and after 4 periods, where 0.1 gives
+// 119 and 312; run on, 12, 18 and 47 times after 8, 16 and 32 periods (measured 2026-12-20;
+// alpha 2: 5, 5, 5, 6, 9; alpha 4 diverges, as the time step does not count the viscosity,
+// hence the bound of slope-sph fos --viscosity). What stops the mode is a restoring term:
+// Monaghan's artificial stress (epsilon 0.3 with alpha 0.1: 0.09, 18, 14, 2.6, 0.9) or a
+// first neighbour on the kernel's inflection (h/dx 1.5 with alpha 1: 4.2, 3.6, 3.4, 3.4, 3.3).
+TEST(TensileInstability, SrfRunViscositySlowsTheSawtoothInTension) {
   const Growth g = grown(8e3, 1.0);
   EXPECT_LT(g.at4, 20.0);
-  EXPECT_LT(g.at4, 1.2 * g.at2);
 }
 
 // The control: without the stress the viscosity removes the sawtooth (0.0017 of it after 2
