@@ -117,7 +117,6 @@ int run_main(int argc, char** argv) {
                   "Monaghan's linear artificial viscosity alpha of the SRF runs, in [0, 2] (default: onset, arrest "
                   "1.0; creep, threshold the scene's sph.viscosity_alpha)")
       ->check(CLI::Range(0.0, 2.0));  // the time step does not count the viscosity: 4 diverges
-
   bool bisect_only = false;
   fos->add_flag("--equal-spacing", bisect_only,
                 "bisect with equally spaced points (default: placed by the runs' creep exponents)");

@@ -47,7 +47,7 @@ struct Criterion {
   double period;               // the fundamental period T1 (s)
   double t_settle, t_max, damping;
   double local_damping;  // Cundall's alpha (SphSolver::set_local_damping)
-  double viscosity_alpha;  // artificial viscosity of the SRF runs (< 0: the scene's)
+  double viscosity_alpha;  // artificial viscosity of the SRF runs (the scene's where the option is < 0)
   double onset_window;   // onset criterion: the window of the mean speeds (s)
   double onset_peak_fraction;  // onset criterion: a rise counts from this fraction of the run's peak speed on
 };
@@ -81,7 +81,7 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
   solver.set_strength_reduction(srf);
   solver.set_damping(c.damping);
   solver.set_local_damping(c.local_damping);
-  if (c.viscosity_alpha >= 0.0) solver.set_viscosity_alpha(c.viscosity_alpha);
+  solver.set_viscosity_alpha(c.viscosity_alpha);
   const double t_start = solver.time();
   // The feature point's position (one search of the particles by id per sample).
   auto feature = [&]() {
@@ -294,7 +294,7 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   c.t_max = c.kind == FosCriterion::threshold ? opt.max_over_settle * c.t_settle : c.t_settle;
   c.damping = opt.damping_fraction * geo.critical_damping();
   c.local_damping = opt.local_damping;
-  c.viscosity_alpha = opt.viscosity_alpha;
+  c.viscosity_alpha = opt.viscosity_alpha >= 0.0 ? opt.viscosity_alpha : scene.sph.viscosity_alpha;
   c.onset_window = opt.onset_window_periods * period;
   c.onset_peak_fraction = opt.onset_peak_fraction;
 
@@ -354,7 +354,7 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
                          {"damping_per_s", c.damping},
                          {"damping_fraction_of_critical", opt.damping_fraction},
                          {"local_damping", opt.local_damping},
-                         {"viscosity_alpha", opt.viscosity_alpha >= 0.0 ? opt.viscosity_alpha : scene.sph.viscosity_alpha},
+                         {"viscosity_alpha", c.viscosity_alpha},
                          {"warm_start", opt.warm_start},
                          {"interpolated_search", opt.interpolate_search}});
 
