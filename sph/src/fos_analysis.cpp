@@ -9,6 +9,7 @@
 #include "motion_onset.h"
 #include "mpi_context.h"
 #include "particle_generator.h"
+#include "progress.h"
 #include "sph_solver.h"
 #include "srf_search.h"
 #include "state_io.h"
@@ -71,10 +72,24 @@ struct Start {
   std::shared_ptr<const SphSolver::State> state;
 };
 
+// Wall seconds between the progress lines of an SRF run (several run at once, for up to hours).
+constexpr double kSrfProgressSeconds = 30.0;
+
+// The line of a finished SRF run.
+void print_verdict(const std::string& who, const slope::srm::SrfRun& r) {
+  std::printf("[fos] %sSRF %.4f: %s after %.3f s simulated (E|du|/(gamma H^2) = %.3g), %.1f s wall\n", who.c_str(),
+              r.srf, r.failed ? "failed" : "stable", r.details["simulated_time"].get<double>(),
+              r.normalised_displacement, r.wall_time_s);
+  std::fflush(stdout);
+}
+
 // One SRF run from `start`; the feature point's displacement is measured from its geostatic
 // position (ux0, uy0) whatever the start. `end_state` (optional) receives the final state.
+// `progress_label` (empty: none) heads a progress line every kSrfProgressSeconds; its ETA is
+// to the cap (t_settle, or t_max under the threshold criterion), which an event may end sooner.
 slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, double ux0, double uy0,
-                               double srf, const Criterion& c, SphSolver::State* end_state = nullptr) {
+                               double srf, const Criterion& c, SphSolver::State* end_state = nullptr,
+                               const std::string& progress_label = {}) {
   const auto t0 = clock_type::now();
   SphSolver solver(scene);
   solver.setup();
@@ -106,11 +121,18 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
   std::string verdict, reason;
   double exponent = NAN;
   long steps = 0;
+  const double cap = c.kind == FosCriterion::threshold ? c.t_max : c.t_settle;
+  Progress progress(progress_label, 0.0, cap, progress_label.empty(), scene.sph.progress_every, kSrfProgressSeconds);
   try {
     while (verdict.empty()) {
-      solver.step();
+      const StepDiagnostics diag = solver.step();
       ++steps;
       const double t = solver.time() - t_start;
+      if (progress.due(steps)) {
+        char note[64];
+        std::snprintf(note, sizeof note, "E|du|/(gamma H^2) = %.3g (ETA: to the cap)", history.back()[1]);
+        progress.print(steps, t, diag.dt, diag.vmax, note);
+      }
       if (t < next_sample) continue;
       next_sample += sample;
       const std::array<double, 2> pos = feature();
@@ -433,6 +455,8 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
     run.details["fields"] = name + "/fields.xdmf";
   };
 
+  // Under MPI the lines of a rank's own runs carry its number.
+  const std::string who = ranks > 1 ? "rank " + std::to_string(me) + ": " : "";
   auto run_batch = [&](const std::vector<double>& srfs) {
     std::vector<slope::srm::SrfRun> results(srfs.size());
     std::vector<SphSolver::State> end_states(srfs.size());
@@ -450,11 +474,17 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
     std::vector<std::thread> threads;
     const int inner = ranks > 1 ? std::max(1, rank_threads / std::max<int>(1, mine.size()))
                                 : std::max(1, workers / std::max<int>(1, todo.size()));
+    // Each run reports its progress and its verdict as it goes (every rank its own runs): a
+    // batch waits for its slowest run, which can take hours on a fine lattice.
     for (size_t k : mine)
       threads.emplace_back([&, k]() {
         omp_set_num_threads(inner);
         const bool keep = opt.warm_start || write_fields;
-        results[k] = run_one_srf(scene, start_for(srfs[k]), ux0, uy0, srfs[k], c, keep ? &end_states[k] : nullptr);
+        char label[64] = "";
+        if (!opt.quiet) std::snprintf(label, sizeof label, "%sSRF %.4f", who.c_str(), srfs[k]);
+        results[k] = run_one_srf(scene, start_for(srfs[k]), ux0, uy0, srfs[k], c, keep ? &end_states[k] : nullptr,
+                                 label);
+        if (!opt.quiet) print_verdict(who, results[k]);
       });
     for (auto& t : threads) t.join();
     // After the join, one at a time: HDF5 is not thread-safe, and an error reaches the caller.
@@ -503,11 +533,6 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
                                  : std::make_shared<const SphSolver::State>(unpack_state(bytes))};
       }
     }
-    if (!quiet)
-      for (const auto& r : results)
-        std::printf("[fos] SRF %.4f: %s after %.3f s simulated (E|du|/(gamma H^2) = %.3g), %.1f s wall\n", r.srf,
-                    r.failed ? "failed" : "stable", r.details["simulated_time"].get<double>(),
-                    r.normalised_displacement, r.wall_time_s);
     std::fflush(stdout);
     return results;
   };
