@@ -14,6 +14,15 @@
 //                              interactions.h) over the list and its gradients.
 //   Acceleration/N/threads     compute_acceleration<CubicSpline> (momentum pass, artificial
 //                              viscosity on, artificial stress off) on the same set.
+//   AccelerationArtStress/N/threads
+//                              the same pass with the relative artificial stress (epsilon 0.3,
+//                              slope-sph fos --artificial-stress) and its step's factors
+//                              (ArtificialStressFactors::compute, artificial_stress_factors.h),
+//                              phi0^n cached from the first iteration on, as between two
+//                              builds of a run's list.
+//   AccelerationArtStressCold/N/threads
+//                              the same with phi0^n computed afresh every time (a fresh
+//                              factor object): what the cache saves.
 // A step runs Gradients once, then both passes.
 // Counters: items_per_second = particles per second, ns_per_particle.
 #include "bench_common.h"
@@ -180,6 +189,31 @@ void BM_Acceleration(benchmark::State& st) {
   set_counters(st, n);
 }
 
+// The pass with the relative artificial stress; `cold`: the factors' cache rebuilt every time.
+void acceleration_art_stress(benchmark::State& st, bool cold) {
+  const size_t n = static_cast<size_t>(st.range(0));
+  omp_set_num_threads(static_cast<int>(st.range(1)));
+  PassSet& s = pass_set(n);
+  const sph::CubicSpline kernel(bench::kH);
+  sph::InteractionParams prm = s.prm;
+  prm.art_stress_eps = 0.3;
+  prm.art_stress_relative = true;
+  sph::StressOverRho2 a;
+  a.compute(s.p, prm.art_stress_eps);
+  sph::ArtificialStressFactors warm;
+  for (auto _ : st) {
+    sph::ArtificialStressFactors fresh;
+    sph::ArtificialStressFactors& art = cold ? fresh : warm;
+    art.compute(s.p, *s.list, kernel, prm.dx, prm.art_stress_n, true);
+    sph::compute_acceleration(s.p, *s.list, s.g, art, prm, a);
+    benchmark::DoNotOptimize(s.p.ax.data());
+    benchmark::ClobberMemory();
+  }
+  set_counters(st, n);
+}
+void BM_AccelerationArtStress(benchmark::State& st) { acceleration_art_stress(st, false); }
+void BM_AccelerationArtStressCold(benchmark::State& st) { acceleration_art_stress(st, true); }
+
 void register_all(bool quick) {
   const int reps = quick ? 2 : 3;
   const std::vector<int64_t> dp_sizes = quick ? std::vector<int64_t>{10000}
@@ -198,7 +232,9 @@ void register_all(bool quick) {
   const std::vector<int64_t> sizes =
       quick ? std::vector<int64_t>{1000, 10000} : std::vector<int64_t>{1000, 10000, 100000, 1000000};
   for (auto [name, fn] : {std::pair{"Gradients", BM_Gradients}, std::pair{"Kinematics", BM_Kinematics},
-                          std::pair{"Acceleration", BM_Acceleration}})
+                          std::pair{"Acceleration", BM_Acceleration},
+                          std::pair{"AccelerationArtStress", BM_AccelerationArtStress},
+                          std::pair{"AccelerationArtStressCold", BM_AccelerationArtStressCold}})
     for (int64_t n : sizes)
       for (int64_t t : {1, 2})
         benchmark::RegisterBenchmark(name, fn)
@@ -212,7 +248,7 @@ void register_all(bool quick) {
 
 void print_table(const bench::KeepingReporter& rep) {
   std::printf("\nNeighbour passes, wall ns per particle (mean of repetitions)\n");
-  std::printf("%-13s %9s %10s %10s %8s\n", "pass", "particles", "1 thread", "2 threads", "speedup");
+  std::printf("%-25s %9s %10s %10s %8s\n", "pass", "particles", "1 thread", "2 threads", "speedup");
   for (const auto& [name, r] : rep.results) {
     const size_t at = name.find("/threads:1");
     if (at == std::string::npos) continue;
@@ -223,7 +259,7 @@ void print_table(const bench::KeepingReporter& rep) {
     const std::string n = name.substr(pass.size() + 1, at - pass.size() - 1);
     const double a = r.counters.at("ns_per_particle");
     const double b = r2 ? r2->counters.at("ns_per_particle") : NAN;
-    std::printf("%-13s %9s %10.0f %10.0f %7.2fx\n", pass.c_str(), n.c_str(), a, b, a / b);
+    std::printf("%-25s %9s %10.0f %10.0f %7.2fx\n", pass.c_str(), n.c_str(), a, b, a / b);
   }
 }
 

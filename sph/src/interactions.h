@@ -21,7 +21,8 @@
 // for approaching pairs (v_ij . x_ij < 0), with alpha = prm.alpha_wall when j is a wall dummy
 // (a dashpot at the wall: docs/sph_method.md, Stability at rest), and the Monaghan/Gray artificial stress R (only
 // where a scene asks for it), phi_ij = W(r_ij) / W(dx); in the relative form of the SRF runs
-// (slope-sph fos --artificial-stress) phi_ij^n - phi0_ij^n, phi0_ij = W(|X_i - X_j|) / W(dx).
+// (slope-sph fos --artificial-stress) phi_ij^n - phi0_ij^n, phi0_ij = W(|X_i - X_j|) / W(dx);
+// the step's factors per entry (artificial_stress_factors.h).
 //
 // Kernel-gradient correction (prm.kernel_correction, scene key sph.kernel_correction =
 // "bonet_lok"; kernel_correction.h): pass 1 also forms the moment matrix M_i of every real and
@@ -43,6 +44,7 @@
 // open. The artificial viscosity of approaching pairs stays on in both cases.
 #pragma once
 
+#include "artificial_stress_factors.h"
 #include "cell_list.h"
 #include "kernel_correction.h"
 #include "pair_gradients.h"
@@ -188,19 +190,16 @@ struct StressOverRho2 {
 namespace detail {
 
 // Art: artificial stress on; Repel: Lennard-Jones repulsion of untreated dummies.
-template <bool Corrected, bool Art, bool Repel, typename Kernel>
+template <bool Corrected, bool Art, bool Repel>
 void compute_acceleration(Particles& p, const VerletList& list, const PairGradients& g,
-                          const Kernel& kernel, const InteractionParams& prm,
+                          const ArtificialStressFactors& art, const InteractionParams& prm,
                           const StressOverRho2& A) {
   const size_t n = p.size();
   const bool pf = prm.plastic_factor;
-  const double inv_w_dx = 1.0 / kernel.W(prm.dx);
   const double h = prm.h, eta2 = 0.01 * h * h;
   const double alpha_c = -prm.alpha * prm.sound_speed, beta = prm.beta;
   const double alpha_wall_c = -prm.alpha_wall * prm.sound_speed;
-  const double art_n = prm.art_stress_n;
-  const bool art_rel = prm.art_stress_relative;
-  const double *x0 = p.x0.data(), *y0 = p.y0.data();
+  const double* art_f = art.f.data();
   const double rep_D = prm.repulsion_D, rep_r0 = prm.repulsion_r0;
   const uint32_t* nb = list.neighbours();
   const double *gx = g.gx.data(), *gy = g.gy.data();
@@ -215,7 +214,6 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
     for (size_t i = first; i < last; ++i) {
       if (kd[i] != Kind::real) continue;
       const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], rhoi = rho[i];
-      const double x0i = x0[i], y0i = y0[i];
       const double axx = Axx[i], ayy = Ayy[i], axy = Axy[i];
       const bool plastic_i = pf && cr[i];
       const bool comp_i = comp[i];
@@ -257,13 +255,7 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
           txy = ex * (axy + Axy[j]);
         }
         if constexpr (Art) {
-          const double phi = kernel.W(std::sqrt(r2)) * inv_w_dx;
-          double fn = std::pow(phi, art_n);
-          if (art_rel) {
-            const double r0x = x0i - x0[j], r0y = y0i - y0[j];
-            const double phi0 = kernel.W(std::sqrt(r0x * r0x + r0y * r0y)) * inv_w_dx;
-            fn = kd[j] == Kind::ghost ? 0.0 : fn - std::pow(phi0, art_n);
-          }
+          const double fn = art_f[k];
           txx += fn * (rixx + Rxx[j]);
           tyy += fn * (riyy + Ryy[j]);
           txy += fn * (rixy + Rxy[j]);
@@ -312,41 +304,53 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
   });
 }
 
-template <bool Corrected, bool Art, typename Kernel>
+template <bool Corrected, bool Art>
 void compute_acceleration_repel(Particles& p, const VerletList& list, const PairGradients& g,
-                                const Kernel& kernel, const InteractionParams& prm,
+                                const ArtificialStressFactors& art, const InteractionParams& prm,
                                 const StressOverRho2& A) {
   if (prm.wall_repulsion)
-    compute_acceleration<Corrected, Art, true>(p, list, g, kernel, prm, A);
+    compute_acceleration<Corrected, Art, true>(p, list, g, art, prm, A);
   else
-    compute_acceleration<Corrected, Art, false>(p, list, g, kernel, prm, A);
+    compute_acceleration<Corrected, Art, false>(p, list, g, art, prm, A);
 }
 
-template <bool Corrected, typename Kernel>
+template <bool Corrected>
 void compute_acceleration_art(Particles& p, const VerletList& list, const PairGradients& g,
-                              const Kernel& kernel, const InteractionParams& prm,
+                              const ArtificialStressFactors& art, const InteractionParams& prm,
                               const StressOverRho2& A) {
   if (!A.rxx.empty())
-    compute_acceleration_repel<Corrected, true>(p, list, g, kernel, prm, A);
+    compute_acceleration_repel<Corrected, true>(p, list, g, art, prm, A);
   else
-    compute_acceleration_repel<Corrected, false>(p, list, g, kernel, prm, A);
+    compute_acceleration_repel<Corrected, false>(p, list, g, art, prm, A);
 }
 
 }  // namespace detail
 
-// Pass 2, over the rows of `list` with the step's gradients `g`. With prm.kernel_correction
-// the C of every particle must be set (compute_kinematics, then FreeSlipGhosts::refresh for
-// the ghosts) before A is computed with `corrected`.
+// Pass 2, over the rows of `list` with the step's gradients `g` and, where A carries an
+// artificial stress, the step's factors `art` (computed for prm's form). With
+// prm.kernel_correction the C of every particle must be set (compute_kinematics, then
+// FreeSlipGhosts::refresh for the ghosts) before A is computed with `corrected`.
+inline void compute_acceleration(Particles& p, const VerletList& list, const PairGradients& g,
+                                 const ArtificialStressFactors& art, const InteractionParams& prm,
+                                 const StressOverRho2& A) {
+  if (prm.kernel_correction && A.sxx.size() != p.size())
+    throw std::logic_error("compute_acceleration: StressOverRho2 computed without the correction");
+  if (!A.rxx.empty() && art.f.size() != list.entries())
+    throw std::logic_error("compute_acceleration: artificial stress without its factors");
+  if (prm.kernel_correction)
+    detail::compute_acceleration_art<true>(p, list, g, art, prm, A);
+  else
+    detail::compute_acceleration_art<false>(p, list, g, art, prm, A);
+}
+
+// The same with the factors computed here (tests, benchmarks: no cache across steps).
 template <typename Kernel>
 void compute_acceleration(Particles& p, const VerletList& list, const PairGradients& g,
                           const Kernel& kernel, const InteractionParams& prm,
                           const StressOverRho2& A) {
-  if (prm.kernel_correction && A.sxx.size() != p.size())
-    throw std::logic_error("compute_acceleration: StressOverRho2 computed without the correction");
-  if (prm.kernel_correction)
-    detail::compute_acceleration_art<true>(p, list, g, kernel, prm, A);
-  else
-    detail::compute_acceleration_art<false>(p, list, g, kernel, prm, A);
+  ArtificialStressFactors art;
+  if (!A.rxx.empty()) art.compute(p, list, kernel, prm.dx, prm.art_stress_n, prm.art_stress_relative);
+  compute_acceleration(p, list, g, art, prm, A);
 }
 
 // The same passes with the neighbours found on a cell list (tests, one-pass benchmarks): a

@@ -239,7 +239,9 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
   // 5. momentum
   stress_over_rho2_.compute(p_, params_.art_stress_eps, params_.kernel_correction,
                             verlet_->step_work());
-  compute_acceleration(p_, *verlet_, gradients_, kernel, params_, stress_over_rho2_);
+  if (!stress_over_rho2_.rxx.empty())
+    art_factors_.compute(p_, *verlet_, kernel, params_.dx, params_.art_stress_n, params_.art_stress_relative);
+  compute_acceleration(p_, *verlet_, gradients_, art_factors_, params_, stress_over_rho2_);
   if (!body_x_.empty()) add_body_force();
   // 6. integrate (symplectic Euler: kick with the new stress, then drift)
   const size_t n = p_.size();

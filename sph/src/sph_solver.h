@@ -145,6 +145,7 @@ private:
   std::optional<FreeSlipGhosts> ghosts_;
   std::optional<VerletList> verlet_;
   PairGradients gradients_;
+  ArtificialStressFactors art_factors_;  // the artificial stress's per-entry factors (when on)
   ThreadGovernor governor_;
   bool all_dummies_ = false;
   InteractionParams params_;
