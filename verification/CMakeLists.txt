@@ -118,6 +118,13 @@ add_test(NAME fos_fields
                  --criterion onset)
 set_tests_properties(fos_fields PROPERTIES LABELS "quick;cli" TIMEOUT 300)
 
+# Every SRF run reports as it goes: progress lines and one verdict line each, matching fos.json
+# (Griffiths & Lane at dx = 1 m, a few seconds).
+add_test(NAME fos_progress
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/fos_progress.py $<TARGET_FILE:slope-sph>
+                 ${SLOPE_SCENES}/griffiths_lane_ex1.toml ${CMAKE_CURRENT_BINARY_DIR}/fos_progress --set "sph.dx = 1.0")
+set_tests_properties(fos_progress PROPERTIES LABELS "quick;cli" TIMEOUT 300)
+
 # The factor-of-safety search over 2 MPI ranks gives the single-process fos.json (Griffiths &
 # Lane at dx = 1 m, about 15 s).
 if(SLOPE_HAVE_MPI AND MPIEXEC_EXECUTABLE)
