@@ -55,7 +55,6 @@ struct ArtificialStressFactors {
         for (uint32_t k = list.mirror_begin(i), e = list.end(i); k < e; ++k) f[k] = f[partner[k]];
     });
   }
-  size_t bytes() const { return 8 * (f.capacity() + phi0n_.capacity()); }
 
 private:
   // fn(i, k, j) for the entries k of the real rows i that are not mirrors (neighbour j).

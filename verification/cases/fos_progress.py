@@ -21,7 +21,7 @@ import subprocess
 import sys
 
 EVERY = 200
-PROGRESS = re.compile(r"^\[SRF (\d+\.\d{4})\] step +(\d+) +t = +([0-9.]+) s +dt = \S+ s +vmax = \S+ m/s +"
+PROGRESS = re.compile(r"^\[SRF (\d+\.\d{4})\] step +(\d+) +t = +[0-9.]+ s +dt = \S+ s +vmax = \S+ m/s +"
                       r"[0-9.]+% +ETA \d+ s +E\|du\|/\(gamma H\^2\) = \S+")
 VERDICT = re.compile(r"^\[fos\] SRF (\d+\.\d{4}): (stable|failed) after ([0-9.]+) s simulated")
 
@@ -68,9 +68,9 @@ def main():
             if srf in verdict_at:
                 fail(f"SRF {srf}: progress line after its verdict: {line}")
             steps = progress.setdefault(srf, [])
-            if steps and step <= steps[-1][0]:
-                fail(f"SRF {srf}: steps do not rise: {steps[-1][0]} then {step}")
-            steps.append((step, n))
+            if steps and step <= steps[-1]:
+                fail(f"SRF {srf}: steps do not rise: {steps[-1]} then {step}")
+            steps.append(step)
     missing = sorted(set(runs) - set(verdict_at))
     if missing:
         fail(f"no verdict line for SRF {missing}")
