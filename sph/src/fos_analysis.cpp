@@ -229,8 +229,50 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
   return run;
 }
 
-// fos_runs.json: the finished SRF runs, losslessly (encode_run), for --resume.
-constexpr const char* kRunsSchema = "slope-sph-fos-runs/1";
+// fos_runs.json: the finished SRF runs, losslessly (encode_run), for --resume, with the settings
+// they were made under (run_settings): a run is replayed only under the same settings.
+constexpr const char* kRunsSchema = "slope-sph-fos-runs/2";
+
+// What a scene gives an SRF run besides its SRF: geometry, material and the SPH settings that
+// enter a step or the geostatic stage (not the outputs, progress or checkpoints of `run`).
+nlohmann::json scene_settings(const slope::Scene& s) {
+  auto vec = [](const slope::Vec2& v) { return nlohmann::json::array({v[0], v[1]}); };
+  nlohmann::json polygon = nlohmann::json::array(), cracks = nlohmann::json::array(),
+                 walls = nlohmann::json::array();
+  for (const slope::Vec2& v : s.polygon) polygon.push_back(vec(v));
+  for (const slope::Crack& c : s.cracks) cracks.push_back({vec(c.a), vec(c.b), c.width});
+  for (const slope::Wall& w : s.walls)
+    walls.push_back({static_cast<int>(w.type), vec(w.a), vec(w.b), w.extend_a, w.extend_b});
+  const slope::Material& m = s.material;
+  const slope::SphSettings& p = s.sph;
+  return {{"geometry", {{"polygon", polygon}, {"cracks", cracks}, {"walls", walls}, {"gravity", vec(s.gravity)},
+                        {"plane", static_cast<int>(s.plane)}, {"feature_point", vec(s.feature_point)}}},
+          {"material", {{"model", static_cast<int>(m.model)}, {"density", m.density},
+                        {"youngs_modulus", m.youngs_modulus}, {"poisson_ratio", m.poisson_ratio},
+                        {"cohesion", m.cohesion}, {"friction_angle", m.friction_angle},
+                        {"dilatancy_angle", m.dilatancy_angle}, {"fit", static_cast<int>(m.fit)}}},
+          {"sph", {{"dx", p.dx}, {"h_over_dx", p.h_over_dx}, {"kernel", static_cast<int>(p.kernel)},
+                   {"kernel_correction", static_cast<int>(p.kernel_correction)}, {"cfl", p.cfl},
+                   {"viscosity_alpha", p.viscosity_alpha}, {"viscosity_beta", p.viscosity_beta},
+                   {"wall_viscosity_alpha", p.wall_viscosity_alpha}, {"artificial_stress", p.artificial_stress},
+                   {"plastic_factor", p.plastic_factor}, {"plastic_factor_strain", p.plastic_factor_strain},
+                   {"boundary", static_cast<int>(p.boundary)}, {"crack_faces", static_cast<int>(p.crack_faces)},
+                   {"ghost_range", p.ghost_range}, {"geostatic_time", p.geostatic_time}, {"damping", p.damping}}}};
+}
+
+// The settings of a search's runs: the scene's, the criterion's (less the search's own
+// interpolated_search, which picks SRFs but changes no run) and the resolution.
+nlohmann::json run_settings(const slope::Scene& scene, const slope::srm::SolverInfo& info) {
+  nlohmann::json criterion = info.criterion;
+  criterion.erase("interpolated_search");
+  return {{"scene", scene_settings(scene)}, {"criterion", criterion}, {"resolution", info.resolution}};
+}
+
+// The first key of `kept` that differs from `now`, as a JSON pointer ("/criterion/delta_fail").
+std::string first_difference(const nlohmann::json& kept, const nlohmann::json& now) {
+  const nlohmann::json patch = nlohmann::json::diff(kept, now);
+  return patch.empty() ? std::string() : patch.front().value("path", std::string("/"));
+}
 
 std::vector<char> read_bytes(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
@@ -268,7 +310,21 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   const std::string runs_path = opt.out_dir.empty() ? std::string() : opt.out_dir + "/fos_runs.json";
   if (root) {
     bool restored = false;
-    if (opt.resume && !geo_path.empty()) {
+    // A folder whose runs were made with other scene settings keeps a geostatic state of
+    // that scene: it is not reused either.
+    bool same_scene = true;
+    if (opt.resume && !runs_path.empty()) {
+      const std::vector<char> kept = read_bytes(runs_path);
+      const nlohmann::json j = nlohmann::json::parse(kept.begin(), kept.end(), nullptr, false);
+      if (!kept.empty() && !j.is_discarded() && j.is_object() && j.contains("settings") &&
+          j["settings"].is_object() && j["settings"].contains("scene") &&
+          j["settings"]["scene"] != scene_settings(scene)) {
+        same_scene = false;
+        std::fprintf(stderr, "slope-sph: warning: %s: made with other scene settings (%s); running the geostatic stage\n",
+                     runs_path.c_str(), ("/scene" + first_difference(j["settings"]["scene"], scene_settings(scene))).c_str());
+      }
+    }
+    if (opt.resume && same_scene && !geo_path.empty()) {
       const std::vector<char> bytes = read_bytes(geo_path);
       if (!bytes.empty()) {
         try {
@@ -393,6 +449,7 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   // --resume: the runs already finished (fos_runs.json, read on rank 0 and handed to all),
   // replayed by SRF (bit for bit) instead of run again.
   std::vector<slope::srm::SrfRun> finished;
+  const nlohmann::json settings = run_settings(scene, info);
   if (opt.resume) {
     std::vector<char> bytes;
     if (root && !runs_path.empty()) bytes = read_bytes(runs_path);
@@ -402,6 +459,8 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
         const nlohmann::json j = nlohmann::json::parse(bytes.begin(), bytes.end());
         if (j.at("schema") != kRunsSchema || j.at("scene") != scene.name)
           throw std::runtime_error("another schema or scene");
+        if (j.at("settings") != settings)
+          throw std::runtime_error("made with other settings (" + first_difference(j.at("settings"), settings) + ")");
         for (const auto& r : j.at("runs")) finished.push_back(slope::srm::decode_run(r));
       } catch (const std::exception& e) {
         finished.clear();
@@ -537,7 +596,8 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
     return results;
   };
   auto write_runs = [&](const std::vector<slope::srm::SrfRun>& runs) {
-    nlohmann::json j = {{"schema", kRunsSchema}, {"scene", scene.name}, {"runs", nlohmann::json::array()}};
+    nlohmann::json j = {
+        {"schema", kRunsSchema}, {"scene", scene.name}, {"settings", settings}, {"runs", nlohmann::json::array()}};
     for (const auto& r : runs) j["runs"].push_back(slope::srm::encode_run(r));
     slope::srm::write_json_atomically(runs_path, j);
   };

@@ -4,7 +4,10 @@ Runs `slope-sph fos SCENE` once to the end (the reference), then, in a second di
 the reference's fos_runs.json cut to its first few runs (what a run killed after those batches
 leaves) and no geostatic state, `fos --resume`: it must replay the kept runs (not run them) and
 write a fos.json equal to the reference's in every field but wall times (numbers bit for bit as
-parsed doubles). A third `--resume` in the reference directory runs no SRF at all.
+parsed doubles). A third `--resume` in the reference directory runs no SRF at all. Then the settings: a copy of
+the reference resumed with another criterion option (--delta-fail) must replay no run (it keeps
+the geostatic state), and one resumed with another scene key (sph.cfl) must reuse neither the
+runs nor the geostatic state, each saying which setting differs.
 Usage: fos_resume.py SLOPE_SPH SCENE WORK_DIR [--set KEY=VALUE ...]
 """
 import json
@@ -66,6 +69,21 @@ def main():
         print("FAIL: " + "; ".join(d[:10]))
         return 1
     print(f"fos.json equal; a resume of the finished search replays all {n} runs in {wall:.1f} s")
+    # Resumed under other settings: the kept runs are not theirs.
+    for flags, differing, keeps_geostatic in ((["--delta-fail", "4.5"], "/criterion/delta_fail", True),
+                                              (["--set", "sph.cfl = 0.25"], "/scene/sph/cfl", False)):
+        other = os.path.join(work, "other_" + flags[-1].split()[0])
+        shutil.copytree(ref, other)
+        p = subprocess.run(base + ["--out", other, "--resume"] + flags, capture_output=True, text=True)
+        replayed = p.stdout.count("finished before, replayed")
+        geo = "geostatic state from" in p.stdout
+        said = f"made with other settings ({differing})" in p.stderr or \
+            f"made with other scene settings ({differing})" in p.stderr
+        print(f"resumed with {' '.join(flags)}: exit {p.returncode}, {replayed} replayed, geostatic reused: {geo}, "
+              f"warning names {differing}: {said}")
+        if p.returncode != 0 or replayed != 0 or geo != keeps_geostatic or not said:
+            print(f"FAIL: a resume under other settings ({' '.join(flags)}) reused what it should not:\n{p.stderr}")
+            return 1
     return 0
 
 
