@@ -86,15 +86,18 @@ set_tests_properties(kill_during_output PROPERTIES LABELS "quick;cli" TIMEOUT 30
 # The same for a factor-of-safety search (one SRF run at a time, Griffiths & Lane at dx = 1 m,
 # 31 crash points): killed at 16 of them, `fos --resume` replays every run the kill left
 # finished and writes the uninterrupted search's fos.json; with --warm-start too. About 20 s each.
+# Without the SRF runs' artificial stress: what they test is the resume, and with the term the
+# runs near the FOS slide for up to 150 periods, which made each test ten times longer.
 add_test(NAME kill_during_fos
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/kill_during_fos.py $<TARGET_FILE:slope-sph>
                  $<TARGET_FILE:kill_at_write> ${SLOPE_SCENES}/griffiths_lane_ex1.toml
-                 ${CMAKE_CURRENT_BINARY_DIR}/kill_during_fos 16 --set "sph.dx = 1.0")
+                 ${CMAKE_CURRENT_BINARY_DIR}/kill_during_fos 16 --set "sph.dx = 1.0" --artificial-stress 0)
 set_tests_properties(kill_during_fos PROPERTIES LABELS "quick;cli" TIMEOUT 300)
 add_test(NAME kill_during_fos_warm_start
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/kill_during_fos.py $<TARGET_FILE:slope-sph>
                  $<TARGET_FILE:kill_at_write> ${SLOPE_SCENES}/griffiths_lane_ex1.toml
-                 ${CMAKE_CURRENT_BINARY_DIR}/kill_during_fos_warm_start 16 --set "sph.dx = 1.0" --warm-start)
+                 ${CMAKE_CURRENT_BINARY_DIR}/kill_during_fos_warm_start 16 --set "sph.dx = 1.0" --warm-start
+                 --artificial-stress 0)
 set_tests_properties(kill_during_fos_warm_start PROPERTIES LABELS "quick;cli" TIMEOUT 300)
 
 # `slope-sph fos --resume` replays the SRF runs of fos_runs.json and writes the same fos.json

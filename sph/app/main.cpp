@@ -120,7 +120,8 @@ int run_main(int argc, char** argv) {
   double artificial_stress = 0.0;
   fos->add_option("--artificial-stress", artificial_stress,
                   "artificial stress epsilon of the SRF runs in the relative form (zero on the reference lattice), "
-                  "in [0, 1] (default: the scene's sph.artificial_stress, Gray's form)")
+                  "in [0, 1], 0: off (default: onset, arrest 0.3; creep, threshold the scene's sph.artificial_stress, "
+                  "Gray's form)")
       ->check(CLI::Range(0.0, 1.0));
   bool bisect_only = false;
   fos->add_flag("--equal-spacing", bisect_only,

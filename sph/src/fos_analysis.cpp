@@ -17,9 +17,11 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -75,6 +77,28 @@ struct Start {
 // Wall seconds between the progress lines of an SRF run (several run at once, for up to hours).
 constexpr double kSrfProgressSeconds = 30.0;
 
+// The threads of a batch's runs that have finished, for the runs still going, which take them
+// into their own teams between steps: a batch waits for its slowest run, and near the FOS a
+// stable run can take ten times as long as the failed one beside it. The results do not depend
+// on the team (parallel.h), so only the wall time changes. SLOPE_SHARE_THREADS=0 in the
+// environment keeps every run on the team it started with (for measurements).
+class SpareThreads {
+public:
+  SpareThreads() {
+    const char* env = std::getenv("SLOPE_SHARE_THREADS");
+    enabled_ = env == nullptr || std::string(env) != "0";
+  }
+  void give(int n) {
+    if (enabled_) spare_.fetch_add(n);
+  }
+  // Every spare thread (0 when none), for the caller's team.
+  int take() { return spare_.load(std::memory_order_relaxed) > 0 ? spare_.exchange(0) : 0; }
+
+private:
+  bool enabled_ = true;
+  std::atomic<int> spare_{0};
+};
+
 // The line of a finished SRF run.
 void print_verdict(const std::string& who, const slope::srm::SrfRun& r) {
   std::printf("[fos] %sSRF %.4f: %s after %.3f s simulated (E|du|/(gamma H^2) = %.3g), %.1f s wall\n", who.c_str(),
@@ -89,7 +113,7 @@ void print_verdict(const std::string& who, const slope::srm::SrfRun& r) {
 // to the cap (t_settle, or t_max under the threshold criterion), which an event may end sooner.
 slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, double ux0, double uy0,
                                double srf, const Criterion& c, SphSolver::State* end_state = nullptr,
-                               const std::string& progress_label = {}) {
+                               const std::string& progress_label = {}, SpareThreads* spare = nullptr) {
   const auto t0 = clock_type::now();
   SphSolver solver(scene);
   solver.setup();
@@ -127,6 +151,8 @@ slope::srm::SrfRun run_one_srf(const slope::Scene& scene, const Start& start, do
     while (verdict.empty()) {
       const StepDiagnostics diag = solver.step();
       ++steps;
+      if (spare)
+        if (const int more = spare->take(); more > 0) omp_set_num_threads(omp_get_max_threads() + more);
       const double t = solver.time() - t_start;
       if (progress.due(steps)) {
         char note[64];
@@ -531,6 +557,7 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
     std::vector<size_t> mine;
     for (size_t i = me; i < todo.size(); i += ranks) mine.push_back(todo[i]);
     std::vector<std::thread> threads;
+    SpareThreads spare;
     const int inner = ranks > 1 ? std::max(1, rank_threads / std::max<int>(1, mine.size()))
                                 : std::max(1, workers / std::max<int>(1, todo.size()));
     // Each run reports its progress and its verdict as it goes (every rank its own runs): a
@@ -542,7 +569,11 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
         char label[64] = "";
         if (!opt.quiet) std::snprintf(label, sizeof label, "%sSRF %.4f", who.c_str(), srfs[k]);
         results[k] = run_one_srf(scene, start_for(srfs[k]), ux0, uy0, srfs[k], c, keep ? &end_states[k] : nullptr,
-                                 label);
+                                 label, &spare);
+        // The team it ended with (its own and those it took), recorded and handed on.
+        const int team = omp_get_max_threads();
+        results[k].details["threads_at_end"] = team;
+        spare.give(team);
         if (!opt.quiet) print_verdict(who, results[k]);
       });
     for (auto& t : threads) t.join();

@@ -64,9 +64,10 @@ struct FosOptions {
   // rate, is below a pascal.
   double viscosity_alpha = 1.0;
   // Artificial stress epsilon of the SRF runs in the relative form (interactions.h: zero on the
-  // reference lattice, a restoring term against the 2 dx mode); < 0: the scene's
-  // sph.artificial_stress in Gray's form (default, 0 in the scenes: off).
-  double artificial_stress = -1.0;
+  // reference lattice, a restoring term against the 2 dx mode, which without it regrows near
+  // the FOS on the finest lattices; docs/fos.md, The relative artificial stress); 0: off;
+  // < 0: the scene's sph.artificial_stress in Gray's form (creep, threshold).
+  double artificial_stress = 0.3;
   double settle_periods = 160.0;    // t_settle in fundamental periods (creep: 10; onset, arrest: a cap)
   double max_over_settle = 4.0;     // threshold: t_max / t_settle (creep: t_max = t_settle)
   bool interpolate_search = true;   // place bisection points by the runs' creep exponents
@@ -79,13 +80,15 @@ struct FosOptions {
 
 // The onset criterion with its defaults (those of FosOptions): no viscous damping, Cundall's
 // alpha 0.8 (the value of explicit finite-difference codes for static problems), a cap t_settle
-// of 160 periods (every run near the FOS decided before it in the measurements of docs/fos.md),
-// artificial viscosity 1.0; failed as soon as the slope accelerates after its first response.
+// of 160 periods (most runs are decided by an event well before it; docs/fos.md), artificial
+// viscosity 1.0 and the relative artificial stress 0.3; failed as soon as the slope
+// accelerates after its first response.
 inline void use_onset_criterion(FosOptions& o) {
   o.criterion = FosCriterion::onset;
   o.damping_fraction = 0.0;
   o.local_damping = 0.8;
   o.viscosity_alpha = 1.0;
+  o.artificial_stress = 0.3;
   o.settle_periods = 160.0;
 }
 
@@ -96,12 +99,14 @@ inline void use_arrest_criterion(FosOptions& o) {
 }
 
 // The creep criterion with its defaults: 25 % of critical viscous damping, no local damping,
-// the scene's artificial viscosity, t_settle 10 periods; `threshold` runs the same way.
+// the scene's artificial viscosity and artificial stress, t_settle 10 periods; `threshold` runs
+// the same way.
 inline void use_creep_criterion(FosOptions& o, FosCriterion kind = FosCriterion::creep) {
   o.criterion = kind;
   o.damping_fraction = 0.25;
   o.local_damping = 0.0;
   o.viscosity_alpha = -1.0;
+  o.artificial_stress = -1.0;
   o.settle_periods = 10.0;
 }
 

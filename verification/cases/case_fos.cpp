@@ -28,6 +28,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -36,7 +37,9 @@ namespace {
 std::string scene_path(const std::string& name) { return std::string(SLOPE_SCENES) + "/" + name; }
 
 // `setup` (optional) changes the options from the defaults (the onset criterion), e.g.
-// sph::use_creep_criterion; `overrides` are further scene keys.
+// sph::use_creep_criterion; `overrides` are further scene keys. A search with the default
+// options runs once per scene and keys: the search is deterministic (ctest fos_resume), and
+// three tests below judge the same default search of Griffiths & Lane.
 nlohmann::json sph_fos(const std::string& file, double dx,
                        const std::function<void(sph::FosOptions&)>& setup = {},
                        const std::vector<std::string>& overrides = {}) {
@@ -44,6 +47,15 @@ nlohmann::json sph_fos(const std::string& file, double dx,
   d << "sph.dx = " << dx;
   std::vector<std::string> keys{d.str()};
   keys.insert(keys.end(), overrides.begin(), overrides.end());
+  static std::map<std::vector<std::string>, nlohmann::json> default_searches;
+  std::vector<std::string> memo_key{file};
+  memo_key.insert(memo_key.end(), keys.begin(), keys.end());
+  if (!setup)
+    if (const auto it = default_searches.find(memo_key); it != default_searches.end()) {
+      std::printf("SPH %s at dx = %g: FOS %s, the default search above\n", file.c_str(), dx,
+                  it->second["fos"].dump().c_str());
+      return it->second;
+    }
   const slope::Scene scene = slope::read_scene(scene_path(file), keys);
   sph::FosOptions opt;
   opt.quiet = true;
@@ -57,6 +69,7 @@ nlohmann::json sph_fos(const std::string& file, double dx,
               det["geostatic"]["wall_time_s"].get<double>(),
               det["savings"]["early_stop_simulated_time_s"].get<double>(),
               det["savings"]["early_stop_wall_time_s_estimate"].get<double>());
+  if (!setup) default_searches[memo_key] = j;
   return j;
 }
 
@@ -122,11 +135,15 @@ void check_onset_sensitivity(const std::string& file, const std::string& name, d
                    },
                    overrides);
   };
-  const nlohmann::json base = fos([](sph::FosOptions&) {});
+  const nlohmann::json base = sph_fos(file, dx, {}, overrides);  // the defaults are the onset criterion's
   ASSERT_TRUE(base["bracketed"].get<bool>()) << base.value("message", "");
   const double f0 = base["fos"].get<double>(), tol = base["plan"]["tolerance"].get<double>();
-  sph::FosOptions defaults;
+  sph::FosOptions defaults, plain;
   sph::use_onset_criterion(defaults);
+  ASSERT_TRUE(plain.criterion == defaults.criterion && plain.damping_fraction == defaults.damping_fraction &&
+              plain.local_damping == defaults.local_damping && plain.viscosity_alpha == defaults.viscosity_alpha &&
+              plain.artificial_stress == defaults.artificial_stress && plain.settle_periods == defaults.settle_periods)
+      << "FosOptions' defaults are no longer the onset criterion's: the base search is not the default one";
   const double delta0 = defaults.delta_fail, cap0 = defaults.settle_periods;
   struct Variant {
     const char* metric;

@@ -1,8 +1,8 @@
 """Comparing two fos.json files field by field, for the tests that must reproduce a search
 (MPI ranks, resume): numbers compared as parsed doubles (bit for bit), the fields that measure
-the machine (wall times) or the launch (MPI ranks) left out."""
+the machine (wall times, the threads a run ended with) or the launch (MPI ranks) left out."""
 
-MACHINE_KEYS = {"wall_time_s", "mpi_ranks", "early_stop_wall_time_s_estimate",
+MACHINE_KEYS = {"wall_time_s", "mpi_ranks", "threads_at_end", "early_stop_wall_time_s_estimate",
                 "geostatic_reuse_wall_time_s", "srf_runs_wall_time_s"}
 
 

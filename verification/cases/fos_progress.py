@@ -10,7 +10,10 @@ The search runs two SRF runs at a time with a progress line every 200 steps
 2. progress lines "[SRF <srf>] step N  t = ...  dt = ...  vmax = ...  ETA ...  E|du|/(gamma H^2) = ..."
    name only SRF values of fos.json, their steps are multiples of 200 and rise within each run,
    and every run longer than 200 steps has at least one;
-3. each run's verdict line comes after its last progress line.
+3. each run's verdict line comes after its last progress line;
+4. a finished run hands its thread to the run of its batch still going (fos.json
+   `threads_at_end`): of each batch, the run whose verdict line comes first ended with its own
+   thread, and at least one run of the search ended with two.
 Prints what it counted; exits 1 on the first mismatch.
 """
 import json
@@ -41,7 +44,8 @@ def main():
     if p.returncode != 0:
         fail(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()}")
     with open(os.path.join(out, "fos.json")) as f:
-        runs = {f"{r['srf']:.4f}": r for r in json.load(f)["runs"]}
+        in_order = json.load(f)["runs"]
+    runs = {f"{r['srf']:.4f}": r for r in in_order}
     lines = p.stdout.splitlines()
     verdict_at, progress = {}, {}
     for n, line in enumerate(lines):
@@ -77,8 +81,17 @@ def main():
     for srf, r in runs.items():
         if r["steps"] > EVERY and srf not in progress:
             fail(f"SRF {srf}: {r['steps']} steps and no progress line")
+    # The batches: the runs of fos.json two by two, in the order run.
+    for a, b in zip(in_order[0::2], in_order[1::2]):
+        ka, kb = f"{a['srf']:.4f}", f"{b['srf']:.4f}"
+        first = a if verdict_at[ka] < verdict_at[kb] else b
+        if first["threads_at_end"] != 1:
+            fail(f"SRF {first['srf']:.4f} finished first in its batch, yet ended with {first['threads_at_end']} threads")
+    took = [f"{r['srf']:.4f}" for r in in_order if r["threads_at_end"] == 2]
+    if not took:
+        fail("no run took the thread of a finished run beside it")
     print(f"{len(runs)} SRF runs, one verdict line each; {sum(len(v) for v in progress.values())} progress lines "
-          f"over {len(progress)} runs")
+          f"over {len(progress)} runs; {len(took)} runs ended with the thread of the run beside them")
 
 
 if __name__ == "__main__":

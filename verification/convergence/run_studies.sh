@@ -2,9 +2,9 @@
 # Grid-convergence studies of the factor of safety (ctest gci_studies, label full): Griffiths &
 # Lane Example 1 and the one-crack slope, SPH and FEM at three resolutions each, GCI per study
 # and the two solvers compared (gci_study.py); the SPH studies with the defaults (the onset
-# criterion and the kernel correction, solver name sph), with the onset criterion uncorrected
-# (sph_onset_none) and with the creep criterion uncorrected, the defaults before 2026-12-20
-# (sph_creep_none). Writes OUT/<slope>_<solver>.json and
+# criterion, the kernel correction and the SRF runs' relative artificial stress, solver name
+# sph), with the kernel correction off (sph_onset_none) and with the creep criterion
+# uncorrected, the defaults before 2026-12-20 (sph_creep_none). Writes OUT/<slope>_<solver>.json and
 # OUT/<slope>_<sph variant>_comparison.json; reruns reuse finished runs in OUT/work.
 #   run_studies.sh BUILD_DIR OUT_DIR
 # Exit 1 when a run fails or when, on a slope, the estimates of the default SPH and FEM (the
@@ -51,10 +51,12 @@ oc_tol=(--set "strength_reduction.tolerance = 0.0025")
 study one_crack slope_one_crack.toml sph 0.1 0.05 0.025 "${oc_tol[@]}" --check 0.0125
 study one_crack slope_one_crack.toml fem 0.1 0.05 0.025 --set "strength_reduction.tolerance = 0.01"
 # The same SPH studies without the kernel correction, under the onset and under the creep
-# criterion (docs/fos.md, The onset criterion; Smoothing ratio and kernel correction).
+# criterion (docs/fos.md, The onset criterion; Smoothing ratio and kernel correction). They are
+# reported, not judged, so without the band check (the two SRF runs at dx 0.0125 would cost
+# the most of each).
 for v in sph_onset_none sph_creep_none; do
   study gl griffiths_lane_ex1.toml $v 0.5 0.25 0.125 "${gl_sph_tol[@]}"
-  study one_crack slope_one_crack.toml $v 0.1 0.05 0.025 "${oc_tol[@]}" --check 0.0125
+  study one_crack slope_one_crack.toml $v 0.1 0.05 0.025 "${oc_tol[@]}"
 done
 status=0
 for pair in gl:sph one_crack:sph gl:sph_onset_none one_crack:sph_onset_none gl:sph_creep_none one_crack:sph_creep_none; do
