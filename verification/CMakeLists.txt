@@ -170,8 +170,8 @@ set_tests_properties(fuzz_scene_reader PROPERTIES LABELS "quick;fuzz" TIMEOUT 60
 
 # Solution verification of the factor of safety (Roache's GCI): the arithmetic on manufactured
 # sequences (quick), the band check of a finer resolution on a cheap search (quick) and the
-# studies of both solvers on both slopes (full: some 5-6 hours on 2 cores, most of it the SPH
-# searches at G&L dx 0.125, one-crack dx 0.025 and the band checks at dx 0.0125).
+# studies of both solvers on both slopes (full: an estimated 3-4 hours on 2 cores, most of it the
+# SPH searches at G&L dx 0.125, one-crack dx 0.025 and the band check at dx 0.0125).
 add_test(NAME gci_arithmetic COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/convergence/test_gci.py)
 set_tests_properties(gci_arithmetic PROPERTIES LABELS "quick;verification")
 add_test(NAME gci_band_check

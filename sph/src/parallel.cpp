@@ -7,7 +7,7 @@
 namespace sph {
 
 namespace {
-int g_team_size = 0;
+thread_local int g_team_size = 0;  // per thread: concurrent SRF runs choose their own teams
 }
 
 int team_size() { return g_team_size > 0 ? g_team_size : omp_get_max_threads(); }

@@ -39,9 +39,11 @@ namespace sph {
 
 constexpr std::size_t kMinParallelParticles = 2048;
 
-// Team size of the particle loops (>= 1).
+// Team size of the particle loops (>= 1), of the calling thread: the SRF runs of a factor-of-
+// safety batch step side by side in threads of their own, each with its own governor's team.
+// (Called only outside parallel regions, by the thread that opens them.)
 int team_size();
-// Sets it; 0 restores OpenMP's default (omp_get_max_threads()).
+// Sets it for the calling thread; 0 restores OpenMP's default (omp_get_max_threads()).
 void set_team_size(int threads);
 // Whether a loop over n particles runs in parallel.
 inline bool parallel(std::size_t n) { return n >= kMinParallelParticles; }
