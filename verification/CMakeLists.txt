@@ -86,8 +86,9 @@ set_tests_properties(kill_during_output PROPERTIES LABELS "quick;cli" TIMEOUT 30
 # The same for a factor-of-safety search (one SRF run at a time, Griffiths & Lane at dx = 1 m,
 # 31 crash points): killed at 16 of them, `fos --resume` replays every run the kill left
 # finished and writes the uninterrupted search's fos.json; with --warm-start too. About 20 s each.
-# Without the SRF runs' artificial stress: what they test is the resume, and with the term the
-# runs near the FOS slide for up to 150 periods, which made each test ten times longer.
+# Without the SRF runs' artificial stress: what they test is the resume (fos_resume covers the
+# default runs), and with the term the runs near the FOS slide to the cap of 160 periods, which
+# makes each search at dx 1.0 some 1.7 times as long (9.4 s against 5.5 s, one machine).
 add_test(NAME kill_during_fos
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/kill_during_fos.py $<TARGET_FILE:slope-sph>
                  $<TARGET_FILE:kill_at_write> ${SLOPE_SCENES}/griffiths_lane_ex1.toml
