@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the quick test suite (what CI runs).
 #   ./test.sh [LABEL]     default: "quick|perf" (the quick suite and the instruction-count
-#                        regression check; others: full, bench)
+#                        regression check; others: full, study, bench)
 #   ./test.sh sanitize   builds every target with AddressSanitizer and UndefinedBehaviorSanitizer
 #                        in build-sanitize/ and runs the quick suite there; any finding aborts its
 #                        test (docs/verification.md, Reliability checks)

@@ -1,5 +1,6 @@
 # Verification suite: unit tests (GoogleTest) and verification cases, run by ctest.
-# Labels: quick (CI), full (paper resolution and resolution studies), bench, perf.
+# Labels: quick (CI), full (paper resolution and resolution studies), study (the GCI studies of
+# the former SPH variants), bench, perf.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -170,9 +171,11 @@ add_test(NAME fuzz_scene_reader
 set_tests_properties(fuzz_scene_reader PROPERTIES LABELS "quick;fuzz" TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 # Solution verification of the factor of safety (Roache's GCI): the arithmetic on manufactured
-# sequences (quick), the band check of a finer resolution on a cheap search (quick) and the
-# studies of both solvers on both slopes (full: an estimated 3-4 hours on 2 cores, most of it the
-# SPH searches at G&L dx 0.125, one-crack dx 0.025 and the band check at dx 0.0125).
+# sequences (quick), the band check of a finer resolution on a cheap search (quick), the studies
+# of the defaults' SPH and the FEM on both slopes (full: most of it the SPH searches at G&L
+# dx 0.125, one-crack dx 0.025 and the band check at dx 0.0125) and the same SPH studies of the
+# two former variants, reported beside them and not judged (label study: some two hours more on
+# 2 cores, kept out of the full label so that it stays within an afternoon).
 add_test(NAME gci_arithmetic COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/convergence/test_gci.py)
 set_tests_properties(gci_arithmetic PROPERTIES LABELS "quick;verification")
 add_test(NAME gci_band_check
@@ -182,7 +185,11 @@ set_tests_properties(gci_band_check PROPERTIES LABELS "quick;verification" TIMEO
 add_test(NAME gci_studies
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/convergence/run_studies.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_BINARY_DIR}/convergence)
-set_tests_properties(gci_studies PROPERTIES LABELS "full;verification" TIMEOUT 28800)
+set_tests_properties(gci_studies PROPERTIES LABELS "full;verification" TIMEOUT 14400)
+add_test(NAME gci_studies_variants
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/convergence/run_studies.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_BINARY_DIR}/convergence variants)
+set_tests_properties(gci_studies_variants PROPERTIES LABELS "study;verification" TIMEOUT 28800)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lem/CMakeLists.txt)
   add_subdirectory(lem)

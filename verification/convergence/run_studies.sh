@@ -6,7 +6,10 @@
 # sph), with the kernel correction off (sph_onset_none) and with the creep criterion
 # uncorrected, the defaults before 2026-12-20 (sph_creep_none). Writes OUT/<slope>_<solver>.json and
 # OUT/<slope>_<sph variant>_comparison.json; reruns reuse finished runs in OUT/work.
-#   run_studies.sh BUILD_DIR OUT_DIR
+#   run_studies.sh BUILD_DIR OUT_DIR [defaults|variants]
+# defaults (ctest gci_studies, label full): the defaults' SPH and the FEM on both slopes;
+# variants (ctest gci_studies_variants, label study): the two former SPH variants, which need the
+# FEM studies of the same OUT_DIR (run after the defaults, or reusing their runs).
 # Exit 1 when a run fails or when, on a slope, the estimates of the default SPH and FEM (the
 # extrapolated FOS, or the fine one of an oscillatory sequence, gci.py) differ by more than
 # 0.02 or by more than their combined uncertainty, or the SPH band check at a finer resolution
@@ -15,7 +18,9 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 scenes=$(cd "$here/../scenes" && pwd)
 build=$(cd "${1:?usage: run_studies.sh BUILD_DIR OUT_DIR}" && pwd)
-out=${2:?usage: run_studies.sh BUILD_DIR OUT_DIR}
+out=${2:?usage: run_studies.sh BUILD_DIR OUT_DIR [defaults|variants]}
+set_name=${3:-defaults}
+case $set_name in defaults|variants) ;; *) echo "run_studies.sh: unknown set '$set_name' (defaults or variants)" >&2; exit 2 ;; esac
 mkdir -p "$out/work"
 py=/usr/bin/python3
 study() {  # slope scene solver values...   (sph_onset_none: SPH with sph.kernel_correction = "none";
@@ -40,16 +45,24 @@ study() {  # slope scene solver values...   (sph_onset_none: SPH with sph.kernel
 # FEM at h 2, 1, 0.5: below 0.5 its iteration ceiling decides the verdict
 # (docs/fem_reference.md).
 gl_sph_tol=(--set "strength_reduction.tolerance = 0.0025")
-study gl griffiths_lane_ex1.toml sph 0.5 0.25 0.125 "${gl_sph_tol[@]}"
-study gl griffiths_lane_ex1.toml fem 2.0 1.0 0.5
+oc_tol=(--set "strength_reduction.tolerance = 0.0025")
+gl_fem() { study gl griffiths_lane_ex1.toml fem 2.0 1.0 0.5; }
 # One crack: refinement ratio 2 from dx 0.1 m (0.1, 0.05, 0.025), searched to tolerance 0.0025
 # (at 0.01 the three land within one bracket of each other, 3.4722, 3.4660, 3.4722, and gci.py
 # can only call them oscillatory); the FEM at h 0.1, 0.05, 0.025 (tolerance 0.01: its
 # differences are 0.02-0.05). SPH tests its band at dx 0.0125 with two SRF runs at the band's
 # ends (gci_study.py --check).
-oc_tol=(--set "strength_reduction.tolerance = 0.0025")
+oc_fem() { study one_crack slope_one_crack.toml fem 0.1 0.05 0.025 --set "strength_reduction.tolerance = 0.01"; }
+if [ "$set_name" = defaults ]; then
+study gl griffiths_lane_ex1.toml sph 0.5 0.25 0.125 "${gl_sph_tol[@]}"
+gl_fem
 study one_crack slope_one_crack.toml sph 0.1 0.05 0.025 "${oc_tol[@]}" --check 0.0125
-study one_crack slope_one_crack.toml fem 0.1 0.05 0.025 --set "strength_reduction.tolerance = 0.01"
+oc_fem
+pairs="gl:sph one_crack:sph"
+else
+# The FEM studies the comparisons need (reused from the defaults' runs where they are done).
+gl_fem
+oc_fem
 # The same SPH studies without the kernel correction, under the onset and under the creep
 # criterion (docs/fos.md, The onset criterion; Smoothing ratio and kernel correction). They are
 # reported, not judged, so without the band check (the two SRF runs at dx 0.0125 would cost
@@ -58,8 +71,10 @@ for v in sph_onset_none sph_creep_none; do
   study gl griffiths_lane_ex1.toml $v 0.5 0.25 0.125 "${gl_sph_tol[@]}"
   study one_crack slope_one_crack.toml $v 0.1 0.05 0.025 "${oc_tol[@]}"
 done
+pairs="gl:sph_onset_none one_crack:sph_onset_none gl:sph_creep_none one_crack:sph_creep_none"
+fi
 status=0
-for pair in gl:sph one_crack:sph gl:sph_onset_none one_crack:sph_onset_none gl:sph_creep_none one_crack:sph_creep_none; do
+for pair in $pairs; do
   slope=${pair%%:*} sph=${pair#*:}
   "$py" "$here/gci_study.py" --compare "$out/${slope}_$sph.json" "$out/${slope}_fem.json" \
     --out "$out/${slope}_${sph}_comparison.json" > /dev/null
