@@ -172,8 +172,9 @@ set_tests_properties(fuzz_scene_reader PROPERTIES LABELS "quick;fuzz" TIMEOUT 60
 
 # Solution verification of the factor of safety (Roache's GCI): the arithmetic on manufactured
 # sequences (quick), the band check of a finer resolution on a cheap search (quick), the studies
-# of the defaults' SPH and the FEM on both slopes (full: most of it the SPH searches at G&L
-# dx 0.125, one-crack dx 0.025 and the band check at dx 0.0125) and the same SPH studies of the
+# of the defaults' SPH and the FEM on both slopes (full: 5587 s measured beside other tests,
+# most of it the SPH searches at G&L dx 0.125, one-crack dx 0.025 and the band check at
+# dx 0.0125, docs/fos.md) and the same SPH studies of the
 # two former variants, reported beside them and not judged (label study: some two hours more on
 # 2 cores, kept out of the full label so that it stays within an afternoon).
 add_test(NAME gci_arithmetic COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/convergence/test_gci.py)
