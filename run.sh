@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, and runs the comparison of SPH, FEM and the
 # limit-equilibrium check on the paper's scenes, ending with the HTML report.
-#   ./run.sh                   the comparison (11 minutes on 2 idle cores), report in results/report
+#   ./run.sh                   the comparison (about 1.5 hours on 2 cores, docs/reports.md), report in
+#                              results/report; a rerun skips the steps that finished
 #   ./run.sh SCENE [OUT]       one scene with slope-sph (default OUT: results/<scene name>)
 set -euo pipefail
 cd "$(dirname "$0")"

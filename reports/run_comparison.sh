@@ -21,8 +21,8 @@
 # cheap; delete a step's folder to redo it. A step that fails is logged (RESULTS_DIR/<step>/log)
 # and the others go on; the exit status is 1 when any step failed. The exact solutions and
 # published values (RESULTS_DIR/exact/, from slope-exact) and the records are rewritten on
-# every run. The full set took 11 minutes with --jobs 2 on an idle 2-core machine (the
-# one-crack FEM search at h = 0.05 m alone 7.5 minutes).
+# every run. The full set, with the three-resolution FOS studies of the report's convergence
+# section, is estimated at about 1.5 hours with --jobs 2 on 2 cores (docs/reports.md).
 # Then: /usr/bin/python3 reports/make_report.py RESULTS_DIR OUT_DIR
 set -uo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
