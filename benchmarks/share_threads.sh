@@ -23,6 +23,7 @@ while [ $# -gt 0 ]; do
   shift
 done
 [ -n "$out" ] || { echo "usage: share_threads.sh OUT_DIR [--build DIR] [--repeat N] [--set KEY=VALUE ...]" >&2; exit 2; }
+[[ "$repeat" =~ ^[1-9][0-9]*$ ]] || { echo "share_threads.sh: --repeat: expected a positive integer, got '$repeat'" >&2; exit 2; }
 [ ${#sets[@]} -gt 0 ] || sets=(--set "sph.dx = 0.05")
 mkdir -p "$out"
 scene="$src/verification/scenes/slope_one_crack.toml"

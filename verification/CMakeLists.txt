@@ -186,11 +186,14 @@ set_tests_properties(gci_band_check PROPERTIES LABELS "quick;verification" TIMEO
 add_test(NAME gci_studies
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/convergence/run_studies.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_BINARY_DIR}/convergence)
-set_tests_properties(gci_studies PROPERTIES LABELS "full;verification" TIMEOUT 14400)
+# Both write OUT/work/*_fem: never at the same time (ctest -j).
+set_tests_properties(gci_studies PROPERTIES LABELS "full;verification" TIMEOUT 14400
+                     RESOURCE_LOCK gci_convergence_folder)
 add_test(NAME gci_studies_variants
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/convergence/run_studies.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_BINARY_DIR}/convergence variants)
-set_tests_properties(gci_studies_variants PROPERTIES LABELS "study;verification" TIMEOUT 28800)
+set_tests_properties(gci_studies_variants PROPERTIES LABELS "study;verification" TIMEOUT 28800
+                     RESOURCE_LOCK gci_convergence_folder)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lem/CMakeLists.txt)
   add_subdirectory(lem)

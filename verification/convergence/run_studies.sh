@@ -8,8 +8,8 @@
 # OUT/<slope>_<sph variant>_comparison.json; reruns reuse finished runs in OUT/work.
 #   run_studies.sh BUILD_DIR OUT_DIR [defaults|variants]
 # defaults (ctest gci_studies, label full): the defaults' SPH and the FEM on both slopes;
-# variants (ctest gci_studies_variants, label study): the two former SPH variants, which need the
-# FEM studies of the same OUT_DIR (run after the defaults, or reusing their runs).
+# variants (ctest gci_studies_variants, label study): the two former SPH variants, compared with
+# the FEM studies of the same OUT_DIR (reused when the defaults ran there, run otherwise).
 # Exit 1 when a run fails or when, on a slope, the estimates of the default SPH and FEM (the
 # extrapolated FOS, or the fine one of an oscillatory sequence, gci.py) differ by more than
 # 0.02 or by more than their combined uncertainty, or the SPH band check at a finer resolution
