@@ -164,6 +164,21 @@ add_test(NAME endurance_settled_slope
                  --snapshots 0)
 set_tests_properties(endurance_settled_slope PROPERTIES LABELS "full;endurance" TIMEOUT 3600)
 
+# Stress test of numerical stability (verification/stability/stability_suite.py): granular
+# column collapses and a cohesive slope flowing at 1.5 times its FOS, each asserting that no
+# particle crosses a wall, nothing diverges, the energy E_kin + E_pot + E_el never rises above
+# its start (1 % of m g H), the deposit comes to rest and is the same on 1 and 2 threads.
+# quick: coarse dx (about 2 minutes on 2 cores); full: the columns at dx = 0.002 (a = 0.5, 1,
+# 2, 4; both kernels, both corrections, treated and untreated walls) and the slope at dx 0.5.
+add_test(NAME stability_quick
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stability/stability_suite.py
+                 $<TARGET_FILE:slope-sph> ${CMAKE_CURRENT_BINARY_DIR}/stability_quick --level quick)
+set_tests_properties(stability_quick PROPERTIES LABELS "quick;stability" TIMEOUT 1200)
+add_test(NAME stability_full
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stability/stability_suite.py
+                 $<TARGET_FILE:slope-sph> ${CMAKE_CURRENT_BINARY_DIR}/stability_full --level full)
+set_tests_properties(stability_full PROPERTIES LABELS "full;stability" TIMEOUT 7200)
+
 # The scene reader under libFuzzer with ASan + UBSan (clang, built by the script): 30 s in the
 # quick suite (about 50 s with the build); skipped (77) without clang's libFuzzer runtime.
 add_test(NAME fuzz_scene_reader

@@ -17,6 +17,7 @@
 #pragma once
 
 #include "sph_solver.h"
+#include "stability_record.h"
 
 #include <map>
 #include <string>
@@ -33,6 +34,7 @@ struct Checkpoint {
   double dt_min = 0.0, dt_max = 0.0;
   long particle_steps = 0;
   double wall_before_s = 0.0;
+  StabilityRecord stability;
   bool has_tracker = false;
   double peak_energy = 0.0;
   std::map<std::string, double> events;

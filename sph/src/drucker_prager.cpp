@@ -55,7 +55,9 @@ DruckerPragerResult DruckerPrager::plastic_return(const Stress& t, double f_tria
   // (3) tension crack: -alpha_phi I1 + k_c < 0, shift I1 to the apex k_c / alpha_phi (each
   // normal component minus (I1 - k_c/alpha_phi)/3). alpha_phi = 0 has no apex (k_c >= 0).
   if (alpha_phi_ > 0.0 && k_c_ - 3.0 * alpha_phi_ * p < 0.0) {
-    p = k_c_ / (3.0 * alpha_phi_);
+    const double p_apex = k_c_ / (3.0 * alpha_phi_);
+    r.d_opening_strain = (p - p_apex) / K_;  // > 0: p is beyond the apex
+    p = p_apex;
     r.state = PlasticState::tension;
     exact_cone = false;
   }

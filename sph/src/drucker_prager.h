@@ -19,6 +19,13 @@
 // Equivalent plastic strain increment (deviatoric): d_eps_eq = sqrt(2/3 de_p:de_p) with
 // de_p = dev(trial - sigma) / (2G) the deviatoric plastic strain of the step; = dlambda/sqrt(3)
 // on the shear branch. The tension shift is hydrostatic and adds nothing to it.
+// Opening strain: on the tension branch, the volumetric strain the shift to the apex removes,
+//   d_eps_open = (p_c - p_apex) / K >= 0,   p_c = p_tr - 3 K alpha_psi dlambda,
+// the mean stress after the shear corrector (its dilatancy 3 alpha_psi dlambda is the
+// material's own) less the apex's. It is the part of the step's dilation that the material
+// cannot carry: the opening of voids between particles, a crack, not a change of the
+// material's density (the solver gives it back to the density: docs/sph_method.md, Density
+// of a separating material). 0 on the other branches.
 //
 // Plane stress (moduli.plane == stress): the same 3D return, then sigma_zz = 0. This is an
 // approximation (the returned in-plane stress is not the exact plane-stress return, and f of the
@@ -46,6 +53,7 @@ struct DruckerPragerResult {
   Stress stress;                     // returned stress, Pa
   double dlambda = 0.0;              // plastic multiplier of the corrector (0 if elastic), -
   double d_eq_plastic_strain = 0.0;  // equivalent (deviatoric) plastic strain increment, -
+  double d_opening_strain = 0.0;     // volumetric strain taken up by opening (tension branch), -
   PlasticState state = PlasticState::elastic;
 };
 

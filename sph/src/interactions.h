@@ -18,8 +18,14 @@
 // with grad_i W_ij = F(r_ij) (x_i - x_j), the plastic factor f_ij = 0 when both particles are
 // plastic (Particles::cracked) and the scene switches the factor on (1 otherwise), Monaghan's artificial viscosity
 //   Pi_ij = (-alpha c mu_ij + beta mu_ij^2) / rho_ij,  mu_ij = h v_ij . x_ij / (r_ij^2 + 0.01 h^2)
-// for approaching pairs (v_ij . x_ij < 0), with alpha = prm.alpha_wall when j is a wall dummy
-// (a dashpot at the wall: docs/sph_method.md, Stability at rest), and the Monaghan/Gray artificial stress R (only
+// for approaching pairs (v_ij . x_ij < 0), dummies included; with a wall dummy j the wall's
+// dashpot besides (docs/sph_method.md, Stability at rest), the same linear form on the
+// wall-normal components alone, acting along the dummy's wall normal n_j:
+//   a_i += - m_j D_ij (grad_i W_ij . n_j) n_j,
+//   D_ij = -alpha_wall c mu_n / rho_ij,  mu_n = h (v_i . n_j)(x_ij . n_j) / (r_ij^2 + 0.01 h^2),
+// in both directions of the normal motion and only while particle i is elastic in the step:
+// sliding along the wall it does nothing (the basal friction of a flow stays the material's),
+// and a yielding particle dissipates by its own plastic flow. And the Monaghan/Gray artificial stress R (only
 // where a scene asks for it), phi_ij = W(r_ij) / W(dx); in the relative form of the SRF runs
 // (slope-sph fos --artificial-stress) phi_ij^n - phi0_ij^n, phi0_ij = W(|X_i - X_j|) / W(dx);
 // the step's factors per entry (artificial_stress_factors.h).
@@ -205,10 +211,11 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
   const double *gx = g.gx.data(), *gy = g.gy.data();
   const double *x = p.x.data(), *y = p.y.data(), *vx = p.vx.data(), *vy = p.vy.data();
   const double *rho = p.rho.data(), *ms = p.mass.data();
+  const double *nx = p.nx.data(), *ny = p.ny.data();
   const double *Axx = A.xx.data(), *Ayy = A.yy.data(), *Axy = A.xy.data();
   const double *Sxx = A.sxx.data(), *Sxy = A.sxy.data(), *Syx = A.syx.data(), *Syy = A.syy.data();
   const double *Rxx = A.rxx.data(), *Ryy = A.ryy.data(), *Rxy = A.rxy.data();
-  const uint8_t *cr = p.cracked.data(), *comp = A.compressed.data();
+  const uint8_t *cr = p.cracked.data(), *comp = A.compressed.data(), *st = p.state.data();
   const Kind* kd = p.kind.data();
   for_each_block(list.step_work(), n, [&](size_t first, size_t last) {
     for (size_t i = first; i < last; ++i) {
@@ -217,6 +224,9 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
       const double axx = Axx[i], ayy = Ayy[i], axy = Axy[i];
       const bool plastic_i = pf && cr[i];
       const bool comp_i = comp[i];
+      // The wall's dashpot damps the elastic motion of a particle at the wall; a particle that
+      // yields this step dissipates by its own plastic flow (see the header comment).
+      const double dash_c = st[i] == 0 ? alpha_wall_c : 0.0;
       double sixx = 0, sixy = 0, siyx = 0, siyy = 0;
       if constexpr (Corrected) {
         sixx = Sxx[i];
@@ -260,21 +270,29 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
           tyy += fn * (riyy + Ryy[j]);
           txy += fn * (rixy + Rxy[j]);
         }
-        // Monaghan's viscosity, approaching pairs only; with a dummy its linear term is the wall's.
+        // Monaghan's viscosity, approaching pairs only (every pair, dummies included).
         const double vr = (vxi - vx[j]) * rx + (vyi - vy[j]) * ry;
+        const double rho_ij = 0.5 * (rhoi + rho[j]);
         const double mu = h * vr / (r2 + eta2);
-        const double alpha_ij = kd[j] == Kind::dummy ? alpha_wall_c : alpha_c;
-        const double pi_ij = (alpha_ij * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
+        const double pi_ij = (alpha_c * mu + beta * mu * mu) / rho_ij;
         const double pi = vr < 0.0 ? pi_ij : 0.0;
         txx -= pi;
         tyy -= pi;
+        // The wall's dashpot (dummy j, wall normal n_j): the same linear form on the normal
+        // components alone, acting along n_j, for a particle moving into the wall; motion along
+        // the wall is left to the material's own stress (see the header comment).
+        const double nxj = nx[j], nyj = ny[j];  // zero unless j is a dummy
+        const double vn = vxi * nxj + vyi * nyj, rn = rx * nxj + ry * nyj;
+        const double mu_n = h * vn * rn / (r2 + eta2);
+        const double dash = dash_c * mu_n / rho_ij;
+        const double dash_g = dash * (gxw * nxj + gyw * nyj);
         const double mj = ms[j];
         if constexpr (Corrected) {
-          ax += mj * (sx + txx * gxw + txy * gyw);
-          ay += mj * (sy + txy * gxw + tyy * gyw);
+          ax += mj * (sx + txx * gxw + txy * gyw - dash_g * nxj);
+          ay += mj * (sy + txy * gxw + tyy * gyw - dash_g * nyj);
         } else {
-          ax += mj * (txx * gxw + txy * gyw);
-          ay += mj * (txy * gxw + tyy * gyw);
+          ax += mj * (txx * gxw + txy * gyw - dash_g * nxj);
+          ay += mj * (txy * gxw + tyy * gyw - dash_g * nyj);
         }
         if constexpr (Repel) {
           // Lennard-Jones repulsion (Monaghan 1994): D [(r0/r)^12 - (r0/r)^4] x_ij / r^2.

@@ -10,6 +10,7 @@
 #include "geostatic_stage.h"
 #include "particle_generator.h"
 #include "sph_solver.h"
+#include "stability_record.h"
 
 #include <algorithm>
 #include <csignal>
@@ -133,6 +134,16 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
 
   StepDiagnostics last;
   double wall_before = 0.0;
+  // The energy balance and the walls' contacts (stability_record.h), sampled with the failure
+  // checks' interval from the start of the run stage (the geostatic stage is damped on purpose).
+  StabilityRecord stability;
+  const ElasticModuli moduli = ElasticModuli::from(scene.material.youngs_modulus,
+                                                   scene.material.poisson_ratio, scene.plane);
+  double total_mass = 0.0;
+  for (size_t i = 0; i < solver.particles().size(); ++i)
+    if (solver.particles().kind[i] == Kind::real) total_mass += solver.particles().mass[i];
+  const double energy_scale = total_mass * std::hypot(scene.gravity[0], scene.gravity[1]) * scene.height();
+  stability.next_energy_time = t_geo;
   if (opt.resume) {
     next_output = resumed.next_output;
     next_check = resumed.next_check;
@@ -141,6 +152,7 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
     particle_steps = resumed.particle_steps;
     wall_before = resumed.wall_before_s;
     last = resumed.state.last;
+    stability = resumed.stability;
     if (tracker) tracker->restore(resumed.events, resumed.peak_energy);
     summary["resumed"] = {{"from_time", resumed.state.time}, {"from_step", resumed.state.steps},
                           {"wall_time_before_s", wall_before}};
@@ -166,6 +178,7 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
     c.dt_max = dt_max;
     c.particle_steps = particle_steps;
     c.wall_before_s = wall_before + std::chrono::duration<double>(clock::now() - wall_start).count();
+    c.stability = stability;
     if (tracker) {
       c.has_tracker = true;
       c.peak_energy = tracker->peak_energy();
@@ -192,6 +205,11 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
       particle_steps += static_cast<long>(solver.real_count());
       dt_min = std::min(dt_min, d.dt);
       dt_max = std::max(dt_max, d.dt);
+      stability.add_step(d.contacts, d.contact_depth);
+      if (solver.time() >= stability.next_energy_time - 1e-12) {
+        stability.add_energy(mechanical_energy(solver.particles(), scene.gravity, moduli), energy_scale);
+        stability.next_energy_time = solver.time() + check_interval;
+      }
       snapshot_if_due(false);
       if (tracker && solver.time() >= next_check) {
         const size_t before = tracker->events().size();
@@ -262,6 +280,7 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
     summary["outputs"] = {{"fields", "fields.h5"}, {"xdmf", "fields.xdmf"},
                           {"snapshots", writer->snapshots()}, {"times", writer->times()}};
   if (tracker) summary["failure"] = tracker->report(solver.particles());
+  summary["stability"] = stability.report(cfg.dx, wall_crossings(solver.particles(), scene, 0.0));
   if (scene.verification == slope::VerificationCase::gravity_column) {
     const ColumnErrors e = gravity_column_errors(solver.particles(), scene, cfg.dx);
     summary["verification"] = {{"case", "gravity_column"},

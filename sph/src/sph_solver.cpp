@@ -108,6 +108,7 @@ void SphSolver::setup() {
   params_.repulsion_D = dummies_->repulsion_strength();
   params_.repulsion_r0 = dummies_->repulsion_range();
   ghosts_.emplace(scene_, scene_.sph.ghost_range * h_, kDummyLayers * dx_ + support);
+  contact_.emplace(scene_, dx_, kDummyLayers);
   verlet_.emplace(xmin - margin, xmax + margin, ymin - margin,
                   ymax + margin + 0.5 * scene_.height(), support, skin);
   if (scene_.sph.crack_faces == slope::CrackFaceModel::cut)
@@ -194,10 +195,12 @@ void SphSolver::update_stress(double dt) {
       const Stress s{p_.sxx[i], p_.syy[i], p_.sxy[i], p_.szz[i]};
       const VelocityGradient L{p_.lxx[i], p_.lxy[i], p_.lyx[i], p_.lyy[i]};
       Stress out = jaumann_elastic_update(s, L, dt, m);
+      double opening = 0.0;
       if (dp) {
         const DruckerPragerResult r = dp->update(out);
         out = r.stress;
         p_.eps_p[i] += r.d_eq_plastic_strain;
+        opening = r.d_opening_strain;
         p_.state[i] = static_cast<uint8_t>(r.state);
         // Plastic for the plastic factor: yielding in this step (the paper), or, when the scene
         // sets sph.plastic_factor_strain, accumulated plastic strain beyond it (a crack, once
@@ -208,7 +211,11 @@ void SphSolver::update_stress(double dt) {
       p_.syy[i] = out.yy;
       p_.sxy[i] = out.xy;
       p_.szz[i] = out.zz;
-      p_.rho[i] += dt * p_.drho[i];
+      // Continuity, less the opening: a particle whose dilation went beyond the apex of the
+      // yield surface this step (tension branch) separates from its neighbours; the volume
+      // of that opening is void, not material, so it does not lower the density
+      // (rho (1 - d_eps_open) -> rho, to first order in the step's strain).
+      p_.rho[i] += dt * p_.drho[i] + p_.rho[i] * opening;
     }
   });
 }
@@ -245,9 +252,11 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
   if (!body_x_.empty()) add_body_force();
   // 6. integrate (symplectic Euler: kick with the new stress, then drift)
   const size_t n = p_.size();
-  double vmax2 = 0.0, amax2 = 0.0;
-  long bad = -1;
-#pragma omp parallel reduction(max : vmax2, amax2, bad) num_threads(team_size()) if (parallel(n))
+  double vmax2 = 0.0, amax2 = 0.0, depth = 0.0;
+  long bad = -1, contacts = 0;
+  const WallContact& contact = *contact_;
+#pragma omp parallel reduction(max : vmax2, amax2, bad, depth) reduction(+ : contacts) \
+    num_threads(team_size()) if (parallel(n))
   {
     const auto [first, last] =
         verlet_->step_work().block(omp_get_thread_num(), omp_get_num_threads(), n);
@@ -257,6 +266,7 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
       p_.vy[i] += dt * p_.ay[i];
       p_.x[i] += dt * p_.vx[i];
       p_.y[i] += dt * p_.vy[i];
+      contacts += contact.apply(p_, i, depth);
       const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
       const double a2 = p_.ax[i] * p_.ax[i] + p_.ay[i] * p_.ay[i];
       if (!std::isfinite(v2) || !std::isfinite(p_.sxx[i] + p_.syy[i] + p_.sxy[i])) bad = static_cast<long>(i);
@@ -274,7 +284,7 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
   verlet_->rebalance_work();
   time_ += dt;
   ++steps_;
-  last_ = {dt, std::sqrt(vmax2), std::sqrt(amax2)};
+  last_ = {dt, std::sqrt(vmax2), std::sqrt(amax2), contacts, depth};
   return last_;
 }
 

@@ -11,7 +11,7 @@
 //   4. update_boundaries      dummy stress by kernel interpolation, ghost state mirrored
 //   5. compute_acceleration   momentum with plastic factor, viscosity, gravity (eq. 16),
 //                             plus the body force b(X) where one is set (set_body_force)
-//   6. integrate              v += dt a, x += dt v, rho += dt drho
+//   6. integrate              v += dt a, x += dt v, then the wall contact (wall_contact.h)
 // The time step follows the CFL condition on the elastic wave speed. The team size of each
 // step is chosen by a ThreadGovernor (thread_governor.h). The Verlet list is rebuilt from the
 // reference positions Particles::xr, yr of a restored state, so a restored run continues bit
@@ -27,6 +27,7 @@
 #include "strength.h"
 #include "thread_governor.h"
 #include "verlet_list.h"
+#include "wall_contact.h"
 
 #include <functional>
 #include <memory>
@@ -47,6 +48,8 @@ struct StepDiagnostics {
   double dt = 0.0;
   double vmax = 0.0;  // m/s, over real particles
   double amax = 0.0;  // m/s^2
+  long contacts = 0;          // wall contacts of the step (wall_contact.h)
+  double contact_depth = 0.0;  // the deepest of them, m (how far inside the contact distance)
 };
 
 class SphSolver {
@@ -105,6 +108,8 @@ public:
   bool plastic() const { return dp_ != nullptr; }
   // The Verlet list (after setup): rebuild count, rows, reachable dummies.
   const VerletList& neighbour_list() const { return *verlet_; }
+  // The walls' contact lines and distance (after setup).
+  const WallContact& wall_contact() const { return *contact_; }
   // Skin of the Verlet list as a fraction of the kernel support.
   static constexpr double kSkinOverSupport = 0.1;
   // Gives every dummy a row (and so a stress interpolation), reachable or not: the measure of
@@ -144,6 +149,7 @@ private:
   std::optional<DummyWallBoundary> dummies_;
   std::optional<FreeSlipGhosts> ghosts_;
   std::optional<VerletList> verlet_;
+  std::optional<WallContact> contact_;
   PairGradients gradients_;
   ArtificialStressFactors art_factors_;  // the artificial stress's per-entry factors (when on)
   ThreadGovernor governor_;

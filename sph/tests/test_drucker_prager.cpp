@@ -160,6 +160,7 @@ TEST(DruckerPragerReturn, BeyondConeDilatancyZero) {
   EXPECT_NEAR(r.dlambda, 0.011, 1e-15);
   expect_stress_near(r.stress, stress(-150e3, -150e3, 190e3, -150e3), 1e-6);
   EXPECT_NEAR(r.d_eq_plastic_strain, 0.011 / std::sqrt(3.0), 1e-15);
+  EXPECT_EQ(r.d_opening_strain, 0.0);  // the shear branch opens nothing
 }
 
 TEST(DruckerPragerReturn, BeyondApexGoesToApex) {
@@ -177,6 +178,10 @@ TEST(DruckerPragerReturn, BeyondApexGoesToApex) {
   EXPECT_NEAR(r.dlambda, 27.0 / 1300.0, 1e-15);
   EXPECT_NEAR(r.d_eq_plastic_strain, 1e-3 / std::sqrt(3.0), 1e-15);
   EXPECT_LE(std::abs(dp.yield(r.stress)), surface_tolerance(dp, r.stress));
+  // Opening strain (p_c - p_apex) / K, K = 1.5e8 / 9 (9 K alpha_psi = 1.5e7 above):
+  //   p_c = I1_c / 3, I1_c = 1.8e6 - 1.5e7 * 27/1300, p_apex = 5e5 / 3:
+  //   (I1_c - 5e5) / 3 * 9 / 1.5e8 = (1.3e6 - 1.5e7 * 27/1300) * 2e-8 = 0.0197692...
+  EXPECT_NEAR(r.d_opening_strain, (1.3e6 - 1.5e7 * 27.0 / 1300.0) * 2e-8, 1e-15);
 
   // Pure hydrostatic tension (J2 = 0): I1 = 9e5, f = 0.2 * 9e5 - 1e5 = 8e4 > 0; apex again, no
   // plastic shear strain (the deviator was already zero).
@@ -184,6 +189,10 @@ TEST(DruckerPragerReturn, BeyondApexGoesToApex) {
   EXPECT_EQ(h.state, PlasticState::tension);
   expect_stress_near(h.stress, stress(5e5 / 3, 5e5 / 3, 0.0, 5e5 / 3), 1e-9);
   EXPECT_EQ(h.d_eq_plastic_strain, 0.0);
+  // p_c = 3e5 - 3 K alpha_psi dlambda = 3e5 - 5e6 * 8e4 / 1.3e7 = 3e5 - 4e5 / 13;
+  // opening (p_c - 5e5 / 3) * 9 / 1.5e8 = (3.9e6 - 4e5 - 2.1666...e6) / 13 * 6e-8.
+  EXPECT_NEAR(h.d_opening_strain, (3e5 - 4e5 / 13.0 - 5e5 / 3.0) * 9.0 / 1.5e8, 1e-15);
+  EXPECT_GT(h.d_opening_strain, 0.0);
 }
 
 TEST(DruckerPragerReturn, TensileTrialWhoseCorrectionLandsOnTheCone) {

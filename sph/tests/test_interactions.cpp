@@ -168,3 +168,64 @@ TEST(Momentum, LocalDampingTakesAlphaOfTheUnbalancedForceAgainstTheMotion) {
     EXPECT_LT(worst_x, 1e-6 * g);
   }
 }
+
+namespace {
+
+// One real particle at height y above a floor of three dummy layers (outward normal -y), at
+// rest density, stress-free, with velocity (vx, vy) and plastic state `state`; only the wall's
+// dashpot acts (the pairs' own viscosity off). Returns its acceleration.
+std::pair<double, double> dashpot_acceleration(double y, double vx, double vy, uint8_t state) {
+  const double dx = 0.04, h = 1.2 * dx, rho = 1850.0, m = rho * dx * dx;
+  sph::Particles p;
+  const size_t i = p.add(sph::Kind::real, 0.0, y, m, rho);
+  p.vx[i] = vx;
+  p.vy[i] = vy;
+  p.state[i] = state;
+  for (int k = -6; k <= 6; ++k)
+    for (int l = 0; l < 3; ++l) {
+      const size_t d = p.add(sph::Kind::dummy, k * dx, -(l + 0.5) * dx, m, rho);
+      p.nx[d] = 0.0;
+      p.ny[d] = -1.0;
+    }
+  sph::CellList cells(-0.5, 0.5, -0.5, 0.5, 2 * h);
+  cells.sort(p);
+  sph::CubicSpline kernel(h);
+  sph::InteractionParams prm = params(h, dx);
+  prm.alpha = 0.0;
+  prm.beta = 0.0;
+  prm.alpha_wall = 1.0;
+  sph::StressOverRho2 A;
+  A.compute(p, 0.0);
+  sph::compute_acceleration(p, cells, kernel, prm, A);
+  for (size_t j = 0; j < p.size(); ++j)
+    if (p.kind[j] == sph::Kind::real) return {p.ax[j], p.ay[j]};
+  return {NAN, NAN};
+}
+
+}  // namespace
+
+// The wall's dashpot acts on the wall-normal velocity alone, along the normal: a particle
+// sliding along the wall feels nothing of it (the flow's basal friction is the material's), one
+// moving into or away from it is pushed back or held, and a yielding particle is left to its
+// plastic flow.
+TEST(Momentum, WallDashpotActsOnTheNormalVelocityOnly) {
+  const double y = 0.02;  // dx / 2: the first lattice row
+  const auto [sx, sy] = dashpot_acceleration(y, 1.0, 0.0, 0);
+  std::printf("sliding at 1 m/s: a = (%.3e, %.3e)\n", sx, sy);
+  EXPECT_EQ(sx, 0.0);
+  EXPECT_EQ(sy, 0.0);
+  const auto [ix, iy] = dashpot_acceleration(y, 0.0, -0.01, 0);
+  const auto [ox, oy] = dashpot_acceleration(y, 0.0, 0.01, 0);
+  std::printf("into the wall at 0.01 m/s: a = (%.3e, %.3e); away from it: (%.3e, %.3e)\n", ix, iy, ox, oy);
+  EXPECT_GT(iy, 0.0);
+  EXPECT_LT(oy, 0.0);
+  EXPECT_NEAR(iy, -oy, 1e-12 * iy);  // linear in the normal velocity
+  EXPECT_LT(std::abs(ix), 1e-12 * iy);  // along the normal (symmetric floor)
+  // Sliding and sinking together: the normal part only, the same as sinking alone.
+  const auto [cx, cy] = dashpot_acceleration(y, 1.0, -0.01, 0);
+  EXPECT_NEAR(cy, iy, 1e-12 * iy);
+  EXPECT_LT(std::abs(cx), 1e-12 * iy);
+  const auto [px, py] = dashpot_acceleration(y, 0.0, -0.01, 1);
+  EXPECT_EQ(px, 0.0);
+  EXPECT_EQ(py, 0.0);
+}

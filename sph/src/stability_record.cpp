@@ -1,0 +1,61 @@
+#include "stability_record.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+MechanicalEnergy mechanical_energy(const Particles& p, const slope::Vec2& g, const ElasticModuli& m) {
+  MechanicalEnergy e;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::real) continue;
+    e.kinetic += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+    e.potential -= p.mass[i] * (g[0] * p.x[i] + g[1] * p.y[i]);
+    const double pm = (p.sxx[i] + p.syy[i] + p.szz[i]) / 3.0;
+    const double a = p.sxx[i] - p.syy[i], b = p.syy[i] - p.szz[i], c = p.szz[i] - p.sxx[i];
+    const double j2 = (a * a + b * b + c * c) / 6.0 + p.sxy[i] * p.sxy[i];
+    e.elastic += p.mass[i] / p.rho[i] * (pm * pm / (2.0 * m.K) + j2 / (2.0 * m.G));
+  }
+  return e;
+}
+
+long wall_crossings(const Particles& p, const slope::Scene& scene, double tolerance) {
+  long n = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::real) continue;
+    for (const slope::Wall& w : scene.walls) {
+      const double ex = w.b[0] - w.a[0], ey = w.b[1] - w.a[1], len = std::hypot(ex, ey);
+      const double tx = ex / len, ty = ey / len;
+      const double rx = p.x[i] - w.a[0], ry = p.y[i] - w.a[1];
+      const double s = rx * tx + ry * ty, d = -rx * ty + ry * tx;  // d: into the material
+      if (s >= -w.extend_a && s <= len + w.extend_b && d < -tolerance) {
+        ++n;
+        break;
+      }
+    }
+  }
+  return n;
+}
+
+void StabilityRecord::add_energy(const MechanicalEnergy& e, double scale) {
+  if (!energy_started) {
+    energy_started = true;
+    energy_start = e.total();
+    energy_scale = scale;
+    return;
+  }
+  final_energy_drift = (e.total() - energy_start) / energy_scale;
+  max_energy_drift = std::max(max_energy_drift, final_energy_drift);
+}
+
+nlohmann::json StabilityRecord::report(double dx, long crossings) const {
+  return {{"wall_contacts", contacts},
+          {"wall_contact_steps", contact_steps},
+          {"max_contact_depth_dx", max_contact_depth / dx},
+          {"wall_crossings", crossings},
+          {"energy_scale_J_per_m", energy_scale},
+          {"max_energy_drift", max_energy_drift},
+          {"final_energy_drift", final_energy_drift}};
+}
+
+}  // namespace sph

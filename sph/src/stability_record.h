@@ -1,0 +1,60 @@
+// What a run records of its own numerical health, for summary.json "stability" and the
+// stress-test suite (verification/stability):
+//  - wall contacts (wall_contact.h): how many particle contacts, on how many steps, and the
+//    deepest, in dx: how often the walls' stress alone did not hold a particle;
+//  - wall crossings at the end: real particles on the far side of a wall line, along its
+//    extent (0 when the contact holds; a particle deeper than the dummy layers is one);
+//  - the energy balance of the real particles, sampled every `interval` of simulated time:
+//      E = E_kin + E_pot + E_el,   E_kin = sum 1/2 m v^2,   E_pot = sum m (-g . x),
+//      E_el = sum V [p^2 / (2 K) + J2 / (2 G)]  (V = m / rho, the elastic strain energy of
+//      the stress), per metre of thickness;
+//    gravity, the walls and the constitutive law can only dissipate it (plastic flow,
+//    viscosity, damping), so the drift max_t (E(t) - E(t0)) must stay at the round-off and
+//    integration-error level. It is stated relative to the energy scale
+//    E_ref = m_total |g| H (H the scene's height): a run that creates energy (an instability
+//    feeding on the walls, say) shows a positive drift of order one.
+#pragma once
+
+#include "elasticity.h"
+#include "particles.h"
+#include "scene.h"
+
+#include <nlohmann/json.hpp>
+
+namespace sph {
+
+struct MechanicalEnergy {
+  double kinetic = 0.0, potential = 0.0, elastic = 0.0;
+  double total() const { return kinetic + potential + elastic; }
+};
+
+// The energy of the real particles of p (per metre of thickness).
+MechanicalEnergy mechanical_energy(const Particles& p, const slope::Vec2& gravity,
+                                   const ElasticModuli& m);
+
+// Real particles of p on the far side of one of the scene's wall lines, along its extent and
+// deeper than `tolerance` (m).
+long wall_crossings(const Particles& p, const slope::Scene& scene, double tolerance);
+
+struct StabilityRecord {
+  long contacts = 0;           // particle contacts, all steps
+  long contact_steps = 0;      // steps with at least one
+  double max_contact_depth = 0.0;  // m
+  bool energy_started = false;
+  double energy_start = 0.0;   // E(t0), J/m
+  double energy_scale = 0.0;   // E_ref, J/m
+  double max_energy_drift = 0.0;  // max (E - E(t0)) / E_ref
+  double final_energy_drift = 0.0;
+  double next_energy_time = 0.0;  // simulated time of the next energy sample, s
+
+  void add_step(long step_contacts, double depth) {
+    if (step_contacts == 0) return;
+    contacts += step_contacts;
+    ++contact_steps;
+    if (depth > max_contact_depth) max_contact_depth = depth;
+  }
+  void add_energy(const MechanicalEnergy& e, double scale);
+  nlohmann::json report(double dx, long crossings) const;
+};
+
+}  // namespace sph
