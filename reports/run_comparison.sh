@@ -4,7 +4,7 @@
 #   reports/run_comparison.sh RESULTS_DIR [--quick] [--threads N] [--no-bench] [--build DIR]
 #                             [--jobs N] [--launch PREFIX] [--fos-launch PREFIX]
 #
-#     --quick      tiny resolutions (the ctest fixture, well under a minute)
+#     --quick      tiny resolutions (the ctest fixture, about 1.5 minutes with --jobs 2)
 #     --threads N  OpenMP threads of slope-sph (default 1: the machines are shared)
 #     --no-bench   do not run the quick micro-benchmarks nor the time-to-FOS benchmark (the
 #                  report then shows the latest benchmark JSON it finds under RESULTS_DIR/bench,
@@ -162,7 +162,14 @@ for s in one_crack three_cracks; do
     --set "sph.output_interval = $slope_int"
 done
 
-# 3. Factors of safety: LEM, FEM and SPH on both slopes at every resolution.
+# 3. Stress test of numerical stability (verification/stability/stability_suite.py; the quick
+#    level in both modes, about 1-2 minutes on 2 cores): large-deformation runs of
+#    verification/stability/scenes on 1 thread and, where a case says so, on 2, into
+#    @OUT/<case>_t<threads>/, and @OUT/stability.json; it fails when a case fails.
+step stability stability -- /usr/bin/python3 "$src/verification/stability/stability_suite.py" "$sph" @OUT \
+  --level quick
+
+# 4. Factors of safety: LEM, FEM and SPH on both slopes at every resolution.
 step gl_lem lem -- "$lem" "$scenes/griffiths_lane_ex1.toml" --out @OUT/lem.json
 step one_crack_lem lem -- "$lem" "$scenes/slope_one_crack.toml" --out @OUT/lem.json
 for h in "${gl_h[@]}"; do
@@ -191,7 +198,7 @@ done
 
 finish_steps
 
-# 4. Time to a factor of safety (benchmarks/time_to_fos.py): slope-sph fos and slope-fem fos on
+# 5. Time to a factor of safety (benchmarks/time_to_fos.py): slope-sph fos and slope-fem fos on
 #    both slopes, back to back, alone (after the steps above); --quick: coarse resolutions.
 if [ $bench -eq 1 ]; then
   ttf=(/usr/bin/python3 "$src/benchmarks/time_to_fos.py" --build "$build" --out @OUT)
@@ -202,7 +209,7 @@ if [ $bench -eq 1 ]; then
   step time_to_fos bench -- "${ttf[@]}"
 fi
 
-# 5. Micro-benchmarks (quick set, about 30 s; in --quick mode two tiny neighbour-search
+# 6. Micro-benchmarks (quick set, about 30 s; in --quick mode two tiny neighbour-search
 #    benchmarks, run directly so that nothing is rebuilt).
 if [ $bench -eq 1 ]; then
   if [ $quick -eq 1 ]; then
@@ -220,7 +227,7 @@ fi
 
 finish_steps
 
-# 6. Verification records: those the ctest cases wrote (a copy, refreshed every run), and the
+# 7. Verification records: those the ctest cases wrote (a copy, refreshed every run), and the
 #    report's own comparison records computed from the results above.
 rm -rf "$results/records/ctest"
 if compgen -G "$build/records/*.json" > /dev/null; then

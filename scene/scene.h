@@ -136,6 +136,7 @@ struct Scene {
   std::vector<Crack> cracks;
   std::vector<Wall> walls;
   Vec2 gravity{0.0, -9.81};   // m/s^2
+  Vec2 initial_velocity{0.0, 0.0};  // m/s, of every real particle at t = 0 (SPH; the FEM is quasi-static)
   PlaneMode plane = PlaneMode::strain;
   Material material;
   Vec2 feature_point{};

@@ -170,6 +170,7 @@ constexpr double kMaxSimulatedTime = 1e4;  // s, sph.end_time and sph.geostatic_
 constexpr double kMaxSnapshots = 1e5;      // (end_time + geostatic_time) / output_interval
 constexpr double kMaxSrf = 1e3;            // strength_reduction.srf and .max
 constexpr double kMaxGravity = 1e7;        // m/s^2, each component of loading.gravity
+constexpr double kMaxInitialVelocity = 1e4;  // m/s, each component of loading.initial_velocity
 constexpr uintmax_t kMaxSceneFileBytes = 16u << 20;
 
 double signed_area(const std::vector<Vec2>& poly) {
@@ -560,6 +561,12 @@ Scene read_scene_text(const std::string& text, const std::string& path, const st
     if (!(std::abs(s.gravity[0]) <= kMaxGravity && std::abs(s.gravity[1]) <= kMaxGravity))
       r.fail("gravity", "components must be within +/-1e7 m/s^2 (got [" + format_number(s.gravity[0]) + ", " +
                             format_number(s.gravity[1]) + "])");
+    s.initial_velocity = r.point("initial_velocity", s.initial_velocity);
+    if (!(std::abs(s.initial_velocity[0]) <= kMaxInitialVelocity &&
+          std::abs(s.initial_velocity[1]) <= kMaxInitialVelocity))
+      r.fail("initial_velocity", "components must be within +/-1e4 m/s (got [" +
+                                     format_number(s.initial_velocity[0]) + ", " +
+                                     format_number(s.initial_velocity[1]) + "])");
     s.plane = r.choice<PlaneMode>("plane", s.plane,
                                   {{"strain", PlaneMode::strain}, {"stress", PlaneMode::stress}});
     r.finish();

@@ -179,6 +179,20 @@ add_test(NAME stability_full
                  $<TARGET_FILE:slope-sph> ${CMAKE_CURRENT_BINARY_DIR}/stability_full --level full)
 set_tests_properties(stability_full PROPERTIES LABELS "full;stability" TIMEOUT 7200)
 
+# Physics fuzz (verification/fuzz/physics_fuzz.py): random scenes within the accepted input
+# ranges (geometry, walls, strength, stiffness, dx, kernel, correction, cfl, a release
+# velocity), a bounded number of steps each, for a fixed wall-time budget; every run must
+# complete or stop with the divergence message (exit 4), never crash, and a completed run must
+# leave no particle beyond a wall. quick: 30 s; full: 600 s (fixed seed; the counts printed).
+add_test(NAME physics_fuzz_quick
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/physics_fuzz.py
+                 $<TARGET_FILE:slope-sph> ${CMAKE_CURRENT_BINARY_DIR}/physics_fuzz_quick --budget 30)
+set_tests_properties(physics_fuzz_quick PROPERTIES LABELS "quick;stability;fuzz" TIMEOUT 300)
+add_test(NAME physics_fuzz_full
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/physics_fuzz.py
+                 $<TARGET_FILE:slope-sph> ${CMAKE_CURRENT_BINARY_DIR}/physics_fuzz_full --budget 600)
+set_tests_properties(physics_fuzz_full PROPERTIES LABELS "full;stability;fuzz" TIMEOUT 1200)
+
 # The scene reader under libFuzzer with ASan + UBSan (clang, built by the script): 30 s in the
 # quick suite (about 50 s with the build); skipped (77) without clang's libFuzzer runtime.
 add_test(NAME fuzz_scene_reader

@@ -207,7 +207,8 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
       dt_max = std::max(dt_max, d.dt);
       stability.add_step(d.contacts, d.contact_depth);
       if (solver.time() >= stability.next_energy_time - 1e-12) {
-        stability.add_energy(mechanical_energy(solver.particles(), scene.gravity, moduli), energy_scale);
+        const MechanicalEnergy e = mechanical_energy(solver.particles(), scene.gravity, moduli);
+        stability.add_energy(e, energy_scale + e.kinetic);  // the scale is fixed at the first sample
         stability.next_energy_time = solver.time() + check_interval;
       }
       snapshot_if_due(false);
@@ -244,6 +245,10 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
                  checkpoint_path.c_str());
   }
   signals.reset();
+  // The energy at the end too (a diverged run's last state included: a blow-up shows as a
+  // drift, or as a non-finite one).
+  if (solver.time() >= t_geo - 1e-12)
+    stability.add_energy(mechanical_energy(solver.particles(), scene.gravity, moduli), energy_scale);
 
   const double wall = wall_before + std::chrono::duration<double>(clock::now() - wall_start).count();
   summary["particles"] = {{"real", solver.real_count()},

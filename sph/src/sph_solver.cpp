@@ -124,9 +124,16 @@ void SphSolver::setup() {
       feature_id_ = p_.id[i];
     }
   }
+  // The release velocity (loading.initial_velocity); the first step's CFL condition sees it.
+  for (size_t i = 0; i < p_.size(); ++i)
+    if (p_.kind[i] == Kind::real) {
+      p_.vx[i] = scene_.initial_velocity[0];
+      p_.vy[i] = scene_.initial_velocity[1];
+    }
   time_ = 0.0;
   steps_ = 0;
   last_ = {};
+  last_.vmax = std::hypot(scene_.initial_velocity[0], scene_.initial_velocity[1]);
   rebuild_neighbours();
   evaluate_body_force();
   dt_initial_ = next_time_step();

@@ -45,7 +45,9 @@ void StabilityRecord::add_energy(const MechanicalEnergy& e, double scale) {
     return;
   }
   final_energy_drift = (e.total() - energy_start) / energy_scale;
-  max_energy_drift = std::max(max_energy_drift, final_energy_drift);
+  // A non-finite energy (a diverged state) is the largest drift there is.
+  max_energy_drift = std::isfinite(final_energy_drift) ? std::max(max_energy_drift, final_energy_drift)
+                                                       : INFINITY;
 }
 
 nlohmann::json StabilityRecord::report(double dx, long crossings) const {

@@ -11,8 +11,9 @@
 //    gravity, the walls and the constitutive law can only dissipate it (plastic flow,
 //    viscosity, damping), so the drift max_t (E(t) - E(t0)) must stay at the round-off and
 //    integration-error level. It is stated relative to the energy scale
-//    E_ref = m_total |g| H (H the scene's height): a run that creates energy (an instability
-//    feeding on the walls, say) shows a positive drift of order one.
+//    E_ref = m_total |g| H + E_kin(t0) (H the scene's height; E_kin(t0) that of a release
+//    velocity): a run that creates energy (an instability feeding on the walls, say) shows a
+//    positive drift of order one.
 #pragma once
 
 #include "elasticity.h"

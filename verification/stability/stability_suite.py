@@ -44,6 +44,10 @@ CASES = {
         ("column a=0.5 untreated walls", COLUMN, [QUICK_DX, 'sph.boundary_treatment = "untreated"'], [1]),
         ("column a=2", "granular_column_a2.toml", ['sph.dx = 0.0025'], [1]),
         ("cohesive slope SRF 2.0", "cohesive_slope_flow.toml", ['sph.dx = 1.0'], [1, 2]),
+        ("impact 14 m/s", "confined_impact.toml",
+         ['sph.dx = 0.008', 'loading.initial_velocity = [-10.0, -10.0]'], [1]),
+        ("impact 28 m/s alpha 1", "confined_impact.toml",
+         ['sph.dx = 0.008', 'sph.viscosity_alpha = 1.0'], [1, 2]),
     ],
     "full": [
         ("column a=0.5", COLUMN, [], [1, 2]),
@@ -54,6 +58,8 @@ CASES = {
         ("column a=2", "granular_column_a2.toml", [], [1]),
         ("column a=4", "granular_column_a4.toml", [], [1]),
         ("cohesive slope SRF 2.0", "cohesive_slope_flow.toml", [], [1, 2]),
+        ("impact 14 m/s", "confined_impact.toml", ['loading.initial_velocity = [-10.0, -10.0]'], [1]),
+        ("impact 28 m/s alpha 1", "confined_impact.toml", ['sph.viscosity_alpha = 1.0'], [1, 2]),
     ],
 }
 
