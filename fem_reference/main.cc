@@ -6,7 +6,9 @@
 // This file owns the command line, the exit codes (0 ok, 1 internal error or a run that did not
 // converge, 2 bad input: a bad scene, a command-line usage error or an output directory that
 // cannot be created, one line FILE: KEY: message and nothing written (docs/input_validation.md);
-// 3 plan cannot bracket) and the result files (fos.json, summary.json, failure_surface.csv);
+// 3 plan cannot bracket, 5 a result file that cannot be written: one line with the file and the
+// reason, what was written before stays whole) and the result files (fos.json, summary.json,
+// failure_surface.csv);
 // it does not include deal.II.
 #include "atomic_file.h"
 #include "fem_solver.h"
@@ -326,6 +328,9 @@ int main(int argc, char** argv) {
   }
   try {
     return fos ? command_fos(scene, out_dir, verbose) : command_run(scene, out_dir, verbose);
+  } catch (const slope::OutputError& e) {
+    std::cerr << "slope-fem: cannot write " << one_line(e.what()) << "\n";
+    return slope::kExitOutputError;
   } catch (const std::exception& e) {
     std::cerr << "slope-fem: error: " << one_line(e.what()) << "\n";
     return 1;

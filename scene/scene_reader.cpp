@@ -171,6 +171,7 @@ constexpr double kMaxSnapshots = 1e5;      // (end_time + geostatic_time) / outp
 constexpr double kMaxSrf = 1e3;            // strength_reduction.srf and .max
 constexpr double kMaxGravity = 1e7;        // m/s^2, each component of loading.gravity
 constexpr double kMaxInitialVelocity = 1e4;  // m/s, each component of loading.initial_velocity
+constexpr double kMaxSteps = 1e9;            // SPH steps a scene may ask for (sph.cfl, sph.end_time)
 constexpr uintmax_t kMaxSceneFileBytes = 16u << 20;
 
 double signed_area(const std::vector<Vec2>& poly) {
@@ -446,6 +447,24 @@ void validate_geometry(const std::string& file, Scene& s) {
     throw SceneError(file, "sph.dx",
                      "the particle lattice over the bounding box of geometry.polygon has " + format_number(lattice) +
                          " points at dx = " + format_number(dx) + " m, more than 10 * sph.max_particles");
+  // SPH step count: the run stage and the geostatic stage at the first step's CFL limit,
+  // dt = cfl h / (c_p + |v0|) (sph/src/sph_solver.cpp), c_p the P-wave speed; a run beyond
+  // kMaxSteps would not finish (sph.cfl = 1e-300 stepped until it was killed).
+  {
+    const Material& m = s.material;
+    const double M = s.plane == PlaneMode::strain
+                         ? m.youngs_modulus * (1 - m.poisson_ratio) /
+                               ((1 + m.poisson_ratio) * (1 - 2 * m.poisson_ratio))
+                         : m.youngs_modulus / (1 - m.poisson_ratio * m.poisson_ratio);
+    const double cp = std::sqrt(M / m.density);
+    const double dt = s.sph.cfl * s.sph.h_over_dx * dx / (cp + std::hypot(s.initial_velocity[0], s.initial_velocity[1]));
+    const double steps = (s.sph.geostatic_time + s.sph.end_time) / dt;
+    if (!(steps <= kMaxSteps))
+      throw SceneError(file, s.sph.cfl < SphSettings{}.cfl ? "sph.cfl" : "sph.end_time",
+                       "the run would take about " + format_number(steps) + " steps (time " +
+                           format_number(s.sph.geostatic_time + s.sph.end_time) + " s at dt = cfl h / c_p = " +
+                           format_number(dt) + " s), more than 1e9: raise sph.cfl or shorten sph.end_time");
+  }
   // At least one lattice point (the generator's: cell centres from the box's corner) must lie in
   // the material, or SPH has no particle: a sliver thinner than dx, or cracks covering it all.
   const long ni = std::lround((xmax - xmin) / dx), nj = std::lround((ymax - ymin) / dx);

@@ -84,6 +84,19 @@ add_test(NAME kill_during_output
                  --set "sph.dx = 0.2" --set "sph.geostatic_time = 0.3" --set "sph.end_time = 0.3"
                  --set "sph.output_interval = 0.1" --set "sph.checkpoint_interval = 1000")
 set_tests_properties(kill_during_output PROPERTIES LABELS "quick;cli" TIMEOUT 300)
+# A disk that fills up during a run (cases/full_disk.py): the same shim makes every write under
+# the output folder fail with ENOSPC from its Nth write on; slope-sph run, slope-sph fos and
+# slope-fem run must exit 5 with one line naming the file and "No space left on device", never
+# crash, leave every output file readable, and resume once there is space. About 40 s.
+if(TARGET slope-fem)
+  set(FULL_DISK_FEM $<TARGET_FILE:slope-fem>)
+else()
+  set(FULL_DISK_FEM -)
+endif()
+add_test(NAME full_disk
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/full_disk.py $<TARGET_FILE:slope-sph>
+                 ${FULL_DISK_FEM} $<TARGET_FILE:kill_at_write> ${SLOPE_SCENES} ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
+set_tests_properties(full_disk PROPERTIES LABELS "quick;cli" TIMEOUT 600)
 # The same for a factor-of-safety search (one SRF run at a time, Griffiths & Lane at dx = 1 m,
 # 31 crash points): killed at 16 of them, `fos --resume` replays every run the kill left
 # finished and writes the uninterrupted search's fos.json; with --warm-start too. About 20 s each.

@@ -4,10 +4,14 @@
 //                 [--criterion onset|arrest|creep|threshold] [--onset-window P] [--onset-peak-fraction F] [--creep-exponent N] [--damping F] [--local-damping A] [--viscosity A] [--artificial-stress E] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
 // Exit codes: 0 done, 2 bad input (one line FILE: KEY: message; also a command-line usage error
 // or an output directory that cannot be created; nothing written), 3 the strength-reduction
-// plan could not bracket the factor of safety, 4 the run diverged, 1 an internal error,
+// plan could not bracket the factor of safety, 4 the run diverged, 5 an output file could not
+// be written (one line: the file and the reason; what was written before stays whole), 1 an
+// internal error,
 // 130 / 143 `run` stopped by SIGINT / SIGTERM after writing its checkpoint (continue with --resume);
 // --resume with no usable checkpoint exits 2.
 // The contract is shared with slope-fem and slope-lem: docs/input_validation.md.
+#include "atomic_file.h"
+#include "field_writer.h"
 #include "fos_analysis.h"
 #include "mpi_context.h"
 #include "omp_environment.h"
@@ -40,6 +44,7 @@ int run_main(int argc, char** argv);
 
 int main(int argc, char** argv) {
   sph::limit_omp_spin(argv);     // before any OpenMP or MPI call (omp_environment.h)
+  sph::keep_hdf5_from_closing_files_at_exit();  // before any HDF5 call (field_writer.h)
   sph::mpi::init(&argc, &argv);  // only when started by an MPI launcher (mpi_context.h)
   try {
     const int rc = run_main(argc, argv);
@@ -48,6 +53,9 @@ int main(int argc, char** argv) {
   } catch (const sph::Diverged& e) {
     std::fprintf(stderr, "slope-sph: %s\n", one_line(e.what()).c_str());
     return 4;
+  } catch (const slope::OutputError& e) {
+    std::fprintf(stderr, "slope-sph: cannot write %s\n", one_line(e.what()).c_str());
+    return slope::kExitOutputError;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "slope-sph: internal error: %s\n", one_line(e.what()).c_str());
     return 1;

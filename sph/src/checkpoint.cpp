@@ -1,5 +1,7 @@
 #include "checkpoint.h"
 
+#include "atomic_file.h"
+
 #include "hdf5_io.h"
 
 #include <cstdint>
@@ -71,6 +73,7 @@ SphSolver::State read_solver_state(hid_t file) {
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const std::string tmp = path + ".tmp";
+  errno = 0;
   try {
     File f;
     f.id = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
@@ -112,11 +115,16 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
       h5::write_string_attribute(g.id(), "fields", join(c.field_names));
     }
     if (H5Fflush(f.id, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("cannot flush the file");
-  } catch (const std::runtime_error& e) {
+  } catch (const std::runtime_error&) {
+    const std::string reason = slope::io_error_reason();
     std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + tmp + ": " + e.what());
+    throw slope::OutputError(path, reason);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string reason = slope::io_error_reason();
+    std::remove(tmp.c_str());
+    throw slope::OutputError(path, reason);
+  }
 }
 
 Checkpoint read_checkpoint(const std::string& path) {

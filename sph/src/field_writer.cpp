@@ -74,8 +74,9 @@ std::string snapshot_file(size_t k) { return "fields/" + snapshot_name(k) + ".h5
 class WholeFile {
 public:
   explicit WholeFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
+    errno = 0;
     id_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (id_ < 0) throw std::runtime_error("cannot create " + tmp_);
+    if (id_ < 0) throw slope::OutputError(tmp_, slope::io_error_reason());
   }
   ~WholeFile() {
     if (id_ >= 0) {
@@ -90,8 +91,9 @@ public:
     const herr_t closed = H5Fclose(id_);
     id_ = -1;
     if (closed < 0 || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+      const std::string reason = slope::io_error_reason();
       std::remove(tmp_.c_str());
-      throw std::runtime_error("cannot write " + path_);
+      throw slope::OutputError(path_, reason);
     }
   }
 
@@ -130,7 +132,7 @@ void make_fields_folder(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw std::runtime_error("cannot write snapshots: no directory " + dir);
   fs::create_directories(fs::path(dir) / "fields", ec);
-  if (ec) throw std::runtime_error("cannot create " + dir + "/fields: " + ec.message());
+  if (ec) throw slope::OutputError(dir + "/fields", ec.message());
 }
 
 }  // namespace
@@ -174,21 +176,39 @@ FieldWriter::FieldWriter(const std::string& directory, bool with_dummies, const 
   }
 }
 
-void FieldWriter::write_snapshot_file(size_t k, const Particles& p, double time, size_t& count, size_t& dcount,
-                                      std::vector<std::string>& names) const {
-  WholeFile file(dir_ + "/" + snapshot_file(k));
-  h5::write_attribute(file.id(), "time", time);
+namespace {
+
+// The datasets of one snapshot into the open file `file_id`.
+void write_snapshot_fields(hid_t file_id, bool with_dummies, const Particles& p, double time, size_t& count,
+                           size_t& dcount, std::vector<std::string>& names) {
+  h5::write_attribute(file_id, "time", time);
   for_each_output_field(p, Kind::real, [&](const char* field, const std::vector<double>& v) {
-    h5::write_vector(file.id(), field, v);
+    h5::write_vector(file_id, field, v);
     count = v.size();
     names.emplace_back(field);
   });
-  if (with_dummies_) {
-    const h5::Group dummy = h5::Group::create(file.id(), "dummy");
+  if (with_dummies) {
+    const h5::Group dummy = h5::Group::create(file_id, "dummy");
     for_each_output_field(p, Kind::dummy, [&](const char*  field, const std::vector<double>& v) {
       h5::write_vector(dummy.id(), field, v);
       dcount = v.size();
     });
+  }
+}
+
+}  // namespace
+
+void FieldWriter::write_snapshot_file(size_t k, const Particles& p, double time, size_t& count, size_t& dcount,
+                                      std::vector<std::string>& names) const {
+  const std::string path = dir_ + "/" + snapshot_file(k);
+  WholeFile file(path);
+  errno = 0;
+  try {
+    write_snapshot_fields(file.id(), with_dummies_, p, time, count, dcount, names);
+  } catch (const slope::OutputError&) {
+    throw;
+  } catch (const std::runtime_error&) {  // an HDF5 write failed: the disk, or the file system
+    throw slope::OutputError(path, slope::io_error_reason());
   }
   file.commit();
 }
@@ -215,7 +235,8 @@ void FieldWriter::write_index() const {
   for (size_t k = 0; k < times_.size(); ++k)
     if (listed_[k] && H5Lcreate_external(snapshot_file(k).c_str(), "/", index.id(), snapshot_name(k).c_str(),
                                          H5P_DEFAULT, H5P_DEFAULT) < 0)
-      throw std::runtime_error("HDF5: cannot link " + snapshot_name(k) + " in " + dir_ + "/fields.h5");
+      throw slope::OutputError(dir_ + "/fields.h5", "cannot link " + snapshot_name(k) + " (" +
+                                                         slope::io_error_reason() + ")");
   index.commit();
 }
 
@@ -247,5 +268,7 @@ void FieldWriter::write_xdmf() const {
     x << "  </Grid>\n </Domain>\n</Xdmf>\n";
   });
 }
+
+void keep_hdf5_from_closing_files_at_exit() { H5dont_atexit(); }
 
 }  // namespace sph

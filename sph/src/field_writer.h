@@ -43,6 +43,7 @@ public:
   const std::vector<std::string>& field_names() const { return field_names_; }
 
 private:
+  // Writes snapshot k whole or not at all; a failed write throws slope::OutputError.
   void write_snapshot_file(size_t k, const Particles& p, double time, size_t& count, size_t& dcount,
                            std::vector<std::string>& names) const;
   void write_index() const;
@@ -54,5 +55,11 @@ private:
   std::vector<char> listed_;  // snapshot k is in the indexes (its file is there)
   std::vector<std::string> field_names_;
 };
+
+// To be called first thing in main, before any HDF5 call. A file whose close failed (a full
+// disk) stays open inside HDF5, and HDF5's own clean-up at exit would close it again and crash;
+// every file of this program is closed where it is written, so that clean-up has nothing else
+// to do and is switched off.
+void keep_hdf5_from_closing_files_at_exit();
 
 }  // namespace sph

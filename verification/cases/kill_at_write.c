@@ -5,8 +5,11 @@
 // Nth such call, which is where a kill from outside could land between two system calls (a
 // process that dies never tears one). With KILL_AT=0 nothing is killed and the number of calls
 // is written to the file KILL_COUNT at exit: the number of crash points a run has.
+// With FULL_AT=N instead, the disk fills up at the Nth call: from it on every write under
+// KILL_DIR fails with ENOSPC (a rename or unlink still succeeds, as on a full file system).
 #define _GNU_SOURCE
 #include <dlfcn.h>
+#include <errno.h>
 #include <limits.h>
 #include <signal.h>
 #include <stdio.h>
@@ -52,6 +55,17 @@ static void crash_point(void) {
   if (at && atol(at) == calls) kill(getpid(), SIGKILL);
 }
 
+// A write call under KILL_DIR: counted; 1 when the disk is full (FULL_AT reached).
+static int disk_full(void) {
+  crash_point();
+  const char* full = getenv("FULL_AT");
+  if (full && atol(full) > 0 && calls >= atol(full)) {
+    errno = ENOSPC;
+    return 1;
+  }
+  return 0;
+}
+
 __attribute__((destructor)) static void report(void) {
   const char* at = getenv("KILL_AT");
   const char* out = getenv("KILL_COUNT");
@@ -67,19 +81,19 @@ __attribute__((destructor)) static void report(void) {
 #define NEXT(name) ((__typeof__(&name))dlsym(RTLD_NEXT, #name))
 
 ssize_t write(int fd, const void* buf, size_t n) {
-  if (fd_under_dir(fd)) crash_point();
+  if (fd_under_dir(fd) && disk_full()) return -1;
   return NEXT(write)(fd, buf, n);
 }
 ssize_t pwrite(int fd, const void* buf, size_t n, off_t off) {
-  if (fd_under_dir(fd)) crash_point();
+  if (fd_under_dir(fd) && disk_full()) return -1;
   return NEXT(pwrite)(fd, buf, n, off);
 }
 ssize_t pwrite64(int fd, const void* buf, size_t n, off64_t off) {
-  if (fd_under_dir(fd)) crash_point();
+  if (fd_under_dir(fd) && disk_full()) return -1;
   return NEXT(pwrite64)(fd, buf, n, off);
 }
 ssize_t pwritev(int fd, const struct iovec* iov, int cnt, off_t off) {
-  if (fd_under_dir(fd)) crash_point();
+  if (fd_under_dir(fd) && disk_full()) return -1;
   return NEXT(pwritev)(fd, iov, cnt, off);
 }
 int rename(const char* from, const char* to) {

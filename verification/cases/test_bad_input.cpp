@@ -142,6 +142,8 @@ const std::vector<SceneFault> kSceneFaults = {
     {"cohesion_nan", {"material.cohesion = nan"}, "material.cohesion"},
     {"gravity_nan", {"loading.gravity = [0.0, nan]"}, "loading.gravity"},
     {"gravity_inf", {"loading.gravity = [-inf, -10.0]"}, "loading.gravity"},
+    {"cfl_tiny", {"sph.cfl = 1e-300"}, "sph.cfl"},
+    {"end_time_beyond_reach", {"sph.end_time = 1e4", "material.youngs_modulus = 1e13"}, "sph.end_time"},
     {"initial_velocity_nan", {"loading.initial_velocity = [nan, 0.0]"}, "loading.initial_velocity"},
     {"initial_velocity_huge", {"loading.initial_velocity = [0.0, -2e4]"}, "loading.initial_velocity"},
     {"srf_inf", {"strength_reduction.srf = inf"}, "strength_reduction.srf"},
