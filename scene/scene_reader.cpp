@@ -434,7 +434,7 @@ void validate_geometry(const std::string& file, Scene& s) {
     throw SceneError(file, "geometry.feature_point", "lies outside the domain");
 
   // SPH particle count: about area / dx^2 real particles, on a lattice that spans the polygon's
-  // bounding box (sph/src/particle_generator.cpp); refused above sph.max_particles.
+  // bounding box (sph/src/walls/particle_generator.cpp); refused above sph.max_particles.
   const double dx = s.sph.dx;
   const double estimate = std::abs(signed_area(s.polygon)) / (dx * dx);
   if (estimate > s.sph.max_particles)
@@ -448,7 +448,7 @@ void validate_geometry(const std::string& file, Scene& s) {
                      "the particle lattice over the bounding box of geometry.polygon has " + format_number(lattice) +
                          " points at dx = " + format_number(dx) + " m, more than 10 * sph.max_particles");
   // SPH step count: the run stage and the geostatic stage at the first step's CFL limit,
-  // dt = cfl h / (c_p + |v0|) (sph/src/sph_solver.cpp), c_p the P-wave speed; a run beyond
+  // dt = cfl h / (c_p + |v0|) (sph/src/stepping/sph_solver.cpp), c_p the P-wave speed; a run beyond
   // kMaxSteps would not finish (sph.cfl = 1e-300 stepped until it was killed).
   {
     const Material& m = s.material;

@@ -1,8 +1,8 @@
 // Verification: the paper's cracked-slope collapses (sections 4.1 and 4.3, Figs. 6 and 9).
 //
 // The slopes run strength-reduced beyond their factor of safety (the scenes say why); the
-// failure path is extracted from the accumulated plastic strain (sph/src/failure_path.h) and
-// its events must come in the paper's order:
+// failure path is extracted from the accumulated plastic strain
+// (sph/src/analyses/failure_path.h) and its events must come in the paper's order:
 //   one crack:    a band links the crack tip and the toe, then the block separates;
 //   three cracks: crack 1 links crack 2, crack 3 reaches the top surface, the block separates.
 // Quick: dx = 0.08 m, up to the separation. Full: dx = 0.04 m over the whole run, and the

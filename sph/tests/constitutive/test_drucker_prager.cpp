@@ -1,4 +1,4 @@
-// Unit tests of the Drucker-Prager return mapping (sph/src/drucker_prager.h, docs/drucker_prager.md).
+// Unit tests of the Drucker-Prager return mapping (sph/src/constitutive/drucker_prager.h, docs/drucker_prager.md).
 //
 // Golden values are computed by hand in the comments. Reference material unless a test says
 // otherwise:

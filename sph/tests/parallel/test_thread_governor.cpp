@@ -1,4 +1,4 @@
-// The thread governor's rule (sph/src/thread_governor.h) on synthetic step times: a model
+// The thread governor's rule (sph/src/parallel/thread_governor.h) on synthetic step times: a model
 // machine whose step takes t1 on one thread and t2 on the full team, and whose first step
 // after a change of team costs more: `to_full` times on changing to the full team (a sleeping
 // worker woken, its half of the particle data brought into its core's caches), `to_one` times

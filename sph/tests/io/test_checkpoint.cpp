@@ -1,4 +1,4 @@
-// The HDF5 checkpoint (sph/src/checkpoint.h): what is written comes back bit for bit, and a
+// The HDF5 checkpoint (sph/src/io/checkpoint.h): what is written comes back bit for bit, and a
 // damaged or foreign file is refused with its path named.
 #include "checkpoint.h"
 #include "scene.h"

@@ -1,8 +1,8 @@
 // Code verification by manufactured fields: the discrete velocity-gradient / density-rate pass
-// and the stress term of the momentum pass (sph/src/interactions.h), applied to linear and
-// quadratic fields with known derivatives, at three spacings, on the particles of the middle
-// quarter of a unit block (dx = 1/20, 1/40, 1/80; every particle there and every neighbour of
-// it has a full support).
+// and the stress term of the momentum pass (sph/src/operators/interactions.h), applied to
+// linear and quadratic fields with known derivatives, at three spacings, on the particles of
+// the middle quarter of a unit block (dx = 1/20, 1/40, 1/80; every particle there and every
+// neighbour of it has a full support).
 //
 // What the theory says, and what is asserted:
 // - Velocity gradient with the Bonet-Lok correction: sum_j V_j (x_j - x_i) (x) C_i grad W_ij = I

@@ -17,7 +17,7 @@
 // speed falls after the first response; a mechanism keeps driving the sliding mass, whose speed
 // then rises again. With w one fundamental period the oscillation of the fundamental mode
 // averages out of v0 and v1 (a displacement a t + b sin(2 pi t / w) gives v0 = v1 = a).
-// Pure functions, tested on synthetic histories (sph/tests/test_motion_onset.cpp).
+// Pure functions, tested on synthetic histories (sph/tests/analyses/test_motion_onset.cpp).
 #pragma once
 
 #include <algorithm>
