@@ -163,11 +163,14 @@ for s in one_crack three_cracks; do
 done
 
 # 3. Stress test of numerical stability (verification/stability/stability_suite.py; the quick
-#    level in both modes, about 1-2 minutes on 2 cores): large-deformation runs of
+#    level, about 1-2 minutes on 2 cores): large-deformation runs of
 #    verification/stability/scenes on 1 thread and, where a case says so, on 2, into
-#    @OUT/<case>_t<threads>/, and @OUT/stability.json; it fails when a case fails.
+#    @OUT/<case>_t<threads>/, and @OUT/stability.json; it fails when a case fails. --quick (the
+#    ctest fixture): its two cheapest cases only (ctest stability_quick runs them all).
+stability_only=()
+[ $quick -eq 1 ] && stability_only=(--only "cohesive slope SRF 2.0" "impact 14 m/s")
 step stability stability -- /usr/bin/python3 "$src/verification/stability/stability_suite.py" "$sph" @OUT \
-  --level quick
+  --level quick "${stability_only[@]}"
 
 # 4. Factors of safety: LEM, FEM and SPH on both slopes at every resolution.
 step gl_lem lem -- "$lem" "$scenes/griffiths_lane_ex1.toml" --out @OUT/lem.json
