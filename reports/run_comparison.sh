@@ -4,7 +4,7 @@
 #   reports/run_comparison.sh RESULTS_DIR [--quick] [--threads N] [--no-bench] [--build DIR]
 #                             [--jobs N] [--launch PREFIX] [--fos-launch PREFIX]
 #
-#     --quick      tiny resolutions (the ctest fixture, about 1.5 minutes with --jobs 2)
+#     --quick      tiny resolutions (the ctest fixture, about 45 s with --jobs 2)
 #     --threads N  OpenMP threads of slope-sph (default 1: the machines are shared)
 #     --no-bench   do not run the quick micro-benchmarks nor the time-to-FOS benchmark (the
 #                  report then shows the latest benchmark JSON it finds under RESULTS_DIR/bench,

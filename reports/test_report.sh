@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # ctest report_fixture: builds a report from a tiny fixture of results made here and checks it.
 #   reports/test_report.sh BUILD_DIR WORK_DIR
-# 1. reports/run_comparison.sh WORK_DIR/results --quick --jobs 2 (about 1.5 min on 2 cores, the
-#    stability suite's 1 min the longest step);
+# 1. reports/run_comparison.sh WORK_DIR/results --quick --jobs 2 (about 45 s on 2 cores);
 # 2. make_report.py into WORK_DIR/report: it fails on any figure drawn without data;
 # 3. figures.json: every figure "ok" (drawn, with data). Allowed "not_available": convergence
 #    (one resolution per solver here) and benchmarks when the build has no bench_neighbours;
