@@ -35,7 +35,7 @@ def solver_state(path):
     (checkpoint.h), and the number of bytes they hold."""
     out = {}
     with h5py.File(path, "r") as f:
-        if f.attrs.get("format") != b"slope-sph-checkpoint/1" and f.attrs.get("format") != "slope-sph-checkpoint/1":
+        if f.attrs.get("format") != b"slope-sph-checkpoint/2" and f.attrs.get("format") != "slope-sph-checkpoint/2":
             fail(f"{path}: not a slope-sph checkpoint")
         g = f["solver"]
         for k, v in g.attrs.items():

@@ -13,7 +13,7 @@ namespace sph {
 
 namespace {
 
-constexpr const char* kFormat = "slope-sph-checkpoint/1";
+constexpr const char* kFormat = "slope-sph-checkpoint/2";
 
 // An open HDF5 file, closed at scope exit.
 struct File {

@@ -3,10 +3,14 @@
 //
 // This module owns the layout of DIR/checkpoint.h5 (HDF5, native types, so every double comes
 // back with the same bits):
-//   /                 attributes format ("slope-sph-checkpoint/1"), scene, dx, stage (0
+//   /                 attributes format ("slope-sph-checkpoint/2"), scene, dx, stage (0
 //                     geostatic, 1 run), next_output, next_check, dt_min, dt_max,
 //                     particle_steps, wall_before_s (wall seconds spent before), has_tracker,
-//                     peak_energy
+//                     peak_energy, and the run's stability record (stability_record.h):
+//                     stability_contacts, _contact_steps, _max_contact_depth,
+//                     _energy_started, _energy_start, _energy_scale, _max_energy_drift,
+//                     _final_energy_drift, _next_energy_time (format 2; a format-1
+//                     checkpoint, written before the record, is refused by --resume)
 //   /solver           attributes time, steps, last_dt, last_vmax, last_amax; one dataset per
 //                     particle field, by the name Particles gives it (every double and integer
 //                     field: the whole solver state)
