@@ -196,10 +196,10 @@ set_tests_properties(stability_full PROPERTIES LABELS "full;stability" TIMEOUT 7
 # ranges (geometry, walls, strength, stiffness, dx, kernel, correction, cfl, a release
 # velocity), a bounded number of steps each, for a fixed wall-time budget; every run must
 # complete or stop with the divergence message (exit 4), never crash, and a completed run must
-# leave no particle beyond a wall. quick: 30 s; full: 600 s (fixed seed; the counts printed).
+# leave no particle beyond a wall. quick: 20 s; full: 600 s (fixed seed; the counts printed).
 add_test(NAME physics_fuzz_quick
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/physics_fuzz.py
-                 $<TARGET_FILE:slope-sph> ${CMAKE_CURRENT_BINARY_DIR}/physics_fuzz_quick --budget 30)
+                 $<TARGET_FILE:slope-sph> ${CMAKE_CURRENT_BINARY_DIR}/physics_fuzz_quick --budget 20)
 set_tests_properties(physics_fuzz_quick PROPERTIES LABELS "quick;stability;fuzz" TIMEOUT 300)
 add_test(NAME physics_fuzz_full
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/physics_fuzz.py

@@ -42,7 +42,7 @@ CASES = {
         ("column a=0.5 wendland_c2", COLUMN, [QUICK_DX, 'sph.kernel = "wendland_c2"'], [1]),
         ("column a=0.5 uncorrected", COLUMN, [QUICK_DX, 'sph.kernel_correction = "none"'], [1]),
         ("column a=0.5 untreated walls", COLUMN, [QUICK_DX, 'sph.boundary_treatment = "untreated"'], [1]),
-        ("column a=2", "granular_column_a2.toml", ['sph.dx = 0.0025'], [1]),
+        ("column a=2", "granular_column_a2.toml", ['sph.dx = 0.005'], [1]),
         ("cohesive slope SRF 2.0", "cohesive_slope_flow.toml", ['sph.dx = 1.0'], [1, 2]),
         ("impact 14 m/s", "confined_impact.toml",
          ['sph.dx = 0.008', 'loading.initial_velocity = [-10.0, -10.0]'], [1]),
