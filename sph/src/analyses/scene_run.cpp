@@ -285,7 +285,7 @@ nlohmann::json run_scene(const slope::Scene& scene, const RunOptions& opt) {
     summary["outputs"] = {{"fields", "fields.h5"}, {"xdmf", "fields.xdmf"},
                           {"snapshots", writer->snapshots()}, {"times", writer->times()}};
   if (tracker) summary["failure"] = tracker->report(solver.particles());
-  summary["stability"] = stability.report(cfg.dx, wall_crossings(solver.particles(), scene, 0.0));
+  summary["stability"] = stability.report(cfg.dx, wall_crossings(solver.particles(), solver.wall_contact(), 0.0));
   if (scene.verification == slope::VerificationCase::gravity_column) {
     const ColumnErrors e = gravity_column_errors(solver.particles(), scene, cfg.dx);
     summary["verification"] = {{"case", "gravity_column"},

@@ -19,16 +19,14 @@ MechanicalEnergy mechanical_energy(const Particles& p, const slope::Vec2& g, con
   return e;
 }
 
-long wall_crossings(const Particles& p, const slope::Scene& scene, double tolerance) {
+long wall_crossings(const Particles& p, const WallContact& walls, double tolerance) {
   long n = 0;
   for (size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::real) continue;
-    for (const slope::Wall& w : scene.walls) {
-      const double ex = w.b[0] - w.a[0], ey = w.b[1] - w.a[1], len = std::hypot(ex, ey);
-      const double tx = ex / len, ty = ey / len;
-      const double rx = p.x[i] - w.a[0], ry = p.y[i] - w.a[1];
-      const double s = rx * tx + ry * ty, d = -rx * ty + ry * tx;  // d: into the material
-      if (s >= -w.extend_a && s <= len + w.extend_b && d < -tolerance) {
+    for (const ContactLine& l : walls.lines()) {
+      const double rx = p.x[i] - l.ax, ry = p.y[i] - l.ay;
+      const double s = rx * l.tx + ry * l.ty, d = rx * l.nx + ry * l.ny;  // d: into the material
+      if (s >= l.s_min && s <= l.s_max && d < -tolerance) {
         ++n;
         break;
       }

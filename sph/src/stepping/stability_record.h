@@ -19,6 +19,7 @@
 #include "elasticity.h"
 #include "particles.h"
 #include "scene.h"
+#include "wall_contact.h"
 
 #include <nlohmann/json.hpp>
 
@@ -33,9 +34,9 @@ struct MechanicalEnergy {
 MechanicalEnergy mechanical_energy(const Particles& p, const slope::Vec2& gravity,
                                    const ElasticModuli& m);
 
-// Real particles of p on the far side of one of the scene's wall lines, along its extent and
-// deeper than `tolerance` (m).
-long wall_crossings(const Particles& p, const slope::Scene& scene, double tolerance);
+// Real particles of p on the far side of one of the wall lines of `walls` (the solver's
+// WallContact), along its extent and deeper than `tolerance` (m).
+long wall_crossings(const Particles& p, const WallContact& walls, double tolerance);
 
 struct StabilityRecord {
   long contacts = 0;           // particle contacts, all steps
