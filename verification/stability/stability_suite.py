@@ -35,6 +35,11 @@ REST_TOL = 1e-4
 
 # name, scene, --set overrides, threads to compare ([1] or [1, 2])
 COLUMN = "granular_column_a05.toml"
+# The paper's three-crack slope with its plastic factor, at dx 0.16 m for 10 s (the collapse
+# ends by 3 s): cracked particles pressed against the floor once took up seven times their
+# energy and left the floor's far end at t = 8.3 s (docs/collapse.md).
+THREE_CRACKS = os.path.join(HERE, "..", "scenes", "slope_three_cracks.toml")
+THREE_CRACKS_SETS = ['sph.dx = 0.16', 'sph.end_time = 10.0', 'sph.output_interval = 0.5']
 QUICK_DX = 'sph.dx = 0.005'
 CASES = {
     "quick": [
@@ -48,6 +53,7 @@ CASES = {
          ['sph.dx = 0.008', 'loading.initial_velocity = [-10.0, -10.0]'], [1]),
         ("impact 28 m/s alpha 1", "confined_impact.toml",
          ['sph.dx = 0.008', 'sph.viscosity_alpha = 1.0'], [1, 2]),
+        ("three cracks, plastic factor", THREE_CRACKS, THREE_CRACKS_SETS, [1, 2]),
     ],
     "full": [
         ("column a=0.5", COLUMN, [], [1, 2]),
@@ -60,6 +66,7 @@ CASES = {
         ("cohesive slope SRF 2.0", "cohesive_slope_flow.toml", [], [1, 2]),
         ("impact 14 m/s", "confined_impact.toml", ['loading.initial_velocity = [-10.0, -10.0]'], [1]),
         ("impact 28 m/s alpha 1", "confined_impact.toml", ['sph.viscosity_alpha = 1.0'], [1, 2]),
+        ("three cracks, plastic factor", THREE_CRACKS, THREE_CRACKS_SETS, [1, 2]),
     ],
 }
 

@@ -103,11 +103,18 @@ private:
     } catch (const std::runtime_error& e) {
       throw ResumeError(e.what());
     }
-    if (resumed_.scene_name != scene_.name || resumed_.dx != cfg_.dx ||
-        resumed_.state.particles.size() != solver_.particles().size())
+    // Real and dummy particles are the scene's at its dx; ghosts come and go with the motion
+    // (the checkpoint's are restored with the state), so they are not compared.
+    auto lasting = [](const Particles& p) {
+      size_t n = 0;
+      for (size_t i = 0; i < p.size(); ++i) n += p.kind[i] != Kind::ghost;
+      return n;
+    };
+    const size_t n_resumed = lasting(resumed_.state.particles);
+    if (resumed_.scene_name != scene_.name || resumed_.dx != cfg_.dx || n_resumed != lasting(solver_.particles()))
       throw ResumeError(checkpoint_path_ + ": written by another scene or resolution (scene '" + resumed_.scene_name +
-                        "', dx " + std::to_string(resumed_.dx) + ", " +
-                        std::to_string(resumed_.state.particles.size()) + " particles)");
+                        "', dx " + std::to_string(resumed_.dx) + ", " + std::to_string(n_resumed) +
+                        " real and dummy particles)");
     solver_.restore_state(resumed_.state);
   }
 

@@ -9,7 +9,7 @@
 // order of a particle's sum is fixed by its row, not by the threads).
 //
 // Pass 1, kinematics (eqs. 9 and 17):
-//   L_i = sum_j (m_j / rho_j) (v_j - v_i) (x) grad_i W_ij        (velocity gradient)
+//   L_i = sum_j f_ij (m_j / rho_j) (v_j - v_i) (x) grad_i W_ij   (velocity gradient)
 //   d rho_i / dt = sum_j f_ij m_j (v_i - v_j) . grad_i W_ij       (continuity)
 // Pass 2, momentum (eqs. 8 and 16, tension positive, so the stress sum enters with +):
 //   d v_i / dt = sum_j m_j [ f_ij (sigma_i / rho_i^2 + sigma_j / rho_j^2)
@@ -48,6 +48,16 @@
 // together carry normal stress and friction, bounded by the (reduced) Drucker-Prager surface
 // of the particles; a plastic pair with a particle in tension exchanges nothing: the crack is
 // open. The artificial viscosity of approaching pairs stays on in both cases.
+//
+// The same f_ij enters the velocity gradient, the continuity and the stress terms of the
+// momentum (the paper puts it in eqs. 16-17 only): the stress power sum_i V_i sigma_i : L_i is
+// then the work the stress terms do on the motion, pair by pair, so an open crack neither
+// strains its faces nor lets their stress act. With L over every pair a cracked particle took
+// its neighbours' relative motion as strain but passed the stress only to the pairs that
+// exchange: the three-crack slope at dx 0.16 m then fed one particle seven times its energy
+// and threw it off the floor (docs/collapse.md). The contact test of pass 1 takes the stress of
+// the start of the step, pass 2 the updated one; they differ only for a pair whose mean
+// stress changes sign within the step.
 #pragma once
 
 #include "artificial_stress_factors.h"
@@ -103,6 +113,7 @@ void compute_kinematics(Particles& p, const VerletList& list, const PairGradient
   const double *x = p.x.data(), *y = p.y.data(), *vx = p.vx.data(), *vy = p.vy.data();
   const double *vl = p.vol.data(), *ms = p.mass.data();
   const uint8_t* cr = p.cracked.data();
+  const double *sxx = p.sxx.data(), *syy = p.syy.data();
   for_each_block(list.step_work(), n, [&](size_t first, size_t last) {
     for (size_t i = first; i < last; ++i) {
       // With the correction the dummies get their C here too (their L is not needed); an
@@ -110,6 +121,7 @@ void compute_kinematics(Particles& p, const VerletList& list, const PairGradient
       if (Corrected ? p.kind[i] == Kind::ghost : p.kind[i] != Kind::real) continue;
       const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i];
       const bool plastic_i = pf && cr[i];
+      const bool comp_i = sxx[i] + syy[i] < 0.0;
       double lxx = 0, lxy = 0, lyx = 0, lyy = 0, drho = 0;
       // Corrected: the moment matrix M and the density-rate tensor D_ab = sum m_j dv_a g_b.
       double mxx = 0, mxy = 0, myx = 0, myy = 0;
@@ -120,18 +132,22 @@ void compute_kinematics(Particles& p, const VerletList& list, const PairGradient
         const uint32_t j = nb[k];
         const double gxw = gx[k], gyw = gy[k];
         const double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
-        const double vol = vl[j];
+        // Plastic factor: the pairs that exchange stress in the momentum pass (an open crack
+        // exchanges none) are the pairs that strain the particle (work-conjugate sums).
+        const bool exchange = !(plastic_i && cr[j]) || (comp_i && (sxx[j] + syy[j] < 0.0));
+        const double ex = exchange ? 1.0 : 0.0;
+        const double vol = ex * vl[j];
         lxx += vol * dvx * gxw;
         lxy += vol * dvx * gyw;
         lyx += vol * dvy * gxw;
         lyy += vol * dvy * gyw;
-        const double mj = (plastic_i && cr[j]) ? 0.0 : ms[j];  // plastic factor
+        const double mj = ex * ms[j];
         if constexpr (Corrected) {
-          const double rx = xi - x[j], ry = yi - y[j];
-          mxx -= vol * rx * gxw;  // (x_j - x_i) = -(rx, ry)
-          mxy -= vol * rx * gyw;
-          myx -= vol * ry * gxw;
-          myy -= vol * ry * gyw;
+          const double rx = xi - x[j], ry = yi - y[j], vg = vl[j];
+          mxx -= vg * rx * gxw;  // (x_j - x_i) = -(rx, ry)
+          mxy -= vg * rx * gyw;
+          myx -= vg * ry * gxw;
+          myy -= vg * ry * gyw;
           dxx += mj * dvx * gxw;
           dxy += mj * dvx * gyw;
           dyx += mj * dvy * gxw;

@@ -1,6 +1,7 @@
-// Plastic factor (eqs. 16-17): a pair of plastic particles exchanges no stress or density
-// terms while a crack is open (tension); pressed together (both in compression) the pair
-// keeps its stress exchange, so crack faces neither interpenetrate nor slide without friction.
+// Plastic factor (eqs. 16-17): a pair of plastic particles exchanges no stress, density or
+// velocity-gradient terms while a crack is open (tension); pressed together (both in
+// compression) the pair keeps all three, so crack faces neither interpenetrate nor slide without
+// friction, and the pairs that strain a particle are the pairs its stress acts on.
 #include "cell_list.h"
 #include "interactions.h"
 #include "kernel.h"
@@ -44,6 +45,11 @@ struct Pair {
     sph::compute_kinematics(p, cells, kernel, prm);
     return p.drho[p.x[0] < p.x[1] ? 0 : 1];
   }
+  // dv_x/dx of the particle on the left (the pair approaches along x).
+  double left_lxx() {
+    sph::compute_kinematics(p, cells, kernel, prm);
+    return p.lxx[p.x[0] < p.x[1] ? 0 : 1];
+  }
 };
 
 }  // namespace
@@ -64,7 +70,11 @@ TEST(PlasticFactor, PlasticPairInCompressionKeepsContactOpenCrackCarriesNothing)
   EXPECT_LT(a[0], 0.0);       // pressed together: the contact pushes them apart
   EXPECT_EQ(a[0], e[0]);      // with the stress of the (yield-limited) particles
   EXPECT_EQ(a[1], e[1]);      // including friction (shear)
-  EXPECT_EQ(plastic.left_density_rate(), 0.0);  // no density term between plastic particles
+  // In contact the pair strains and densifies as an elastic one.
+  EXPECT_GT(plastic.left_density_rate(), 0.0);
+  EXPECT_EQ(plastic.left_density_rate(), elastic.left_density_rate());
+  EXPECT_LT(plastic.left_lxx(), 0.0);
+  EXPECT_EQ(plastic.left_lxx(), elastic.left_lxx());
   // The same pair in tension: nothing holds the crack faces together; only the artificial
   // viscosity of the approaching pair acts (switch it off to see the stress part alone).
   Pair tension(3e4, 1e4, 1e4, 1, 1);
@@ -72,6 +82,12 @@ TEST(PlasticFactor, PlasticPairInCompressionKeepsContactOpenCrackCarriesNothing)
   const auto t = tension.left_acceleration();
   EXPECT_EQ(t[0], 0.0);
   EXPECT_EQ(t[1], 0.0);
+  // Nor does the open crack strain or densify the particles: their relative motion is the
+  // crack's opening or closing, not the material's strain (the sums stay work-conjugate).
+  EXPECT_EQ(tension.left_density_rate(), 0.0);
+  EXPECT_EQ(tension.left_lxx(), 0.0);
+  Pair tension_elastic(3e4, 1e4, 1e4, 0, 1);
+  EXPECT_LT(tension_elastic.left_lxx(), 0.0);
   // With the factor switched off, the tensile pair does pull together.
   Pair off(3e4, 1e4, 1e4, 1, 1);
   off.prm.alpha = 0.0;
