@@ -65,6 +65,10 @@ CONVERGED = {
                                              "+-0.039; h 0.025 gives 3.4969)"),
 }
 
+# The FEM cases of the two non-associated slopes run the 8-node displacement element, whose
+# ladders the converged values above extrapolate (the default element, Q9/P1, converges there at
+# an order of about 0.4 and has no extrapolated value of its own; docs/fem_reference.md).
+Q8 = ['fem.quadratic = "serendipity"', 'fem.volumetric_strain = "gauss_point"']
 # (scene file, solver, resolution key, value, extra --set): for each solver the coarsest spacing
 # measured within 0.01 of its converged FOS (LOG.md). The FEM needs the 1000-iteration
 # Newton ceiling at h 0.4 on Griffiths & Lane (with the scene's 100 its failing runs stop at
@@ -73,17 +77,17 @@ CONVERGED = {
 # bisection noise alone); SPH there at dx 2/30, a spacing that divides the domain.
 CONVERGED_CASES = [
     ("griffiths_lane_ex1.toml", "sph", "sph.dx", 0.5, []),
-    ("griffiths_lane_ex1.toml", "fem", "fem.element_size", 0.4, ["fem.max_iterations = 1000"]),
+    ("griffiths_lane_ex1.toml", "fem", "fem.element_size", 0.4, ["fem.max_iterations = 1000"] + Q8),
     ("slope_one_crack.toml", "sph", "sph.dx", 0.0666666666666667, ["strength_reduction.tolerance = 0.01"]),
-    ("slope_one_crack.toml", "fem", "fem.element_size", 0.025, ["strength_reduction.tolerance = 0.01"]),
+    ("slope_one_crack.toml", "fem", "fem.element_size", 0.025, ["strength_reduction.tolerance = 0.01"] + Q8),
 ]
 # --report: the comparison campaign's cases (run.sh: minutes, not the 40 of the FEM above): the
 # FEM at h 0.5 and 0.1 with the scenes' Newton ceiling, 0.025 and 0.075 from its converged FOS.
 REPORT = [
     ("griffiths_lane_ex1.toml", "sph", "sph.dx", 0.5, []),
-    ("griffiths_lane_ex1.toml", "fem", "fem.element_size", 0.5, []),
+    ("griffiths_lane_ex1.toml", "fem", "fem.element_size", 0.5, Q8),
     ("slope_one_crack.toml", "sph", "sph.dx", 0.0666666666666667, ["strength_reduction.tolerance = 0.01"]),
-    ("slope_one_crack.toml", "fem", "fem.element_size", 0.1, ["strength_reduction.tolerance = 0.01"]),
+    ("slope_one_crack.toml", "fem", "fem.element_size", 0.1, ["strength_reduction.tolerance = 0.01"] + Q8),
 ]
 # --exact: the vertical cut at about 1-2 % from its exact FOS for each solver (measured 2026-12-24:
 # SPH dx 0.5 +1.85 %, FEM Q9/P1 h 0.5 +1.13 %, adaptive from h 1 after two cycles +0.67 %).
@@ -96,9 +100,9 @@ EXACT = [
 ]
 QUICK = [
     ("griffiths_lane_ex1.toml", "sph", "sph.dx", 1.0, []),
-    ("griffiths_lane_ex1.toml", "fem", "fem.element_size", 2.0, []),
+    ("griffiths_lane_ex1.toml", "fem", "fem.element_size", 2.0, Q8),
     ("slope_one_crack.toml", "sph", "sph.dx", 0.2, []),
-    ("slope_one_crack.toml", "fem", "fem.element_size", 0.4, []),
+    ("slope_one_crack.toml", "fem", "fem.element_size", 0.4, Q8),
 ]
 
 

@@ -308,23 +308,27 @@ step validation validation -- /usr/bin/python3 "$src/verification/validation/gra
 #    coarse spacing, standard the coarse triples, full the ladders): one step per solver
 #    configuration, so that they run side by side; the report merges their exact_fos.json.
 #    The quick level (the report fixture) runs them at spacing 2 m, not judged.
-case $level in full) exact_configs=(sph fem_q8 fem_q8_reduced fem_q9p1) ;; standard) exact_configs=(sph fem_q8 fem_q9p1) ;; *) exact_configs=(sph fem_q8) ;; esac
+case $level in full) exact_configs=(sph fem_q8 fem_q8_reduced fem_q9p1) ;; standard) exact_configs=(sph fem_q8 fem_q9p1) ;; *) exact_configs=(sph fem_q9p1) ;; esac
 exact_opt=(); [ "$level" = quick ] && exact_opt=(--spacing 2.0)
 for c in "${exact_configs[@]}"; do
   step "exact_fos_$c" exact_fos -- /usr/bin/python3 "$src/verification/exact_fos/exact_fos.py" --build "$build" \
     --out @OUT --level "$level" --solver "$c" "${exact_opt[@]}"
 done
 
-# 4. Factors of safety: LEM, FEM and SPH on both slopes at every resolution.
+# 4. Factors of safety: LEM, FEM and SPH on both slopes at every resolution. The FEM ladders of
+#    these non-associated slopes keep the 8-node displacement element (the convergence studies'
+#    element, verification/convergence/run_studies.sh): it converges at first order, the
+#    default Q9/P1 at about 0.4 (docs/fem_reference.md).
+fem_q8=(--set 'fem.quadratic = "serendipity"' --set 'fem.volumetric_strain = "gauss_point"')
 step gl_lem lem -- "$lem" "$scenes/griffiths_lane_ex1.toml" --out @OUT/lem.json
 step one_crack_lem lem -- "$lem" "$scenes/slope_one_crack.toml" --out @OUT/lem.json
 for h in "${gl_h[@]}"; do
   step "gl_fem_fos_h$h" fos_fem -- "$fem" fos "$scenes/griffiths_lane_ex1.toml" --out @OUT \
-    --set "fem.element_size = $h"
+    --set "fem.element_size = $h" "${fem_q8[@]}"
 done
 for h in "${one_h[@]}"; do
   step "one_crack_fem_fos_h$h" fos_fem -- "$fem" fos "$scenes/slope_one_crack.toml" --out @OUT \
-    --set "fem.element_size = $h" "${one_fem_tol[@]}"
+    --set "fem.element_size = $h" "${one_fem_tol[@]}" "${fem_q8[@]}"
 done
 # Under --fos-launch the SRF runs go one per core of all ranks (slope-sph's default batch);
 # otherwise --threads of them at a time (a search beside another shares the cores with it, one

@@ -347,7 +347,14 @@ void read_sph(TableReader& r, SphSettings& s) {
   r.finish();
 }
 
-void read_fem(TableReader& r, FemSettings& f) {
+// The [fem] table. The element a scene gets when it names none: in plane strain, with degree 2
+// and full integration, the 9-node element with its dilatation projected on the linear functions
+// of the cell (Q9/P1: quadratic = "lagrange", volumetric_strain = "cell_linear"), the element
+// that locks least and lands nearest the exact factors of safety (docs/fem_reference.md,
+// Elements); otherwise the struct's Q8 displacement element (plane stress has no volumetric
+// constraint to relax, and reduced integration of the 9-node element leaves zero-energy modes).
+void read_fem(TableReader& r, FemSettings& f, PlaneMode plane) {
+  const bool quadratic_given = r.has("quadratic"), volumetric_given = r.has("volumetric_strain");
   f.element_size = r.number("element_size", f.element_size);
   f.degree = r.integer("degree", f.degree, 1, 2);
   f.max_iterations = r.integer("max_iterations", f.max_iterations, 1, 1000000);
@@ -364,6 +371,10 @@ void read_fem(TableReader& r, FemSettings& f) {
        {"cell_linear", FemVolumetricStrain::cell_linear}});
   f.quadratic = r.choice<FemQuadratic>("quadratic", f.quadratic,
                                        {{"serendipity", FemQuadratic::serendipity}, {"lagrange", FemQuadratic::lagrange}});
+  if (f.degree == 2 && f.integration == FemIntegration::full && plane == PlaneMode::strain) {
+    if (!quadratic_given) f.quadratic = FemQuadratic::lagrange;
+    if (!volumetric_given) f.volumetric_strain = FemVolumetricStrain::cell_linear;
+  }
   f.refinement = r.choice<FemRefinement>("refinement", f.refinement,
                                          {{"uniform", FemRefinement::uniform}, {"adaptive", FemRefinement::adaptive}});
   f.refinement_cycles = r.integer("refinement_cycles", f.refinement_cycles, 1, 20);
@@ -626,7 +637,7 @@ Scene read_scene_text(const std::string& text, const std::string& path, const st
   }
   {
     TableReader r(path, "fem", section("fem"));
-    read_fem(r, s.fem);
+    read_fem(r, s.fem, s.plane);
     if (s.fem.volumetric_strain != FemVolumetricStrain::gauss_point && s.plane == PlaneMode::stress)
       r.fail("volumetric_strain", "cell_mean and cell_linear need plane strain (plane stress has no volumetric constraint to relax)");
   }

@@ -49,7 +49,7 @@ json adaptive_column(const std::vector<std::string>& overrides, const std::strin
 
 TEST(FemAdaptive, GravityColumnHangingNodes) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> elements = {
-      {"q8", {}}, {"q9p1", {"fem.quadratic = 'lagrange'", "fem.volumetric_strain = 'cell_linear'"}}};
+      {"q8", {"fem.quadratic = 'serendipity'", "fem.volumetric_strain = 'gauss_point'"}}, {"q9p1", {}}};
   for (const auto& [tag, overrides] : elements) {
     const json s = adaptive_column(overrides, "column_" + tag);
     ASSERT_FALSE(s.is_null()) << tag;

@@ -86,7 +86,12 @@ std::array<double, 2> check_gravity_column(const std::string& scene,
   return errors;
 }
 
-TEST(FemGravityColumn, PlaneStrain) { check_gravity_column("gravity_column.toml"); }
+// The default element in plane strain (Q9/P1) and the standard Q8 displacement element.
+TEST(FemGravityColumn, PlaneStrain) {
+  check_gravity_column("gravity_column.toml");
+  check_gravity_column("gravity_column.toml", {"fem.quadratic = 'serendipity'", "fem.volumetric_strain = 'gauss_point'"},
+                       "_q8");
+}
 
 TEST(FemGravityColumn, PlaneStress) {
   if (!fs::exists(kScenes / "gravity_column_plane_stress.toml")) GTEST_SKIP() << "scene missing (optional)";
@@ -96,7 +101,8 @@ TEST(FemGravityColumn, PlaneStress) {
 // The B-bar element with the dilatation projected onto linear functions per cell keeps the
 // column's linear dilatation, so it is exact like the standard element (same tolerance).
 TEST(FemGravityColumn, PlaneStrainCellLinear) {
-  check_gravity_column("gravity_column.toml", {"fem.volumetric_strain = 'cell_linear'"}, "_cell_linear");
+  check_gravity_column("gravity_column.toml", {"fem.quadratic = 'serendipity'", "fem.volumetric_strain = 'cell_linear'"},
+                       "_cell_linear");
 }
 
 // The 9-node Lagrange element with the dilatation projected onto linear functions (the Q9/P1
@@ -104,9 +110,9 @@ TEST(FemGravityColumn, PlaneStrainCellLinear) {
 // against a Q8 run of the same mesh it must have exactly two fewer
 // constrained dofs per cell (the two components of each centre node), and name the element.
 TEST(FemGravityColumn, PlaneStrainLagrangeCellLinear) {
-  check_gravity_column("gravity_column.toml", {"fem.volumetric_strain = 'cell_linear'"}, "_q8_cell_linear");
-  check_gravity_column("gravity_column.toml", {"fem.quadratic = 'lagrange'", "fem.volumetric_strain = 'cell_linear'"},
-                       "_q9_cell_linear");
+  check_gravity_column("gravity_column.toml", {"fem.quadratic = 'serendipity'", "fem.volumetric_strain = 'cell_linear'"},
+                       "_q8_cell_linear");
+  check_gravity_column("gravity_column.toml", {}, "_q9_cell_linear");  // the default element
   const json q8 = read_json(kWork / "column" / "gravity_column_q8_cell_linear" / "summary.json").at("mesh");
   const json q9 = read_json(kWork / "column" / "gravity_column_q9_cell_linear" / "summary.json").at("mesh");
   const int cells = q9.at("cells").get<int>();
@@ -128,7 +134,8 @@ TEST(FemGravityColumn, PlaneStrainCellMeanFirstOrder) {
   const double h[2] = {0.1, 0.05};
   for (int k = 0; k < 2; ++k) {
     e[k] = check_gravity_column("gravity_column.toml",
-                                {"fem.volumetric_strain = 'cell_mean'", "fem.element_size = " + std::to_string(h[k])},
+                                {"fem.quadratic = 'serendipity'", "fem.volumetric_strain = 'cell_mean'",
+                                 "fem.element_size = " + std::to_string(h[k])},
                                 "_cell_mean_h" + std::to_string(k), 0.0);
     EXPECT_LE(e[k][1], 5e-3) << "sigma_yy at h " << h[k];
   }
@@ -143,7 +150,7 @@ TEST(FemGravityColumn, PlaneStrainCellMeanFirstOrder) {
 // ---- load-step cuts ------------------------------------------------------------------------------
 
 // fem.load_step_cuts: an increment that does not converge is restarted at half its size. Griffiths
-// & Lane at h 2 and SRF 1.38 (below the standard element's FOS at this mesh, 1.4344) in one load
+// & Lane at h 2 with the standard Q8 element and SRF 1.38 (below its FOS at this mesh, 1.4344) in one load
 // step of at most 8 Newton iterations: without cuts the step does not converge (measured: |R|/|F|
 // 6.5e-3 after 6, not converged after 8, exit 1); with up to 4 cuts it must converge to the full
 // weight, having cut at least once (measured: 2 cuts, 3 increments, 36 iterations). A solver that
@@ -152,7 +159,8 @@ TEST(FemLoadStepCuts, ARestartedIncrementConverges) {
   const fs::path scene = kScenes / "griffiths_lane_ex1.toml";
   const std::vector<std::string> common{"run", scene.string(), "--set", "fem.element_size = 2.0",
                                         "--set", "strength_reduction.srf = 1.38", "--set", "fem.load_steps = 1",
-                                        "--set", "fem.max_iterations = 8"};
+                                        "--set", "fem.max_iterations = 8", "--set", "fem.quadratic = 'serendipity'",
+                                        "--set", "fem.volumetric_strain = 'gauss_point'"};
   const RunOutcome without = run_fem(common, kWork / "cuts" / "none");
   std::printf("no cuts: exit code %d (expected 1, not converged)\n", without.exit_code);
   EXPECT_EQ(without.exit_code, 1);

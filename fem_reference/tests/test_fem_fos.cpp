@@ -12,7 +12,8 @@
 // - FemFactorOfSafety.UniformRefinementUnchanged (quick): `fem.refinement = "uniform"` (the
 //   default, with fem.refinement_cycles set, which it ignores) gives Example 1 bit for bit as
 //   the program did before adaptive refinement existed: every SRF run, its verdict, Newton
-//   iterations and crest displacement, and the FOS, against the values that program wrote
+//   iterations and crest displacement, and the FOS, against the values that program wrote with
+//   the Q8 element it had (named in the scene keys since Q9/P1 became the default)
 //   (fos.json's numbers are shortest round-trip decimals, so equality is of the doubles).
 #include "fem_cli.h"
 #include "published_values.h"
@@ -119,7 +120,10 @@ TEST(FemFactorOfSafety, UniformRefinementUnchanged) {
       {1.4000000000000004, "failed", 116, 0.1265275085491979},  {1.3500000000000003, "stable", 23, 0.01497475025722111},
       {1.3750000000000004, "stable", 26, 0.05597988421186526},  {1.3875000000000004, "failed", 115, 0.5254295537632938},
       {1.3812500000000005, "stable", 33, 0.27667006790462134}};
-  const FosRun f = fem_fos("griffiths_lane_ex1.toml", {"fem.refinement = 'uniform'", "fem.refinement_cycles = 5"},
+  // The element of then, Q8 with Gauss-point dilatation (the default became Q9/P1 later).
+  const FosRun f = fem_fos("griffiths_lane_ex1.toml",
+                           {"fem.refinement = 'uniform'", "fem.refinement_cycles = 5", "fem.quadratic = 'serendipity'",
+                            "fem.volumetric_strain = 'gauss_point'"},
                            "griffiths_lane_uniform");
   ASSERT_FALSE(f.result.is_null());
   const json& j = f.result;

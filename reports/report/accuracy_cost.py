@@ -4,7 +4,7 @@ import matplotlib.pyplot as plt
 
 import results as R
 from . import exact_fos as X
-from .common import column_runs, fem_column_runs
+from .common import column_runs, fem_column_runs, fem_element
 from .core import NotAvailable, esc, ref
 
 
@@ -52,7 +52,7 @@ def fig_accuracy_cost(ctx):
         if col_f:
             w = [s["run"]["wall_time_s"] for _, _, s in col_f]
             e = [max(s["verification"]["sigma_yy_rel_l2"], 1e-16) for _, _, s in col_f]
-            ax.plot(w, e, "^-", color="tab:green", label="FEM Q8")
+            ax.plot(w, e, "^-", color="tab:green", label=f"FEM {fem_element(col_f[-1][2])}")
             for (h, _, s), wi, ei in zip(col_f, w, e):
                 ax.annotate(f"h = {h:g}", (wi, ei), textcoords="offset points", xytext=(5, -12), fontsize=8)
             cap.append(f"FEM: at most {max(e):.1e} at every h (the linear stress field lies in the element "

@@ -7,7 +7,7 @@ import numpy as np
 from matplotlib.colors import TwoSlopeNorm
 
 import results as R
-from .common import column_runs, exact_column, fem_column_runs, last_snapshot
+from .common import column_runs, exact_column, fem_column_runs, fem_element, last_snapshot
 from .core import NotAvailable, esc, ref
 
 
@@ -85,9 +85,9 @@ def fig_column_profile(ctx):
         h, d, s = fem[-1]
         c, cells = R.fem_cells(os.path.join(d, "solution.vtu"))
         axes[0].plot(cells["sigma_yy"] / 1e3, c[:, 1], "^", ms=3, mfc="none", color="tab:green",
-                     label=f"FEM Q8, h = {h:g} m (cell means)")
+                     label=f"FEM {fem_element(s)}, h = {h:g} m (cell means)")
         axes[1].plot(cells["sigma_xx"] / 1e3, c[:, 1], "^", ms=3, mfc="none", color="tab:green",
-                     label=f"FEM Q8, h = {h:g} m (cell means)")
+                     label=f"FEM {fem_element(s)}, h = {h:g} m (cell means)")
         rows, dev = row_deviation(c[:, 1], cells["sigma_yy"], ex)
         axes[2].plot(100 * dev, rows, "^-", ms=3, color="tab:green", label=f"FEM, h = {h:g} m")
         v = s["verification"]
@@ -169,7 +169,7 @@ def table_rows(ctx):
                          f"{s['wall_time_s']:.2f}"))
     for h, d, s in fem_column_runs(ctx):
         v = s["verification"]
-        rows.append(("FEM Q8", f"h = {h:g} m", f"{s['mesh']['cells']} cells", f"{v['sigma_yy_rel_l2']:.3g}",
+        rows.append((f"FEM {fem_element(s)}", f"h = {h:g} m", f"{s['mesh']['cells']} cells", f"{v['sigma_yy_rel_l2']:.3g}",
                      f"{v['sigma_xx_rel_l2']:.3g}", "-", f"{s['run']['wall_time_s']:.2f}"))
     return rows
 

@@ -23,6 +23,18 @@ def column_runs(ctx, kind):
     return sorted(out, key=lambda t: -t[0])
 
 
+def fem_element(summary):
+    """The FEM element of a slope-fem summary.json, as the docs name it: Q9/P1, Q8, Q8/P1, ..."""
+    mesh = summary.get("mesh", {})
+    e, vol = mesh.get("element", ""), mesh.get("volumetric_strain", "")
+    name = "Q9" if "9-node" in e else "Q8" if "8-node" in e else "Q4" if "4-node" in e or "bilinear" in e else "FE"
+    if vol.startswith("cell linear"):
+        name += "/P1"
+    elif vol.startswith("cell mean"):
+        name += "/P0"
+    return name
+
+
 def fem_column_runs(ctx):
     out = []
     for d in R.step_dirs(ctx.results, "column_fem_h"):

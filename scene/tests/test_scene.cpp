@@ -55,6 +55,34 @@ TEST(Scene, RodColumnIsAGranularCollapse) {
   EXPECT_DOUBLE_EQ(s.height(), 0.1);
 }
 
+// The FEM element a scene gets when it names none: Q9/P1 in plane strain with degree 2 and full
+// integration, Q8 with the Gauss-point dilatation otherwise; a named key overrides only itself.
+TEST(Scene, FemDefaultElement) {
+  using slope::FemQuadratic;
+  using slope::FemVolumetricStrain;
+  const auto fem = [](const std::string& file, const std::vector<std::string>& overrides) {
+    return slope::read_scene(scenes(file), overrides).fem;
+  };
+  const slope::FemSettings strain = fem("gravity_column.toml", {});
+  EXPECT_EQ(strain.quadratic, FemQuadratic::lagrange);
+  EXPECT_EQ(strain.volumetric_strain, FemVolumetricStrain::cell_linear);
+  const slope::FemSettings stress = fem("gravity_column_plane_stress.toml", {});
+  EXPECT_EQ(stress.quadratic, FemQuadratic::serendipity);
+  EXPECT_EQ(stress.volumetric_strain, FemVolumetricStrain::gauss_point);
+  const slope::FemSettings reduced = fem("gravity_column.toml", {"fem.integration = \"reduced\""});
+  EXPECT_EQ(reduced.quadratic, FemQuadratic::serendipity);
+  EXPECT_EQ(reduced.volumetric_strain, FemVolumetricStrain::gauss_point);
+  const slope::FemSettings q4 = fem("gravity_column.toml", {"fem.degree = 1"});
+  EXPECT_EQ(q4.quadratic, FemQuadratic::serendipity);
+  EXPECT_EQ(q4.volumetric_strain, FemVolumetricStrain::gauss_point);
+  const slope::FemSettings q8p1 = fem("gravity_column.toml", {"fem.quadratic = \"serendipity\""});
+  EXPECT_EQ(q8p1.quadratic, FemQuadratic::serendipity);
+  EXPECT_EQ(q8p1.volumetric_strain, FemVolumetricStrain::cell_linear);
+  const slope::FemSettings q9 = fem("gravity_column.toml", {"fem.volumetric_strain = \"gauss_point\""});
+  EXPECT_EQ(q9.quadratic, FemQuadratic::lagrange);
+  EXPECT_EQ(q9.volumetric_strain, FemVolumetricStrain::gauss_point);
+}
+
 TEST(Scene, RejectsEachKindOfBadInput) {
   expect_rejected({"material.youngs_modulus = -5.0"}, "material.youngs_modulus");
   expect_rejected({"material.poisson_ratio = 0.5"}, "material.poisson_ratio");

@@ -214,19 +214,19 @@ double fem_fos(const std::string& file, double element_size, const std::vector<s
 
 }  // namespace
 
-// The FEM with its least-locking element, Q9/P1 (docs/fem_reference.md): at h = 0.5 m it lies
-// 0.006 above the standard element's three-grid extrapolation, where the standard element lies
-// 0.025 above it.
+// The FEM with its default element, Q9/P1, the least-locking (docs/fem_reference.md): at
+// h = 0.5 m it lies 0.006 above the standard Q8 element's three-grid extrapolation, where Q8
+// lies 0.025 above it.
 TEST(FactorOfSafety, SphAgreesWithFemOnGriffithsLane) {
   const double sph = sph_fos("griffiths_lane_ex1.toml", 0.5)["fos"].get<double>();
-  const double fem =
-      fem_fos("griffiths_lane_ex1.toml", 0.5, {"fem.quadratic = \"lagrange\"", "fem.volumetric_strain = \"cell_linear\""});
+  const double fem = fem_fos("griffiths_lane_ex1.toml", 0.5);
   verification::expect_record({"griffiths_lane_ex1_sph_vs_fem", "abs_fos_difference", std::abs(sph - fem), "max", 0,
                                0.03, "the other solver: FEM reference (Q9/P1, h = 0.5 m)", resolution(0.5), 0.0});
 }
 
-// Both solvers at the scene's own resolution: SPH dx = 0.04 m, FEM h = 0.05 m. (At h = 0.1 m
-// the FEM mesh is too coarse for this comparison: its 3.559 differed from SPH by 0.105.)
+// Both solvers at the scene's own resolution: SPH dx = 0.04 m, FEM h = 0.05 m with the default
+// element (Q9/P1). (At h = 0.1 m the Q8 element was too coarse for this comparison: its 3.559
+// differed from SPH by 0.105.)
 TEST(FactorOfSafetyFull, SphAgreesWithFemOnOneCrackSlope) {
   const double sph = sph_fos("slope_one_crack.toml", 0.04)["fos"].get<double>();
   const double fem = fem_fos("slope_one_crack.toml", 0.0);

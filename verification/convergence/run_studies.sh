@@ -45,14 +45,18 @@ study() {  # slope scene solver values...   (sph_onset_none: SPH with sph.kernel
 # FEM at h 2, 1, 0.5: below 0.5 its iteration ceiling decides the verdict
 # (docs/fem_reference.md).
 gl_sph_tol=(--set "strength_reduction.tolerance = 0.0025")
+# The FEM studies keep the 8-node displacement element, not the default Q9/P1: on these
+# non-associated slopes Q8 converges from above at first order, Q9/P1 at an observed order of
+# about 0.4, whose three-grid extrapolation cannot referee the SPH's (docs/fem_reference.md).
+q8=(--set 'fem.quadratic = "serendipity"' --set 'fem.volumetric_strain = "gauss_point"')
 oc_tol=(--set "strength_reduction.tolerance = 0.0025")
-gl_fem() { study gl griffiths_lane_ex1.toml fem 2.0 1.0 0.5; }
+gl_fem() { study gl griffiths_lane_ex1.toml fem 2.0 1.0 0.5 "${q8[@]}"; }
 # One crack: refinement ratio 2 from dx 0.1 m (0.1, 0.05, 0.025), searched to tolerance 0.0025
 # (at 0.01 the three land within one bracket of each other, 3.4722, 3.4660, 3.4722, and gci.py
 # can only call them oscillatory); the FEM at h 0.1, 0.05, 0.025 (tolerance 0.01: its
 # differences are 0.02-0.05). SPH tests its band at dx 0.0125 with two SRF runs at the band's
 # ends (gci_study.py --check).
-oc_fem() { study one_crack slope_one_crack.toml fem 0.1 0.05 0.025 --set "strength_reduction.tolerance = 0.01"; }
+oc_fem() { study one_crack slope_one_crack.toml fem 0.1 0.05 0.025 --set "strength_reduction.tolerance = 0.01" "${q8[@]}"; }
 if [ "$set_name" = defaults ]; then
 study gl griffiths_lane_ex1.toml sph 0.5 0.25 0.125 "${gl_sph_tol[@]}"
 gl_fem

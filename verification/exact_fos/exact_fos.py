@@ -53,8 +53,10 @@ except ImportError:  # pragma: no cover
 # The solver configurations: name, program, resolution key, extra scene keys.
 CONFIGS = {
     "sph": ("sph", "sph.dx", []),
-    "fem_q8": ("fem", "fem.element_size", []),  # the scene's default element (Q8, full integration)
+    # the 8-node displacement element, full integration (the default until 2026-12-24)
+    "fem_q8": ("fem", "fem.element_size", ['fem.quadratic = "serendipity"', 'fem.volumetric_strain = "gauss_point"']),
     "fem_q8_reduced": ("fem", "fem.element_size", ['fem.integration = "reduced"']),
+    # the default element in plane strain, named so that the configuration does not follow a default
     "fem_q9p1": ("fem", "fem.element_size", ['fem.quadratic = "lagrange"', 'fem.volumetric_strain = "cell_linear"']),
 }
 FINEST = {"sph": 0.02, "fem": 0.01}  # the finest FOS within this fraction of the exact interval
@@ -68,12 +70,12 @@ CASES = {
         "lower": "tresca_vertical_cut_static_bound", "upper": "tresca_vertical_cut_kinematic_bound",
         "lem_check": "tresca_vertical_cut_toe_circle",
         # quick bounds: SPH dx 1.0 lies 3.8 % above hi since its runs start warm on this associated
-        # material (7.5 % from the geostatic state before), the Q8 FEM at h 1.0 7.3 % since the
-        # mesher follows the toe's step (19.7 % before; both 2026-12-24); the bounds leave 2.5
-        # and 5 points (8 and 16 bisection half-widths of the scene's tolerance 0.01) for
-        # changes that do not regress.
-        "quick": {"sph": ([1.0], 0.065), "fem_q8": ([1.0], 0.125)},
-        "standard": {"sph": [2.0, 1.0, 0.5], "fem_q8": [4.0, 2.0, 1.0]},
+        # material (7.5 % from the geostatic state before), the default FEM element (Q9/P1) at
+        # h 1.0 2.4 % (Q8 7.3 %; both 2026-12-24, on the mesh that follows the toe's step); the
+        # bounds leave 2.5 and 5 points (8 and 16 bisection half-widths of the scene's tolerance
+        # 0.01) for changes that do not regress.
+        "quick": {"sph": ([1.0], 0.065), "fem_q9p1": ([1.0], 0.075)},
+        "standard": {"sph": [2.0, 1.0, 0.5], "fem_q9p1": [4.0, 2.0, 1.0], "fem_q8": [4.0, 2.0, 1.0]},
         "full": {"sph": [1.0, 0.5, 0.25], "fem_q8": [1.0, 0.5, 0.25], "fem_q8_reduced": [1.0, 0.5, 0.25],
                  "fem_q9p1": [1.0, 0.5, 0.25]},
     },
