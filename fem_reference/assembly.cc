@@ -22,6 +22,8 @@
 
 #include <deal.II/base/quadrature.h>
 #include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/work_stream.h>
+#include <deal.II/grid/filtered_iterator.h>
 #include <deal.II/fe/fe_values.h>
 
 #include <algorithm>
@@ -39,8 +41,9 @@ Mandel to_mandel(const SymmetricTensor<2, 2>& e) { return {e[0][0], e[1][1], 0.0
 
 }  // namespace
 
-// Per-assembly scratch space of the cell integration (as deal.II's WorkStream scratch data,
-// here used serially): FEValues and the Gauss-point strains and Mandel vectors.
+// The scratch space of one thread's cell integration (deal.II's WorkStream scratch data):
+// FEValues and the Gauss-point strains and Mandel vectors; WorkStream copies the sample once
+// per thread.
 struct AssemblyScratch {
   AssemblyScratch(const FiniteElement<2>& fe, const Quadrature<2>& quadrature)
       : fe_values(fe, quadrature,
@@ -57,6 +60,9 @@ struct AssemblyScratch {
         weights(quadrature.size()),
         dofs(fe.n_dofs_per_cell()),
         cell_rhs(fe.n_dofs_per_cell()) {}
+  // FEValues is not copyable: a copy builds its own from the same element, points and flags.
+  AssemblyScratch(const AssemblyScratch& o)
+      : AssemblyScratch(o.fe_values.get_fe(), o.fe_values.get_quadrature()) {}
   FEValues<2> fe_values;
   std::vector<SymmetricTensor<2, 2>> eps_now, eps_old;  // eps(u), eps(u_n) at the Gauss points
   std::vector<Mandel> B, CB;                            // eps(phi_i), C eps(phi_j)
@@ -67,6 +73,17 @@ struct AssemblyScratch {
   std::vector<double> weights;
   std::vector<types::global_dof_index> dofs;
   Vector<double> cell_rhs;
+  int n_apex = 0, n_plastic = 0;  // return types of the cell's points (integrate_cell adds)
+};
+
+// What one cell hands to the serial copier: its matrix and right-hand side, their dofs and the
+// return types of its points.
+struct AssemblyCopy {
+  explicit AssemblyCopy(unsigned int dpc) : cell_matrix(dpc, dpc), cell_rhs(dpc), dofs(dpc) {}
+  FullMatrix<double> cell_matrix;
+  Vector<double> cell_rhs;
+  std::vector<types::global_dof_index> dofs;
+  int n_apex = 0, n_plastic = 0;
 };
 
 // The contribution of one cell to -R and, when cell_matrix is given, to K. At each Gauss point
@@ -88,6 +105,7 @@ void StrengthReductionSolver<Algebra>::integrate_cell(const DoFHandler<2>::activ
   Vector<double>& cell_rhs = scratch.cell_rhs;
   const std::vector<std::shared_ptr<PointHistory>> history = quadrature_point_history.get_data(cell);
 
+  scratch.n_apex = scratch.n_plastic = 0;
   fe_values.reinit(cell);
   fe_values[displacement].get_function_symmetric_gradients(solution, scratch.eps_now);
   fe_values[displacement].get_function_symmetric_gradients(converged_solution, scratch.eps_old);
@@ -130,8 +148,8 @@ void StrengthReductionSolver<Algebra>::integrate_cell(const DoFHandler<2>::activ
     const ConstitutiveResult r = update_stress(elasticity, dp, plastic, point.converged_stress, d_eps);
     point.stress = r.stress;
     point.eps_p = point.converged_eps_p + r.delta_eps_p;
-    n_apex += r.type == ReturnType::apex;
-    n_plastic += r.type == ReturnType::smooth_cone;
+    scratch.n_apex += r.type == ReturnType::apex;
+    scratch.n_plastic += r.type == ReturnType::smooth_cone;
     const double JxW = fe_values.JxW(q);
     for (unsigned int i = 0; i < dpc; ++i) {
       B[i] = to_mandel(fe_values[displacement].symmetric_gradient(i, q));
@@ -149,24 +167,46 @@ void StrengthReductionSolver<Algebra>::integrate_cell(const DoFHandler<2>::activ
   }
 }
 
+// The cells of both assemblies run on the threads of deal.II's WorkStream (MultithreadInfo's
+// limit, slope-fem --threads): integrate_cell reads the shared iterates and writes only its
+// own cell's quadrature-point history and the thread's scratch; the copier adds each cell into
+// the global system serially and in the cells' order, so the sums, and hence every result, are
+// those of the serial loop bit for bit, on any number of threads.
+template <class Algebra>
+template <class Copier>
+void StrengthReductionSolver<Algebra>::for_each_locally_owned_cell(double load_factor, bool with_matrix,
+                                                                   Tangent tangent, const Copier& copier) {
+  const auto cells = filter_iterators(dof_handler.active_cell_iterators(), IteratorFilters::LocallyOwnedCell());
+  using CellIterator = typename decltype(cells)::IteratorOverIterators;
+  auto worker = [&](const CellIterator& it, AssemblyScratch& scratch, AssemblyCopy& copy) {
+    const DoFHandler<2>::active_cell_iterator& cell = *it;
+    integrate_cell(cell, load_factor, scratch, with_matrix ? &copy.cell_matrix : nullptr, tangent);
+    copy.cell_rhs = scratch.cell_rhs;
+    copy.dofs = scratch.dofs;
+    copy.n_apex = scratch.n_apex;
+    copy.n_plastic = scratch.n_plastic;
+  };
+  n_apex = n_plastic = 0;
+  WorkStream::run(cells.begin(), cells.end(), worker,
+                  [&](const AssemblyCopy& copy) {
+                    n_apex += copy.n_apex;
+                    n_plastic += copy.n_plastic;
+                    copier(copy);
+                  },
+                  AssemblyScratch(fe, quadrature), AssemblyCopy(fe.n_dofs_per_cell()));
+}
+
 // The linear system of one Newton iteration, K du = -R, condensed with the constraints; K from
 // the consistent tangent (or the elastic one, see Tangent). Returns |R| (condensed) and leaves
 // the trial states of the current iterate in the quadrature-point history.
 template <class Algebra>
 double StrengthReductionSolver<Algebra>::assemble_newton_system(double load_factor, Tangent tangent) {
   TimerOutput::Scope t(computing_timer, "Assembly");
-  AssemblyScratch scratch(fe, quadrature);
-  FullMatrix<double> cell_matrix(fe.n_dofs_per_cell(), fe.n_dofs_per_cell());
-
   system_matrix = 0;
   system_rhs = 0;
-  n_apex = n_plastic = 0;
-  for (const auto& cell : dof_handler.active_cell_iterators()) {
-    if (!cell->is_locally_owned()) continue;
-    integrate_cell(cell, load_factor, scratch, &cell_matrix, tangent);
-    constraints.distribute_local_to_global(cell_matrix, scratch.cell_rhs, scratch.dofs, system_matrix,
-                                           system_rhs);
-  }
+  for_each_locally_owned_cell(load_factor, true, tangent, [&](const AssemblyCopy& c) {
+    constraints.distribute_local_to_global(c.cell_matrix, c.cell_rhs, c.dofs, system_matrix, system_rhs);
+  });
   system_matrix.compress(VectorOperation::add);
   system_rhs.compress(VectorOperation::add);
   return system_rhs.l2_norm();
@@ -177,15 +217,10 @@ double StrengthReductionSolver<Algebra>::assemble_newton_system(double load_fact
 template <class Algebra>
 double StrengthReductionSolver<Algebra>::compute_nonlinear_residual(double load_factor) {
   TimerOutput::Scope t(computing_timer, "Residual");
-  AssemblyScratch scratch(fe, quadrature);
-
   system_rhs = 0;
-  n_apex = n_plastic = 0;
-  for (const auto& cell : dof_handler.active_cell_iterators()) {
-    if (!cell->is_locally_owned()) continue;
-    integrate_cell(cell, load_factor, scratch, nullptr, Tangent::consistent);
-    constraints.distribute_local_to_global(scratch.cell_rhs, scratch.dofs, system_rhs);
-  }
+  for_each_locally_owned_cell(load_factor, false, Tangent::consistent, [&](const AssemblyCopy& c) {
+    constraints.distribute_local_to_global(c.cell_rhs, c.dofs, system_rhs);
+  });
   system_rhs.compress(VectorOperation::add);
   return system_rhs.l2_norm();
 }

@@ -80,6 +80,7 @@ struct SolveResult {
   // How it ran: MPI ranks (1: the serial program), the linear solver, the solution file written
   // (options.vtu_path; on N > 1 ranks the .pvtu record beside it, with one .vtu per rank).
   unsigned int mpi_ranks = 1;
+  unsigned int threads = 1;      // of the assembly (deal.II's MultithreadInfo), per rank
   std::string linear_solver;
   std::string vtu_file;
   // options.mark_refinement: the Kelly estimate of the final displacement, sqrt(sum_K eta_K^2),
@@ -96,6 +97,11 @@ struct SolveResult {
 // mesh is distributed (parallel::distributed::Triangulation, PETSc, MUMPS) and every rank gets
 // the same SolveResult.
 SolveResult solve_at_srf(const Scene& scene, double srf, const SolveOptions& options);
+
+// The threads of the assembly per rank (deal.II's MultithreadInfo::set_thread_limit): 0 leaves
+// deal.II's default (the cores of the machine, or DEAL_II_NUM_THREADS); under mpirun every rank
+// runs on one thread whatever is asked. The results do not depend on it (assembly.cc).
+void set_assembly_threads(unsigned int n);
 
 // MPI (with PETSc and p4est) for the lifetime of the program: deal.II's
 // Utilities::MPI::MPI_InitFinalize, kept behind this plain interface so that main.cc does not

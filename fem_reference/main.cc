@@ -306,7 +306,8 @@ int command_fos(const Scene& s, const fs::path& dir, bool timing) {
     print_srf_line(srf, r);
     if (first_scene_info.is_null()) {
       first_scene_info = scene_info(s, r);
-      first_scene_info["parallel"] = {{"mpi_ranks", r.mpi_ranks}, {"linear_solver", r.linear_solver}};
+      first_scene_info["parallel"] = {
+          {"mpi_ranks", r.mpi_ranks}, {"threads", r.threads}, {"linear_solver", r.linear_solver}};
       if (adaptive) first_scene_info["mesh"]["hanging_node_dofs"] = r.n_hanging_node_dofs;
     }
     iterations += r.iterations;
@@ -420,6 +421,7 @@ int command_run(const Scene& s, const fs::path& dir, bool timing) {
   j["run"]["wall_time_s"] = r.wall_time;
   j["run"]["vtu"] = fs::path(r.vtu_file).filename().string();
   j["run"]["mpi_ranks"] = r.mpi_ranks;
+  j["run"]["threads"] = r.threads;
   j["run"]["linear_solver"] = r.linear_solver;
   if (r.column.evaluated)
     j["verification"] = {{"case", "gravity_column"},
@@ -458,6 +460,7 @@ int main(int argc, char** argv) {
   std::string scene_path, out_dir;
   std::vector<std::string> overrides;
   bool verbose = false;
+  unsigned int threads = 0;
   for (const char* name : {"fos", "run"}) {
     CLI::App* sub = app.add_subcommand(name, std::string(name) == "fos"
                                                  ? "factor of safety by strength reduction"
@@ -466,6 +469,8 @@ int main(int argc, char** argv) {
     sub->add_option("--out", out_dir, "output directory")->required();
     sub->add_option("--set", overrides, "override a scene key, e.g. --set 'fem.element_size = 0.5'");
     sub->add_flag("--verbose", verbose, "print the solver's timing sections (deal.II TimerOutput) per solve");
+    sub->add_option("--threads", threads, "threads of the assembly (0: all cores; under mpirun 1 per rank)")
+        ->check(CLI::Range(0, 1024));
   }
   try {
     app.parse(argc, argv);
@@ -475,6 +480,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const bool fos = app.got_subcommand("fos");
+  fem::set_assembly_threads(threads);
 
   Scene scene;
   try {

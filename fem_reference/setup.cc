@@ -18,6 +18,8 @@
 // the number of load steps (1.363, 1.340, 1.316 for 2, 10, 20 steps on Example 1); with 3x3
 // points it is 1.387 for 4 and for 20 steps (docs/fem_reference.md).
 #include "strength_reduction_solver.h"
+
+#include <deal.II/base/multithread_info.h>
 #include "mesh.h"
 #include "strength.h"
 
@@ -245,6 +247,7 @@ SolveResult StrengthReductionSolver<Algebra>::run() {
     else mark_cells_for_refinement();
   }
   result.mpi_ranks = n_ranks;
+  result.threads = MultithreadInfo::n_threads();
   result.linear_solver = Algebra::distributed ? "MUMPS (PETSc, distributed)" : "UMFPACK";
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (options.timing) computing_timer.print_summary();
@@ -260,8 +263,15 @@ SolveResult solve_at_srf(const Scene& scene, double srf, const SolveOptions& opt
   return solver.run();
 }
 
+void set_assembly_threads(unsigned int n) {
+  if (mpi_size(MPI_COMM_WORLD) > 1) return;  // one thread per rank (MpiSession)
+  if (n > 0) MultithreadInfo::set_thread_limit(n);
+}
+
+// One thread per rank: the ranks share the cores, and the ghosted PETSc vectors are read from
+// one thread only.
 struct MpiSession::Impl {
-  Impl(int& argc, char**& argv) : init(argc, argv) {}
+  Impl(int& argc, char**& argv) : init(argc, argv, 1) {}
   Utilities::MPI::MPI_InitFinalize init;
 };
 

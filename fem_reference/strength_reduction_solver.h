@@ -117,6 +117,7 @@ struct PointHistory {
 
 // Per-assembly scratch space of the cell integration (assembly.cc).
 struct AssemblyScratch;
+struct AssemblyCopy;
 
 // Which material tangent the Newton matrix is built from.
 enum class Tangent {
@@ -179,6 +180,10 @@ private:
   double compute_nonlinear_residual(double load_factor);
   void integrate_cell(const dealii::DoFHandler<2>::active_cell_iterator& cell, double load_factor,
                       AssemblyScratch& scratch, dealii::FullMatrix<double>* cell_matrix, Tangent tangent);
+  // integrate_cell over the locally owned cells on WorkStream's threads, each cell handed to
+  // `copier` serially in the cells' order; sets n_apex and n_plastic.
+  template <class Copier>
+  void for_each_locally_owned_cell(double load_factor, bool with_matrix, Tangent tangent, const Copier& copier);
 
   // The nonlinear solve (nonlinear_solve.cc).
   void compute_external_force_norm();

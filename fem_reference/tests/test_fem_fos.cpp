@@ -20,6 +20,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -140,4 +142,39 @@ TEST(FemFactorOfSafety, UniformRefinementUnchanged) {
     EXPECT_EQ(run.at("iterations").get<int>(), before[k].iterations) << "run " << k;
     EXPECT_EQ(run.at("displacement_m").get<double>(), before[k].displacement) << "run " << k;
   }
+}
+
+// The assembly on deal.II's WorkStream threads (slope-fem --threads): the copier adds the cells
+// in their serial order, so the assembled systems are those of the serial loop; deal.II's own
+// threaded vector and matrix kernels may still round differently with another thread count. The
+// search must be the same: every SRF, verdict and Newton iteration count, the FOS, and the crest
+// displacement within 1e-9 of itself (measured: within 1e-12 at h 1).
+TEST(FemFactorOfSafety, ThreadsGiveTheSameSearch) {
+  std::vector<json> results;
+  for (const char* threads : {"1", "2"}) {
+    const fs::path out = kWork / "fos" / (std::string("threads_") + threads);
+    const RunOutcome r = run_fem({"fos", (kScenes / "griffiths_lane_ex1.toml").string(), "--set",
+                                  "fem.element_size = 2.0", "--threads", threads},
+                                 out);
+    ASSERT_EQ(r.exit_code, 0) << trimmed(r.err);
+    results.push_back(read_json(out / "fos.json"));
+    std::printf("%s thread(s): FOS %.17g, %zu runs, %.2f s wall; parallel %s\n", threads,
+                results.back().at("fos").get<double>(), results.back().at("runs").size(), r.wall_s,
+                results.back().at("details").at("parallel").dump().c_str());
+    EXPECT_EQ(results.back().at("details").at("parallel").at("threads").get<int>(), std::stoi(threads));
+  }
+  const json &a = results[0], &b = results[1];
+  EXPECT_EQ(a.at("fos").get<double>(), b.at("fos").get<double>());
+  ASSERT_EQ(a.at("runs").size(), b.at("runs").size());
+  double worst = 0.0;
+  for (size_t k = 0; k < a.at("runs").size(); ++k) {
+    const json &ra = a.at("runs")[k], &rb = b.at("runs")[k];
+    EXPECT_EQ(ra.at("srf").get<double>(), rb.at("srf").get<double>()) << "run " << k;
+    EXPECT_EQ(ra.at("verdict"), rb.at("verdict")) << "run " << k;
+    EXPECT_EQ(ra.at("iterations").get<int>(), rb.at("iterations").get<int>()) << "run " << k;
+    const double ua = ra.at("displacement_m").get<double>(), ub = rb.at("displacement_m").get<double>();
+    worst = std::max(worst, std::abs(ua - ub) / std::max(std::abs(ua), 1e-300));
+  }
+  std::printf("largest relative difference of the crest displacement: %.3g (<= 1e-9)\n", worst);
+  EXPECT_LE(worst, 1e-9);
 }
