@@ -60,27 +60,28 @@ TEST(Scene, RodColumnIsAGranularCollapse) {
 TEST(Scene, FemDefaultElement) {
   using slope::FemQuadratic;
   using slope::FemVolumetricStrain;
-  const auto fem = [](const std::string& file, const std::vector<std::string>& overrides) {
-    return slope::read_scene(scenes(file), overrides).fem;
+  struct Case {
+    const char* file;
+    std::vector<std::string> overrides;
+    FemQuadratic quadratic;
+    FemVolumetricStrain volumetric;
   };
-  const slope::FemSettings strain = fem("gravity_column.toml", {});
-  EXPECT_EQ(strain.quadratic, FemQuadratic::lagrange);
-  EXPECT_EQ(strain.volumetric_strain, FemVolumetricStrain::cell_linear);
-  const slope::FemSettings stress = fem("gravity_column_plane_stress.toml", {});
-  EXPECT_EQ(stress.quadratic, FemQuadratic::serendipity);
-  EXPECT_EQ(stress.volumetric_strain, FemVolumetricStrain::gauss_point);
-  const slope::FemSettings reduced = fem("gravity_column.toml", {"fem.integration = \"reduced\""});
-  EXPECT_EQ(reduced.quadratic, FemQuadratic::serendipity);
-  EXPECT_EQ(reduced.volumetric_strain, FemVolumetricStrain::gauss_point);
-  const slope::FemSettings q4 = fem("gravity_column.toml", {"fem.degree = 1"});
-  EXPECT_EQ(q4.quadratic, FemQuadratic::serendipity);
-  EXPECT_EQ(q4.volumetric_strain, FemVolumetricStrain::gauss_point);
-  const slope::FemSettings q8p1 = fem("gravity_column.toml", {"fem.quadratic = \"serendipity\""});
-  EXPECT_EQ(q8p1.quadratic, FemQuadratic::serendipity);
-  EXPECT_EQ(q8p1.volumetric_strain, FemVolumetricStrain::cell_linear);
-  const slope::FemSettings q9 = fem("gravity_column.toml", {"fem.volumetric_strain = \"gauss_point\""});
-  EXPECT_EQ(q9.quadratic, FemQuadratic::lagrange);
-  EXPECT_EQ(q9.volumetric_strain, FemVolumetricStrain::gauss_point);
+  const std::vector<Case> cases = {
+      {"gravity_column.toml", {}, FemQuadratic::lagrange, FemVolumetricStrain::cell_linear},
+      {"gravity_column_plane_stress.toml", {}, FemQuadratic::serendipity, FemVolumetricStrain::gauss_point},
+      {"gravity_column.toml", {"fem.integration = \"reduced\""}, FemQuadratic::serendipity,
+       FemVolumetricStrain::gauss_point},
+      {"gravity_column.toml", {"fem.degree = 1"}, FemQuadratic::serendipity, FemVolumetricStrain::gauss_point},
+      {"gravity_column.toml", {"fem.quadratic = \"serendipity\""}, FemQuadratic::serendipity,
+       FemVolumetricStrain::cell_linear},
+      {"gravity_column.toml", {"fem.volumetric_strain = \"gauss_point\""}, FemQuadratic::lagrange,
+       FemVolumetricStrain::gauss_point}};
+  for (const Case& c : cases) {
+    const slope::FemSettings f = slope::read_scene(scenes(c.file), c.overrides).fem;
+    const std::string what = std::string(c.file) + (c.overrides.empty() ? "" : " " + c.overrides.front());
+    EXPECT_EQ(f.quadratic, c.quadratic) << what;
+    EXPECT_EQ(f.volumetric_strain, c.volumetric) << what;
+  }
 }
 
 TEST(Scene, RejectsEachKindOfBadInput) {
