@@ -212,6 +212,18 @@ srm::SrfRun srf_run_record(const Scene& s, double srf, const fem::SolveResult& r
   if (run.failed) run.failure_surface = r.failure_surface;
   run.details = run_record(r);
   run.details["initial_stiffness_steps"] = r.initial_stiffness_steps;
+  // The signal that decided: convergence of every load step, or the iteration ceiling of one.
+  std::ostringstream reason;
+  if (r.converged) {
+    reason << "every load step converged (|R| <= fem.tolerance |F_ext|)";
+  } else {
+    reason << "the iteration ceiling: a load step from lambda = " << r.lambda_converged
+           << " did not converge within fem.max_iterations = " << s.fem.max_iterations
+           << " Newton iterations (last |R|/|F_ext| " << r.final_residual;
+    if (s.fem.load_step_cuts > 0) reason << ", after " << r.load_step_cuts << " load-step cut(s)";
+    reason << ")";
+  }
+  run.details["reason"] = reason.str();
   run.details["vtu"] = fs::path(r.vtu_file).filename().string();  // .pvtu on N > 1 ranks
   if (marked) run.details["refinement_marks"] = refinement_marks(r);
   return run;

@@ -79,6 +79,13 @@ TEST(FemFactorOfSafety, GriffithsLaneExample1) {
   EXPECT_LE(fos, kFeHigh);
   EXPECT_LE(hi - lo, j.at("plan").at("tolerance").get<double>() + 1e-12);
   std::printf("displacement-jump signal: %s\n", j.at("details").at("displacement_signal").dump().c_str());
+  // Each run says which signal decided it.
+  for (const json& run : j.at("runs")) {
+    const std::string reason = run.at("reason").get<std::string>();
+    const bool ceiling = reason.rfind("the iteration ceiling", 0) == 0;
+    EXPECT_EQ(ceiling, run.at("failed").get<bool>()) << run.at("srf") << ": " << reason;
+  }
+  std::printf("reason of the last run: %s\n", j.at("runs").back().at("reason").get<std::string>().c_str());
   ASSERT_FALSE(j.at("failure_surface").is_null());
   const size_t points = j.at("failure_surface").at("points").size();
   std::printf("failure surface: %zu points (>= 5)\n", points);
