@@ -5,8 +5,13 @@
 #include "cell_list.h"
 #include "interactions.h"
 #include "kernel.h"
+#include "random_state.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
 
 namespace {
 
@@ -93,4 +98,47 @@ TEST(PlasticFactor, PlasticPairInCompressionKeepsContactOpenCrackCarriesNothing)
   off.prm.alpha = 0.0;
   off.prm.plastic_factor = false;
   EXPECT_GT(off.left_acceleration()[0], 0.0);
+}
+
+// The stress terms of the momentum do the work the stress power accounts for. For equal
+// densities the symmetric SPH sums give, pair by pair,
+//   sum_i m_i v_i . a_i = - sum_i V_i sigma_i : L_i   (a: the stress terms alone),
+// provided the same pairs enter L and the momentum. On a block whose particles are half cracked,
+// with stresses of both signs (open cracks and contacts), the two sides agree to round-off; with
+// L over every pair (the scheme before 2026-12-24) they differ by 19 % of the power here
+// (work 1390 W/m against a stress power of -1713 W/m).
+TEST(PlasticFactor, StressTermsDoTheWorkOfTheStressPower) {
+  const double dx = 0.04, h = 1.2 * dx;
+  sph::Particles p = sph::testing::jittered_block(20, dx, 0.2, 17);
+  std::mt19937 rng(23);
+  for (size_t i = 0; i < p.size(); ++i) sph::testing::randomise_state(p, i, rng);
+  sph::CellList cells(-0.1, 0.9, -0.1, 0.9, 2 * h);
+  cells.sort(p);
+  sph::CubicSpline kernel(h);
+  sph::InteractionParams prm;
+  prm.h = h;
+  prm.dx = dx;
+  prm.sound_speed = 190.0;
+  prm.plastic_factor = true;  // no viscosity, no artificial stress, no gravity: stress terms only
+  sph::compute_kinematics(p, cells, kernel, prm);
+  sph::StressOverRho2 A;
+  A.compute(p, 0.0);
+  sph::compute_acceleration(p, cells, kernel, prm, A);
+  double work = 0.0, power = 0.0, scale = 0.0;
+  size_t open = 0, contact = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    work += p.mass[i] * (p.vx[i] * p.ax[i] + p.vy[i] * p.ay[i]);
+    const double v = p.mass[i] / p.rho[i];
+    const double sl = p.sxx[i] * p.lxx[i] + p.sxy[i] * (p.lxy[i] + p.lyx[i]) + p.syy[i] * p.lyy[i];
+    power += v * sl;
+    scale += std::abs(v * sl);
+    const bool comp = p.sxx[i] + p.syy[i] < 0.0;
+    if (p.cracked[i]) (comp ? contact : open) += 1;
+  }
+  std::printf("%zu particles (%zu cracked in tension, %zu cracked in compression): work of the stress terms "
+              "%.6e W/m, stress power %.6e W/m, sum |V sigma:L| %.3e\n",
+              p.size(), open, contact, work, power, scale);
+  EXPECT_GT(open, 0u);
+  EXPECT_GT(contact, 0u);
+  EXPECT_LT(std::abs(work + power), 1e-10 * scale);
 }
