@@ -246,6 +246,8 @@ def main():
             if not spacing_value > 0:
                 ap.error(f"--case {c!r}: spacing must be a positive number, not {spacing!r}")
             sets = ["strength_reduction.tolerance = 0.01"] if scene_file.startswith("slope_one_crack") else []
+            if solver == "fem" and scene_file.startswith(("griffiths_lane_ex1", "slope_one_crack")):
+                sets += Q8  # judged against the Q8 element's converged value (CONVERGED)
             cases.append((scene_file, solver, "sph.dx" if solver == "sph" else "fem.element_size", spacing_value, sets))
     if a.only:
         cases = [c for c in cases if c[0].startswith(a.only)]

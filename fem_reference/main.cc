@@ -216,11 +216,13 @@ srm::SrfRun srf_run_record(const Scene& s, double srf, const fem::SolveResult& r
   std::ostringstream reason;
   if (r.converged) {
     reason << "every load step converged (|R| <= fem.tolerance |F_ext|)";
+  } else if (!std::isfinite(r.final_residual)) {
+    reason << "a non-finite residual in the load step from lambda = " << r.lambda_converged;
   } else {
-    reason << "the iteration ceiling: a load step from lambda = " << r.lambda_converged
+    reason << "the iteration ceiling: the load step from lambda = " << r.lambda_converged
            << " did not converge within fem.max_iterations = " << s.fem.max_iterations
            << " Newton iterations (last |R|/|F_ext| " << r.final_residual;
-    if (s.fem.load_step_cuts > 0) reason << ", after " << r.load_step_cuts << " load-step cut(s)";
+    if (s.fem.load_step_cuts > 0) reason << "; " << r.load_step_cuts << " load-step cut(s) in the run";
     reason << ")";
   }
   run.details["reason"] = reason.str();

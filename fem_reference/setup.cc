@@ -265,7 +265,8 @@ SolveResult solve_at_srf(const Scene& scene, double srf, const SolveOptions& opt
 
 void set_assembly_threads(unsigned int n) {
   if (mpi_size(MPI_COMM_WORLD) > 1) return;  // one thread per rank (MpiSession)
-  if (n > 0) MultithreadInfo::set_thread_limit(n);
+  // One process (MPI or not): n threads, 0 lifting any limit (MPI_InitFinalize set one).
+  MultithreadInfo::set_thread_limit(n > 0 ? n : numbers::invalid_unsigned_int);
 }
 
 // One thread per rank: the ranks share the cores, and the ghosted PETSc vectors are read from

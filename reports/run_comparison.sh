@@ -274,7 +274,7 @@ done
 step "column_sph_untreated_dx$col_fine" column_sph -- "${S[@]}" "$scenes/gravity_column.toml" \
   --out @OUT --set "sph.dx = $col_fine" --set 'sph.boundary_treatment = "untreated"'
 for h in "${fem_h[@]}"; do
-  step "column_fem_h$h" column_fem -- "$fem" run "$scenes/gravity_column.toml" --out @OUT \
+  step "column_fem_h$h" column_fem -- "$fem" run "$scenes/gravity_column.toml" --threads 1 --out @OUT \
     --set "fem.element_size = $h"
 done
 
@@ -319,15 +319,17 @@ done
 #    these non-associated slopes keep the 8-node displacement element (the convergence studies'
 #    element, verification/convergence/run_studies.sh): it converges at first order, the
 #    default Q9/P1 at about 0.4 (docs/fem_reference.md).
+#    Each FEM step runs on one thread (slope-fem --threads 1): the campaign runs its steps side
+#    by side, one per core.
 fem_q8=(--set 'fem.quadratic = "serendipity"' --set 'fem.volumetric_strain = "gauss_point"')
 step gl_lem lem -- "$lem" "$scenes/griffiths_lane_ex1.toml" --out @OUT/lem.json
 step one_crack_lem lem -- "$lem" "$scenes/slope_one_crack.toml" --out @OUT/lem.json
 for h in "${gl_h[@]}"; do
-  step "gl_fem_fos_h$h" fos_fem -- "$fem" fos "$scenes/griffiths_lane_ex1.toml" --out @OUT \
+  step "gl_fem_fos_h$h" fos_fem -- "$fem" fos "$scenes/griffiths_lane_ex1.toml" --threads 1 --out @OUT \
     --set "fem.element_size = $h" "${fem_q8[@]}"
 done
 for h in "${one_h[@]}"; do
-  step "one_crack_fem_fos_h$h" fos_fem -- "$fem" fos "$scenes/slope_one_crack.toml" --out @OUT \
+  step "one_crack_fem_fos_h$h" fos_fem -- "$fem" fos "$scenes/slope_one_crack.toml" --threads 1 --out @OUT \
     --set "fem.element_size = $h" "${one_fem_tol[@]}" "${fem_q8[@]}"
 done
 # Under --fos-launch the SRF runs go one per core of all ranks (slope-sph's default batch);

@@ -209,8 +209,8 @@ set_tests_properties(validation_full PROPERTIES LABELS "full;validation" TIMEOUT
 
 # Solution verification against known factors of safety (verification/exact_fos/exact_fos.py,
 # docs/verification.md, Exact factors of safety): the Tresca vertical cut, whose FOS the
-# limit-analysis bounds confine to [1.51008, 1.51104]. quick: SPH at dx 1 and the FEM (Q8) at
-# h 1, each against a stated regression bound on its error (about 50 s on 2 cores); full: the
+# limit-analysis bounds confine to [1.51008, 1.51104]. quick: SPH at dx 1 and the FEM (Q9/P1, the
+# default element) at h 1, each against a stated regression bound on its error (about 50 s on 2 cores); full: the
 # three-spacing ladders of SPH and of three FEM elements, each passing when its GCI band
 # contains the exact interval and its finest FOS lies within 2 % (SPH) or 1 % (FEM) of it.
 if(SLOPE_BUILD_FEM)

@@ -79,7 +79,9 @@ TEST(FemFactorOfSafety, GriffithsLaneExample1) {
   EXPECT_LE(fos, kFeHigh);
   EXPECT_LE(hi - lo, j.at("plan").at("tolerance").get<double>() + 1e-12);
   std::printf("displacement-jump signal: %s\n", j.at("details").at("displacement_signal").dump().c_str());
-  // Each run says which signal decided it.
+  // Each run says which signal decided it (a consistency check of the record: both the
+  // reason and the verdict follow from the solve's convergence); on this slope every failed run
+  // meets the iteration ceiling, not a non-finite residual.
   for (const json& run : j.at("runs")) {
     const std::string reason = run.at("reason").get<std::string>();
     const bool ceiling = reason.rfind("the iteration ceiling", 0) == 0;

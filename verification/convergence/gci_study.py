@@ -50,8 +50,9 @@ def run_fos(build, solver, scene, key, value, extra, work, options=(), tag="", u
     # unbracketed_ok: a search that ends without a bracket (exit 3, fos.json written) is a result.
     out = os.path.join(work, f"{solver}_{value}{tag}")
     path = os.path.join(out, "fos.json")
+    # slope-fem on one thread: the studies and the campaign run their searches side by side.
     args = ["fos", scene, "--out", out, "--set", f"{key} = {value}"] + \
-           [a for e in extra for a in ("--set", e)] + list(options) + (["--quiet"] if solver == "sph" else [])
+           [a for e in extra for a in ("--set", e)] + list(options) + (["--quiet"] if solver == "sph" else ["--threads", "1"])
     exe = os.path.join(build, "bin", f"slope-{solver}")
     made_by = {"args": args, "program": program_digest(exe)}
     record = os.path.join(work, f"{solver}_{value}{tag}.args.json")

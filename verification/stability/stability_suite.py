@@ -3,8 +3,8 @@
 
 Usage: stability_suite.py SLOPE_SPH OUT_DIR [--level quick|full] [--only NAME ...]
 
-Every case is a `slope-sph run` of a scene in verification/stability/scenes (with --set
-overrides), run to its end time on 1 thread and, where the case says so, again on 2 threads.
+Every case is a `slope-sph run` of a scene in verification/stability/scenes, or of
+verification/scenes/slope_three_cracks.toml (with --set overrides), run to its end time on 1 thread and, where the case says so, again on 2 threads.
 Each run must:
   - complete (exit 0, status "completed": no divergence, no non-finite value);
   - leave no real particle on the far side of a wall (summary.json stability.wall_crossings);
@@ -38,7 +38,7 @@ COLUMN = "granular_column_a05.toml"
 # The paper's three-crack slope with its plastic factor, at dx 0.16 m for 10 s (the collapse
 # ends by 3 s): cracked particles pressed against the floor once took up seven times their
 # energy and left the floor's far end at t = 8.3 s (docs/collapse.md).
-THREE_CRACKS = os.path.join(HERE, "..", "scenes", "slope_three_cracks.toml")
+THREE_CRACKS = os.path.join("..", "..", "scenes", "slope_three_cracks.toml")  # relative to SCENES
 THREE_CRACKS_SETS = ['sph.dx = 0.16', 'sph.end_time = 10.0', 'sph.output_interval = 0.5']
 QUICK_DX = 'sph.dx = 0.005'
 CASES = {

@@ -55,9 +55,9 @@
 // strains its faces nor lets their stress act. With L over every pair a cracked particle took
 // its neighbours' relative motion as strain but passed the stress only to the pairs that
 // exchange: the three-crack slope at dx 0.16 m then fed one particle seven times its energy
-// and threw it off the floor (docs/collapse.md). The contact test of pass 1 takes the stress of
-// the start of the step, pass 2 the updated one; they differ only for a pair whose mean
-// stress changes sign within the step.
+// and threw it off the floor (docs/collapse.md). Pass 1 takes the cracked flags and the stress
+// of the start of the step, pass 2 those the stress update set between them: the two differ
+// for a pair whose particle cracks, or whose mean stress changes sign, within the step.
 #pragma once
 
 #include "artificial_stress_factors.h"

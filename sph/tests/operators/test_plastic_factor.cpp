@@ -107,7 +107,13 @@ TEST(PlasticFactor, PlasticPairInCompressionKeepsContactOpenCrackCarriesNothing)
 // with stresses of both signs (open cracks and contacts), the two sides agree to round-off; with
 // L over every pair (the scheme before 2026-12-24) they differ by 19 % of the power here
 // (work 1390 W/m against a stress power of -1713 W/m).
-TEST(PlasticFactor, StressTermsDoTheWorkOfTheStressPower) {
+// The same holds with the kernel-gradient correction: the Bonet-Lok momentum
+// sum_j m_j f_ij (S_i + S_j) g_ij, S = (sigma / rho^2) C, is conjugate to L_i = sum_j V_j f_ij
+// (v_j - v_i) (x) C_i g_ij in the same way.
+class StressWork : public ::testing::TestWithParam<bool> {};
+
+TEST_P(StressWork, StressTermsDoTheWorkOfTheStressPower) {
+  const bool corrected = GetParam();
   const double dx = 0.04, h = 1.2 * dx;
   sph::Particles p = sph::testing::jittered_block(20, dx, 0.2, 17);
   std::mt19937 rng(23);
@@ -120,9 +126,10 @@ TEST(PlasticFactor, StressTermsDoTheWorkOfTheStressPower) {
   prm.dx = dx;
   prm.sound_speed = 190.0;
   prm.plastic_factor = true;  // no viscosity, no artificial stress, no gravity: stress terms only
+  prm.kernel_correction = corrected;
   sph::compute_kinematics(p, cells, kernel, prm);
   sph::StressOverRho2 A;
-  A.compute(p, 0.0);
+  A.compute(p, 0.0, corrected);
   sph::compute_acceleration(p, cells, kernel, prm, A);
   double work = 0.0, power = 0.0, scale = 0.0;
   size_t open = 0, contact = 0;
@@ -135,10 +142,13 @@ TEST(PlasticFactor, StressTermsDoTheWorkOfTheStressPower) {
     const bool comp = p.sxx[i] + p.syy[i] < 0.0;
     if (p.cracked[i]) (comp ? contact : open) += 1;
   }
-  std::printf("%zu particles (%zu cracked in tension, %zu cracked in compression): work of the stress terms "
-              "%.6e W/m, stress power %.6e W/m, sum |V sigma:L| %.3e\n",
-              p.size(), open, contact, work, power, scale);
+  std::printf("%s: %zu particles (%zu cracked in tension, %zu cracked in compression): work of the stress "
+              "terms %.6e W/m, stress power %.6e W/m, sum |V sigma:L| %.3e\n",
+              corrected ? "bonet_lok" : "none", p.size(), open, contact, work, power, scale);
   EXPECT_GT(open, 0u);
   EXPECT_GT(contact, 0u);
   EXPECT_LT(std::abs(work + power), 1e-10 * scale);
 }
+
+INSTANTIATE_TEST_SUITE_P(PlasticFactor, StressWork, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& i) { return i.param ? "Corrected" : "Uncorrected"; });
