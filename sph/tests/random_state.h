@@ -1,8 +1,10 @@
 // Test support: particle sets and states drawn at random with a fixed seed — a jittered block
 // for the operator tests, a random dynamic state (velocity, stress, plastic strain, flags) for
-// tests that check a field is carried over exactly (ghost mirroring, output).
+// tests that check a field is carried over exactly (ghost mirroring, output) — and the pass
+// parameters of the operator tests on them.
 #pragma once
 
+#include "interactions.h"
 #include "particles.h"
 
 #include <cmath>
@@ -37,6 +39,17 @@ void randomise_state(Particles& p, size_t i, Engine& rng, double eps_scale = 1.0
   p.eps_p[i] = std::abs(u(rng)) * eps_scale;
   p.state[i] = static_cast<uint8_t>(i % 3);
   p.cracked[i] = static_cast<uint8_t>(i % 2);
+}
+
+// The pair sums' parameters with the plastic factor on and nothing else (no viscosity, no
+// artificial stress, no gravity, no correction): each test switches on what it checks.
+inline InteractionParams plastic_factor_params(double h, double dx, double sound_speed) {
+  InteractionParams prm;
+  prm.h = h;
+  prm.dx = dx;
+  prm.sound_speed = sound_speed;
+  prm.plastic_factor = true;
+  return prm;
 }
 
 }  // namespace sph::testing

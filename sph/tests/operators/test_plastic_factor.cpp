@@ -121,11 +121,7 @@ TEST_P(StressWork, StressTermsDoTheWorkOfTheStressPower) {
   sph::CellList cells(-0.1, 0.9, -0.1, 0.9, 2 * h);
   cells.sort(p);
   sph::CubicSpline kernel(h);
-  sph::InteractionParams prm;
-  prm.h = h;
-  prm.dx = dx;
-  prm.sound_speed = 190.0;
-  prm.plastic_factor = true;  // no viscosity, no artificial stress, no gravity: stress terms only
+  sph::InteractionParams prm = sph::testing::plastic_factor_params(h, dx, 190.0);  // stress terms only
   prm.kernel_correction = corrected;
   sph::compute_kinematics(p, cells, kernel, prm);
   sph::StressOverRho2 A;

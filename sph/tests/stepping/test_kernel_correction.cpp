@@ -131,13 +131,9 @@ TEST(KernelCorrection, CorrectedPairForcesConserveLinearMomentum) {
   sph::CellList cells(-0.1, 1.4, -0.1, 1.4, 2 * h);
   cells.sort(p);
   sph::CubicSpline k(h);
-  sph::InteractionParams prm;
-  prm.h = h;
-  prm.dx = dx;
-  prm.sound_speed = 36.0;
+  sph::InteractionParams prm = sph::testing::plastic_factor_params(h, dx, 36.0);
   prm.alpha = 0.5;
   prm.beta = 0.5;
-  prm.plastic_factor = true;
   prm.art_stress_eps = 0.3;
   prm.kernel_correction = true;
   sph::compute_kinematics(p, cells, k, prm);
