@@ -32,7 +32,7 @@ void StressOverRho2::compute(const Particles& p, double eps, bool corrected,
       xx[i] = p.sxx[i] * inv;
       yy[i] = p.syy[i] * inv;
       xy[i] = p.sxy[i] * inv;
-      compressed[i] = p.sxx[i] + p.syy[i] < 0.0;
+      compressed[i] = in_compression(p.sxx[i], p.syy[i]);
       if (corrected) {
         // S = (sigma / rho^2) C with sigma / rho^2 = [[xx, xy], [xy, yy]].
         sxx[i] = xx[i] * p.cxx[i] + xy[i] * p.cyx[i];

@@ -97,6 +97,15 @@ struct InteractionParams {
 };
 
 
+// The in-plane mean stress is compressive (a crack's faces are pressed together).
+inline bool in_compression(double sxx, double syy) { return sxx + syy < 0.0; }
+
+// The plastic factor with contact (header comment): whether the pair (i, j) exchanges its stress,
+// strain and density terms. One rule for both passes, so that the sums stay work-conjugate.
+inline bool pair_exchanges(bool plastic_i, bool cracked_j, bool compressed_i, bool compressed_j) {
+  return !(plastic_i && cracked_j) || (compressed_i && compressed_j);
+}
+
 namespace detail {
 
 template <bool Corrected>
@@ -121,7 +130,7 @@ void compute_kinematics(Particles& p, const VerletList& list, const PairGradient
       if (Corrected ? p.kind[i] == Kind::ghost : p.kind[i] != Kind::real) continue;
       const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i];
       const bool plastic_i = pf && cr[i];
-      const bool comp_i = sxx[i] + syy[i] < 0.0;
+      const bool comp_i = in_compression(sxx[i], syy[i]);
       double lxx = 0, lxy = 0, lyx = 0, lyy = 0, drho = 0;
       // Corrected: the moment matrix M and the density-rate tensor D_ab = sum m_j dv_a g_b.
       double mxx = 0, mxy = 0, myx = 0, myy = 0;
@@ -134,8 +143,7 @@ void compute_kinematics(Particles& p, const VerletList& list, const PairGradient
         const double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
         // Plastic factor: the pairs that exchange stress in the momentum pass (an open crack
         // exchanges none) are the pairs that strain the particle (work-conjugate sums).
-        const bool exchange = !(plastic_i && cr[j]) || (comp_i && (sxx[j] + syy[j] < 0.0));
-        const double ex = exchange ? 1.0 : 0.0;
+        const double ex = pair_exchanges(plastic_i, cr[j], comp_i, in_compression(sxx[j], syy[j])) ? 1.0 : 0.0;
         const double vol = ex * vl[j];
         lxx += vol * dvx * gxw;
         lxy += vol * dvx * gyw;
@@ -265,8 +273,7 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
         const double rx = xi - x[j], ry = yi - y[j];
         const double r2 = rx * rx + ry * ry;
         // Plastic factor and contact: see the header comment.
-        const bool exchange = !(plastic_i && cr[j]) || (comp_i && comp[j]);
-        const double ex = exchange ? 1.0 : 0.0;
+        const double ex = pair_exchanges(plastic_i, cr[j], comp_i, comp[j]) ? 1.0 : 0.0;
         double txx, tyy, txy;
         // Corrected: the stress term (S_i + S_j) g, S = (sigma/rho^2) C, kept in (sx, sy); t
         // then holds only the artificial stress and viscosity (plain gradient).
