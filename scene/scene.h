@@ -81,6 +81,7 @@ struct Wall {
 };
 
 struct Material {
+  std::string name = "material";  // [[material]] name; the one-table form [material] is "material"
   MaterialModel model = MaterialModel::elastic;
   double density = 0.0;          // kg/m^3
   double youngs_modulus = 0.0;   // Pa
@@ -89,6 +90,21 @@ struct Material {
   double friction_angle = 0.0;   // degrees
   double dilatancy_angle = 0.0;  // degrees
   MohrCoulombFit fit = MohrCoulombFit::eq14;
+};
+
+// The part of the domain one material fills (docs/scenes.md, Materials by region): the inside of
+// `polygon`, or the band below the polyline `top` and above the polyline `bottom` (either may be
+// absent; the polylines run in increasing x across the whole domain), or, with none of them, the
+// whole domain (the one-table form [material]). Bands are half-open, bottom <= y < top, so two
+// bands that share a polyline do not overlap on it.
+struct Region {
+  std::string name;
+  int material = 0;                // index into Scene::materials
+  std::vector<Vec2> polygon;       // counter-clockwise; empty for a band
+  std::vector<Vec2> top, bottom;   // band limits; empty: unbounded on that side
+  bool contains(const Vec2& p) const;
+  // A distance from p to the region's boundary (0 inside): the tie-break of Scene::material_at.
+  double distance(const Vec2& p) const;
 };
 
 struct SphSettings {
@@ -156,6 +172,13 @@ struct Scene {
   Vec2 gravity{0.0, -9.81};   // m/s^2
   Vec2 initial_velocity{0.0, 0.0};  // m/s, of every real particle at t = 0 (SPH; the FEM is quasi-static)
   PlaneMode plane = PlaneMode::strain;
+  // The scene's materials and the regions they fill. The one-table form [material] gives one
+  // material and one region covering the domain; [[material]] and [[region]] give several. The
+  // regions cover the domain without overlap (checked by read_scene).
+  std::vector<Material> materials;
+  std::vector<Region> regions;
+  // The first material: the reference of normalised results (u E / (gamma H^2)) and the only one
+  // of a one-material scene. Equal to materials[0].
   Material material;
   Vec2 feature_point{};
   bool has_feature_point = false;
@@ -165,6 +188,12 @@ struct Scene {
 
   // Height of the domain (max y - min y of the polygon), m.
   double height() const;
+  // More than one material.
+  bool layered() const { return materials.size() > 1; }
+  // Index into `materials` of the material at p: the region that contains p, or, for a point on
+  // no region (outside the domain: a wall's dummy particle; or exactly on a polygon's edge), the
+  // nearest region. A one-material scene returns 0 without a test.
+  int material_at(const Vec2& p) const;
 };
 
 // Reads and validates a scene file. `overrides` are TOML assignments ("sph.dx = 0.08") applied

@@ -260,7 +260,12 @@ void read_geometry(TableReader& r, Scene& s) {
   r.finish();
 }
 
-void read_material(TableReader& r, Material& m) {
+// `named`: a [[material]] table, whose `name` is required; the one-table form [material] has none.
+void read_material(TableReader& r, Material& m, bool named) {
+  if (named) {
+    m.name = r.string("name", "", true);
+    if (m.name.empty()) r.fail("name", "must not be empty");
+  }
   m.model = r.choice<MaterialModel>("model", MaterialModel::elastic,
                                     {{"elastic", MaterialModel::elastic},
                                      {"drucker_prager", MaterialModel::drucker_prager}});
@@ -290,6 +295,101 @@ void read_material(TableReader& r, Material& m) {
   if (m.fit == MohrCoulombFit::plane_strain_psi0 && m.dilatancy_angle != 0.0)
     r.fail("mc_fit", "plane_strain_psi0 requires dilatancy_angle = 0");
   r.finish();
+}
+
+// A band's limit: at least two vertices, x strictly increasing.
+std::vector<Vec2> read_polyline(TableReader& r, const std::string& k) {
+  std::vector<Vec2> line = r.points(k, false);
+  if (line.empty()) return line;
+  if (line.size() < 2) r.fail(k, "a polyline needs at least 2 vertices (got " + std::to_string(line.size()) + ")");
+  if (line.size() > kMaxPolygonVertices)
+    r.fail(k, "has " + std::to_string(line.size()) + " vertices, more than " + std::to_string(kMaxPolygonVertices));
+  for (size_t i = 1; i < line.size(); ++i)
+    if (!(line[i][0] > line[i - 1][0]))
+      r.fail(k, "vertex " + std::to_string(i) + " (" + format_number(line[i][0]) + ", " + format_number(line[i][1]) +
+                    "): x must increase along the polyline");
+  return line;
+}
+
+// One [[region]] table: the material it names (an index into `materials`) and its shape.
+Region read_region(TableReader& r, const std::vector<Material>& materials, size_t index) {
+  Region g;
+  g.name = r.string("name", "region " + std::to_string(index + 1));
+  const std::string name = r.string("material", "", true);
+  auto it = std::find_if(materials.begin(), materials.end(), [&](const Material& m) { return m.name == name; });
+  if (it == materials.end()) {
+    std::string known;
+    for (const Material& m : materials) known += (known.empty() ? "" : ", ") + m.name;
+    r.fail("material", "unknown material '" + name + "' (the [[material]] names: " + known + ")");
+  }
+  g.material = static_cast<int>(it - materials.begin());
+  if (r.has("polygon")) {
+    if (r.has("top") || r.has("bottom"))
+      r.fail("polygon", "give a region either a polygon or a band (top and/or bottom), not both");
+    g.polygon = r.points("polygon", true);
+    check_simple_polygon(r, g.polygon);
+    if (signed_area(g.polygon) < 0) std::reverse(g.polygon.begin(), g.polygon.end());
+  } else {
+    g.top = read_polyline(r, "top");
+    g.bottom = read_polyline(r, "bottom");
+    if (g.top.empty() && g.bottom.empty())
+      r.fail("polygon", "missing: a region is a polygon, or a band below `top` and/or above `bottom`");
+  }
+  r.finish();
+  return g;
+}
+
+// The regions must lie in the domain, cover it and not overlap. A polygon's vertices must lie in
+// the domain and a band's polylines span its width; cover and overlap are checked at the points
+// of a lattice, 400 across the domain's larger side (a sliver thinner than that may escape; a
+// solver gives a point on no region the nearest region's material, Scene::material_at).
+void validate_regions(const std::string& file, const Scene& s) {
+  if (s.regions.size() == 1 && s.regions[0].polygon.empty() && s.regions[0].top.empty() &&
+      s.regions[0].bottom.empty())
+    return;  // the whole domain
+  const auto [xmin, xmax, ymin, ymax] = bounding_box(s.polygon);
+  const double extent = std::max(xmax - xmin, ymax - ymin), tol = 1e-9 * extent;
+  auto key = [](size_t i, const std::string& k) { return "region[" + std::to_string(i) + "]." + k; };
+  auto where = [](const Vec2& p) { return "(" + format_number(p[0]) + ", " + format_number(p[1]) + ")"; };
+  for (size_t i = 0; i < s.regions.size(); ++i) {
+    const Region& g = s.regions[i];
+    for (size_t v = 0; v < g.polygon.size(); ++v)
+      if (!point_in_polygon(s.polygon, g.polygon[v]) && distance_to_polygon(s.polygon, g.polygon[v]) > tol)
+        throw SceneError(file, key(i, "polygon"), "vertex " + std::to_string(v) + " " + where(g.polygon[v]) +
+                                                      " lies outside the domain (geometry.polygon)");
+    for (const auto& [k, line] : {std::pair<std::string, const std::vector<Vec2>&>{"top", g.top}, {"bottom", g.bottom}})
+      if (!line.empty() && (line.front()[0] > xmin + tol || line.back()[0] < xmax - tol))
+        throw SceneError(file, key(i, k), "runs over x in [" + format_number(line.front()[0]) + ", " +
+                                              format_number(line.back()[0]) + "]; it must span the domain's [" +
+                                              format_number(xmin) + ", " + format_number(xmax) + "]");
+  }
+  const double step = extent / 400.0;
+  // Offsets away from the lattice's half-cells, so that a sample rarely lands on an interface
+  // drawn on round coordinates.
+  const double off = 0.5 + 1.0 / (10.0 * M_PI);
+  const long ni = std::max(1L, std::lround((xmax - xmin) / step)), nj = std::max(1L, std::lround((ymax - ymin) / step));
+  std::vector<long> hits(s.regions.size(), 0);
+  for (long j = 0; j < nj; ++j)
+    for (long i = 0; i < ni; ++i) {
+      const Vec2 p{xmin + (i + off) * (xmax - xmin) / ni, ymin + (j + off) * (ymax - ymin) / nj};
+      if (!point_in_polygon(s.polygon, p)) continue;
+      long first = -1;
+      for (size_t r = 0; r < s.regions.size(); ++r) {
+        if (!s.regions[r].contains(p)) continue;
+        if (first >= 0)
+          throw SceneError(file, "region[" + std::to_string(r) + "]",
+                           "overlaps region[" + std::to_string(first) + "] ('" + s.regions[first].name + "') at " +
+                               where(p));
+        first = static_cast<long>(r);
+        ++hits[r];
+      }
+      if (first < 0)
+        throw SceneError(file, "region", "no region covers the point " + where(p) + " of the domain");
+    }
+  for (size_t r = 0; r < s.regions.size(); ++r)
+    if (hits[r] == 0)
+      throw SceneError(file, "region[" + std::to_string(r) + "]",
+                       "('" + s.regions[r].name + "') covers no part of the domain");
 }
 
 void read_sph(TableReader& r, SphSettings& s) {
@@ -482,12 +582,14 @@ void validate_geometry(const std::string& file, Scene& s) {
   // dt = cfl h / (c_p + |v0|) (sph/src/stepping/sph_solver.cpp), c_p the P-wave speed; a run beyond
   // kMaxSteps would not finish (sph.cfl = 1e-300 stepped until it was killed).
   {
-    const Material& m = s.material;
-    const double M = s.plane == PlaneMode::strain
-                         ? m.youngs_modulus * (1 - m.poisson_ratio) /
-                               ((1 + m.poisson_ratio) * (1 - 2 * m.poisson_ratio))
-                         : m.youngs_modulus / (1 - m.poisson_ratio * m.poisson_ratio);
-    const double cp = std::sqrt(M / m.density);
+    double cp = 0.0;  // the fastest material's
+    for (const Material& m : s.materials) {
+      const double M = s.plane == PlaneMode::strain
+                           ? m.youngs_modulus * (1 - m.poisson_ratio) /
+                                 ((1 + m.poisson_ratio) * (1 - 2 * m.poisson_ratio))
+                           : m.youngs_modulus / (1 - m.poisson_ratio * m.poisson_ratio);
+      cp = std::max(cp, std::sqrt(M / m.density));
+    }
     const double dt = s.sph.cfl * s.sph.h_over_dx * dx / (cp + std::hypot(s.initial_velocity[0], s.initial_velocity[1]));
     const double steps = (s.sph.geostatic_time + s.sph.end_time) / dt;
     if (!(steps <= kMaxSteps))
@@ -624,12 +726,6 @@ Scene read_scene_text(const std::string& text, const std::string& path, const st
     r.finish();
   }
   {
-    const toml::table* t = section("material");
-    if (!t) top.fail("material", "missing (required)");
-    TableReader r(path, "material", t);
-    read_material(r, s.material);
-  }
-  {
     const toml::table* t = section("sph");
     if (!t) top.fail("sph", "missing (required)");
     TableReader r(path, "sph", t);
@@ -657,6 +753,39 @@ Scene read_scene_text(const std::string& text, const std::string& path, const st
     }
     return out;
   };
+  // [material] (one material filling the domain), or [[material]] tables and the [[region]]s
+  // they fill (docs/scenes.md, Materials by region).
+  {
+    const toml::node* n = top.node("material");
+    if (!n) top.fail("material", "missing (required)");
+    const auto regions = array_of_tables("region");
+    if (n->is_table()) {
+      TableReader r(path, "material", n->as_table());
+      read_material(r, s.material, false);
+      if (!regions.empty()) top.fail("region", "[[region]] tables need named [[material]] tables, not [material]");
+      s.materials = {s.material};
+    } else {
+      const auto tables = array_of_tables("material");
+      if (tables.empty()) top.fail("material", "expected a table [material] or tables [[material]]");
+      for (size_t i = 0; i < tables.size(); ++i) {
+        TableReader r(path, "material[" + std::to_string(i) + "]", tables[i]);
+        Material m;
+        read_material(r, m, true);
+        for (const Material& o : s.materials)
+          if (o.name == m.name) r.fail("name", "duplicate material name '" + m.name + "'");
+        s.materials.push_back(m);
+      }
+      s.material = s.materials[0];
+      if (regions.empty() && s.materials.size() > 1)
+        top.fail("region", "missing: " + std::to_string(s.materials.size()) +
+                               " [[material]] tables need [[region]] tables saying where each lies");
+      for (size_t i = 0; i < regions.size(); ++i) {
+        TableReader r(path, "region[" + std::to_string(i) + "]", regions[i]);
+        s.regions.push_back(read_region(r, s.materials, i));
+      }
+    }
+    if (s.regions.empty()) s.regions.push_back(Region{"domain", 0, {}, {}, {}});
+  }
   {
     auto cracks = array_of_tables("crack");
     for (size_t i = 0; i < cracks.size(); ++i) {
@@ -692,6 +821,7 @@ Scene read_scene_text(const std::string& text, const std::string& path, const st
   }
   top.finish();
   validate_geometry(path, s);
+  validate_regions(path, s);
   return s;
 }
 
@@ -706,6 +836,46 @@ bool point_in_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
     }
   }
   return inside;
+}
+
+namespace {
+// y of a polyline (x increasing) at x, held constant beyond its ends.
+double polyline_y(const std::vector<Vec2>& line, double x) {
+  if (x <= line.front()[0]) return line.front()[1];
+  if (x >= line.back()[0]) return line.back()[1];
+  const auto it = std::upper_bound(line.begin(), line.end(), x, [](double v, const Vec2& q) { return v < q[0]; });
+  const Vec2 &b = *it, &a = *(it - 1);
+  return a[1] + (x - a[0]) * (b[1] - a[1]) / (b[0] - a[0]);
+}
+}  // namespace
+
+bool Region::contains(const Vec2& p) const {
+  if (!polygon.empty()) return point_in_polygon(polygon, p);
+  if (!top.empty() && !(p[1] < polyline_y(top, p[0]))) return false;
+  if (!bottom.empty() && !(p[1] >= polyline_y(bottom, p[0]))) return false;
+  return true;
+}
+
+double Region::distance(const Vec2& p) const {
+  if (contains(p)) return 0.0;
+  if (!polygon.empty()) return distance_to_polygon(polygon, p);
+  double d = 0.0;  // vertical distance to the limit it violates
+  if (!top.empty()) d = std::max(d, p[1] - polyline_y(top, p[0]));
+  if (!bottom.empty()) d = std::max(d, polyline_y(bottom, p[0]) - p[1]);
+  return d;
+}
+
+int Scene::material_at(const Vec2& p) const {
+  if (regions.size() <= 1) return regions.empty() ? 0 : regions[0].material;
+  for (const Region& r : regions)
+    if (r.contains(p)) return r.material;
+  const Region* nearest = &regions[0];
+  double best = INFINITY;
+  for (const Region& r : regions) {
+    const double d = r.distance(p);
+    if (d < best) best = d, nearest = &r;
+  }
+  return nearest->material;
 }
 
 bool point_in_crack(const Crack& c, const Vec2& p) {

@@ -55,9 +55,13 @@ void check_strength_reduction_scene(const Scene& scene, Solver solver) {
   if (!scene.has_feature_point)
     throw SceneError(scene.file, "geometry.feature_point",
                      "missing (a factor of safety judges stability by the feature point's displacement)");
-  if (scene.material.model != MaterialModel::drucker_prager)
-    throw SceneError(scene.file, "material.model",
-                     "must be \"drucker_prager\" for a factor of safety (an elastic slope never fails)");
+  bool plastic = false;
+  for (const Material& m : scene.materials) plastic = plastic || m.model == MaterialModel::drucker_prager;
+  if (!plastic)
+    throw SceneError(scene.file, scene.layered() ? "material" : "material.model",
+                     scene.layered() ? "no [[material]] is \"drucker_prager\": a factor of safety needs one (an "
+                                       "elastic slope never fails)"
+                                     : "must be \"drucker_prager\" for a factor of safety (an elastic slope never fails)");
   if (solver == Solver::sph && !(scene.sph.geostatic_time > 0))
     throw SceneError(scene.file, "sph.geostatic_time",
                      "must be > 0 for a factor of safety (every SRF run starts from the geostatic equilibrium)");
