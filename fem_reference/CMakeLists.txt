@@ -78,6 +78,11 @@ gtest_discover_tests(test_fem_newton NO_PRETTY_VALUES PROPERTIES LABELS quick TI
 slope_fem_cli_test(test_fem_adaptive)
 gtest_discover_tests(test_fem_adaptive NO_PRETTY_VALUES PROPERTIES LABELS quick TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
+# Materials by region: the two-layer column's base stress, adaptive cells' materials, identical
+# materials, an elastic layer, Griffiths & Lane Example 4 at cu2/cu1 = 1.5 (quick).
+slope_fem_cli_test(test_fem_layered)
+gtest_discover_tests(test_fem_layered NO_PRETTY_VALUES PROPERTIES LABELS quick TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
 # The distributed mesh (mpirun -n 2) against the serial program: Example 1 (quick), the one-crack
 # slope at h = 0.1 m (full). MPIEXEC_EXECUTABLE from FindMPI; without it the tests are not added.
 find_package(MPI COMPONENTS C)

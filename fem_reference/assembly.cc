@@ -87,7 +87,8 @@ struct AssemblyCopy {
 };
 
 // The contribution of one cell to -R and, when cell_matrix is given, to K. At each Gauss point
-// x_q with weight JxW_q, the return mapping of constitutive.h turns the strain increment
+// x_q with weight JxW_q, in the point's material (its elasticity D, strength, model and rho g:
+// PointHistory::material), the return mapping of constitutive.h turns the strain increment
 // eps(u) - eps(u_n) and the converged stress sigma_n into sigma_{n+1} and its tangent C; the
 // result is stored as the point's trial state, and with the Mandel vectors B_i = eps(phi_i)
 // (B-bar eps_bar(phi_i) with fem.volumetric_strain "cell_mean" or "cell_linear")
@@ -112,7 +113,6 @@ void StrengthReductionSolver<Algebra>::integrate_cell(const DoFHandler<2>::activ
   cell->get_dof_indices(scratch.dofs);
   cell_rhs = 0;
   if (cell_matrix) *cell_matrix = 0;
-  const MandelMatrix D = slope::fem::elastic_tangent(elasticity);
 
   // B-bar: theta_bar = P theta of the increment's dilatation and of every div phi_i, with the
   // cell's projection P (dilatation_projection.h).
@@ -143,9 +143,10 @@ void StrengthReductionSolver<Algebra>::integrate_cell(const DoFHandler<2>::activ
   };
   for (unsigned int q = 0; q < nq; ++q) {
     PointHistory& point = *history[q];
+    const MaterialConstants& m = materials[point.material];  // 0 in a one-material scene
     Mandel d_eps = to_mandel(scratch.eps_now[q] - scratch.eps_old[q]);
     if (b_bar) d_eps = bar(d_eps, scratch.theta[q], theta_bar[q]);
-    const ConstitutiveResult r = update_stress(elasticity, dp, plastic, point.converged_stress, d_eps);
+    const ConstitutiveResult r = update_stress(m.elasticity, m.dp, m.plastic, point.converged_stress, d_eps);
     point.stress = r.stress;
     point.eps_p = point.converged_eps_p + r.delta_eps_p;
     scratch.n_apex += r.type == ReturnType::apex;
@@ -156,11 +157,11 @@ void StrengthReductionSolver<Algebra>::integrate_cell(const DoFHandler<2>::activ
       if (b_bar) B[i] = bar(B[i], scratch.div[i * nq + q], scratch.div_bar[i * nq + q]);
     }
     for (unsigned int i = 0; i < dpc; ++i) {
-      cell_rhs(i) += (load_factor * (fe_values[displacement].value(i, q) * body_force) -
+      cell_rhs(i) += (load_factor * (fe_values[displacement].value(i, q) * m.body_force) -
                       dot(B[i], r.stress)) * JxW;
     }
     if (cell_matrix) {
-      for (unsigned int j = 0; j < dpc; ++j) CB[j] = mat_vec(tangent == Tangent::initial ? D : r.tangent, B[j]);
+      for (unsigned int j = 0; j < dpc; ++j) CB[j] = mat_vec(tangent == Tangent::initial ? m.D : r.tangent, B[j]);
       for (unsigned int i = 0; i < dpc; ++i)
         for (unsigned int j = 0; j < dpc; ++j) (*cell_matrix)(i, j) += dot(B[i], CB[j]) * JxW;
     }

@@ -40,12 +40,19 @@ struct SolveOptions {
 };
 
 // Relative L2 errors of the gravity-column stresses at the Gauss points, against the exact
-// solution of reference_solutions/reference_solutions.h (slope::exact::GravityColumn).
+// solution of reference_solutions/reference_solutions.h (slope::exact::GravityColumn), or, in a
+// layered scene, the exact layered column (postprocessing.cc: sigma_yy = -|g| int_y^top rho,
+// sigma_xx = K0 of the point's material times sigma_yy); and the vertical stress at the base.
 struct ColumnErrors {
   bool evaluated = false;
   double sigma_yy_rel_l2 = 0.0;
   double sigma_xx_rel_l2 = 0.0;
-  double k0 = 0.0;
+  double k0 = 0.0;  // of the reference material (Scene::material)
+  // sigma_yy at the base: the JxW-weighted mean over the Gauss points of the cells on the base
+  // of sigma_yy,q - rho_q |g| (y_q - y_base) (exact where sigma_yy is linear in y in those
+  // cells with the slope of their own unit weight), and the exact -sum rho_i |g| t_i.
+  double base_sigma_yy = 0.0;
+  double base_sigma_yy_exact = 0.0;
 };
 
 struct SolveResult {

@@ -43,8 +43,11 @@ namespace {
 
 // Checks what the FEM reference needs beyond the scene module's validation; throws SceneError.
 void validate_for_fem(const Scene& s) {
-  if (s.plane == PlaneMode::stress && s.material.model != MaterialModel::elastic)
-    throw SceneError(s.file, "loading.plane", "the FEM reference supports plane stress for elastic material only");
+  for (const Material& m : s.materials.empty() ? std::vector<Material>{s.material} : s.materials)
+    if (s.plane == PlaneMode::stress && m.model != MaterialModel::elastic)
+      throw SceneError(s.file, "loading.plane",
+                       "the FEM reference supports plane stress for elastic material only" +
+                           (s.layered() ? " (material \"" + m.name + "\" is not)" : std::string()));
   for (size_t w = 0; w < s.walls.size(); ++w) {
     const Wall& wall = s.walls[w];
     const bool axis = std::abs(wall.a[0] - wall.b[0]) <= 1e-12 * s.height() ||
@@ -141,9 +144,32 @@ json refinement_settings(const Scene& s) {
           {"max_cells", s.fem.max_cells}};
 }
 
+// A layered scene's materials (summary.json's and fos.json's "materials"), in the order of
+// Scene::materials; the first is the reference material of the normalised figures.
+json materials_record(const Scene& s) {
+  json list = json::array();
+  for (const Material& m : s.materials) {
+    const auto dp = drucker_prager_constants(m, 1.0);
+    list.push_back({{"name", m.name},
+                    {"model", to_string(m.model)},
+                    {"cohesion", m.cohesion},
+                    {"friction_angle", m.friction_angle},
+                    {"dilatancy_angle", m.dilatancy_angle},
+                    {"density", m.density},
+                    {"youngs_modulus", m.youngs_modulus},
+                    {"poisson_ratio", m.poisson_ratio},
+                    {"mc_fit", to_string(m.fit)},
+                    {"drucker_prager_srf1", {{"alpha_phi", dp.alpha_phi}, {"k_c", dp.k_c}, {"alpha_psi", dp.alpha_psi}}}});
+  }
+  return list;
+}
+
+// The scene's figures of summary.json (and, through first_scene_info, of fos.json). "material",
+// "mc_fit" and "drucker_prager_srf1" are the reference material's (Scene::material); a layered
+// scene adds "materials", every material (materials_record).
 json scene_info(const Scene& s, const fem::SolveResult& r) {
   const auto dp = drucker_prager_constants(s.material, 1.0);
-  return {{"scene", s.name},
+  json j = {{"scene", s.name},
           {"file", s.file},
           {"plane", to_string(s.plane)},
           {"material", to_string(s.material.model)},
@@ -167,6 +193,8 @@ json scene_info(const Scene& s, const fem::SolveResult& r) {
             {"dofs", r.n_dofs},
             {"constrained_dofs", r.n_constrained_dofs}}},
           {"fem", newton_settings(s)}};
+  if (s.layered()) j["materials"] = materials_record(s);
+  return j;
 }
 
 // The second failure signal (reported beside the primary one, not used for the FOS): a run is
@@ -378,6 +406,7 @@ int command_fos(const Scene& s, const fs::path& dir, bool timing) {
                   {"total_newton_iterations", iterations},
                   {"parallel", first_scene_info["parallel"]},
                   {"displacement_signal", signal}};
+  if (s.layered()) info.details["materials"] = materials_record(s);
   if (adaptive) info.details["refinement"] = {{"settings", refinement_settings(s)}, {"cycles", cycles}};
   json j = srm::fos_json(s, info, out, total);
   write_fos_results(dir, j, root);
@@ -442,6 +471,8 @@ int command_run(const Scene& s, const fs::path& dir, bool timing) {
                          {"sigma_yy_rel_l2", r.column.sigma_yy_rel_l2},
                          {"sigma_xx_rel_l2", r.column.sigma_xx_rel_l2},
                          {"k0", r.column.k0},
+                         {"base_sigma_yy", r.column.base_sigma_yy},
+                         {"base_sigma_yy_exact", r.column.base_sigma_yy_exact},
                          {"evaluated_at", "Gauss points, weighted by JxW"}};
   if (fem::MpiSession::rank() == 0) srm::write_json_atomically((dir / "summary.json").string(), j);
   std::cout << "SRF " << srf_tag(srf) << ": " << (r.converged ? "converged" : "NOT converged") << " in "

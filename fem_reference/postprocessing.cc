@@ -87,37 +87,113 @@ Tensor<1, 2> StrengthReductionSolver<Algebra>::feature_displacement() const {
   return u;
 }
 
+namespace {
+
+// The exact layered gravity column of a scene: the pieces of the vertical line through the
+// middle of the polygon's bounding box, from the top down, each with the material of
+// Scene::material_at (its changes found by bisection between 4096 samples, to round-off), and
+// the weight above a height, sum rho_i |g| t_i over the pieces above it.
+struct LayeredColumn {
+  std::vector<double> y;        // piece k from y[k] down to y[k + 1]; y[0] the top
+  std::vector<double> density;  // of piece k
+  double g = 0.0;
+
+  LayeredColumn() = default;
+  explicit LayeredColumn(const Scene& scene) : g(std::hypot(scene.gravity[0], scene.gravity[1])) {
+    const BoundingBox box = bounding_box(scene.polygon);
+    const double x = 0.5 * (box.xmin + box.xmax);
+    auto material = [&](double yy) { return scene.material_at({x, yy}); };
+    const int n = 4096;
+    auto sample = [&](int k) { return box.ymax - (k + 0.5) * (box.ymax - box.ymin) / n; };
+    y.push_back(box.ymax);
+    int current = material(sample(0));
+    for (int k = 1; k < n; ++k) {
+      const int next = material(sample(k));
+      if (next == current) continue;
+      double above = sample(k - 1), below = sample(k);
+      for (int it = 0; it < 200 && above - below > 0; ++it) {
+        const double mid = 0.5 * (above + below);
+        if (mid <= below || mid >= above) break;
+        (material(mid) == current ? above : below) = mid;
+      }
+      y.push_back(below);
+      density.push_back(scene.materials[current].density);
+      current = next;
+    }
+    y.push_back(box.ymin);
+    density.push_back(scene.materials[current].density);
+  }
+  // The weight of the column above height yq, per unit area.
+  double weight_above(double yq) const {
+    double w = 0.0;
+    for (size_t k = 0; k < density.size(); ++k) {
+      const double hi = y[k], lo = std::max(y[k + 1], yq);
+      if (hi > lo) w += density[k] * g * (hi - lo);
+    }
+    return w;
+  }
+};
+
+}  // namespace
+
 // Relative L2 errors of the Gauss-point stresses against the exact gravity column
 // (slope::exact::GravityColumn: sigma_yy = -gamma (y_top - y), sigma_xx = K0 sigma_yy), with
 // the integrals evaluated by the same quadrature:
 //     e_yy = sqrt( sum_q (sigma_yy,q - sigma_yy(y_q))^2 JxW_q / sum_q sigma_yy(y_q)^2 JxW_q ),
-// and e_xx alike. Small strain: y_q is the Gauss point of the undeformed mesh.
+// and e_xx alike. Small strain: y_q is the Gauss point of the undeformed mesh. A layered scene:
+// the exact layered column (LayeredColumn: sigma_yy = -(weight above y_q), sigma_xx = K0 of the
+// point's material times sigma_yy), exact for horizontal layers between roller sides; a cell an
+// interface cuts weighs its points by their own materials, an O(h) error of the column's weight
+// (at most |rho_1 - rho_2| |g| h per interface). Also the vertical stress at the base
+// (ColumnErrors::base_sigma_yy).
 template <class Algebra>
 void StrengthReductionSolver<Algebra>::compute_column_errors() {
   const exact::GravityColumn column(scene);
+  const LayeredColumn layers = layered ? LayeredColumn(scene) : LayeredColumn{};
+  std::vector<double> k0s;
+  for (const Material& m : scene.materials) k0s.push_back(exact::k0(m.poisson_ratio, scene.plane));
+  const double g = std::hypot(scene.gravity[0], scene.gravity[1]);
   FEValues<2> fe_values(fe, quadrature, update_quadrature_points | update_JxW_values);
-  double eyy = 0, nyy = 0, exx = 0, nxx = 0;
+  double eyy = 0, nyy = 0, exx = 0, nxx = 0, base = 0, base_w = 0;
+  const double tol = 1e-9 * scene.height();
   for (const auto& cell : dof_handler.active_cell_iterators()) {
     if (!cell->is_locally_owned()) continue;
     fe_values.reinit(cell);
+    bool on_base = false;
+    for (const unsigned int f : cell->face_indices())
+      on_base |= cell->face(f)->at_boundary() && std::abs(cell->face(f)->center()[1] - column.base) <= tol &&
+                 std::abs(cell->face(f)->vertex(0)[1] - cell->face(f)->vertex(1)[1]) <= tol;
     const std::vector<std::shared_ptr<const PointHistory>> history = std::as_const(quadrature_point_history).get_data(cell);
     for (unsigned int q = 0; q < quadrature.size(); ++q) {
       const Mandel& s = history[q]->stress;
-      const exact::Stress ref = column.stress(fe_values.quadrature_point(q)[1]);
+      const double yq = fe_values.quadrature_point(q)[1];
+      exact::Stress ref = column.stress(yq);
+      if (layered) {
+        ref.yy = -layers.weight_above(yq);
+        ref.xx = k0s[history[q]->material] * ref.yy;
+      }
       const double w = fe_values.JxW(q);
       eyy += w * (s[1] - ref.yy) * (s[1] - ref.yy);
       nyy += w * ref.yy * ref.yy;
       exx += w * (s[0] - ref.xx) * (s[0] - ref.xx);
       nxx += w * ref.xx * ref.xx;
+      if (on_base) {
+        const double rho = layered ? scene.materials[history[q]->material].density : scene.material.density;
+        base += w * (s[1] - rho * g * (yq - column.base));
+        base_w += w;
+      }
     }
   }
-  std::vector<double> sums{eyy, nyy, exx, nxx};
+  std::vector<double> sums{eyy, nyy, exx, nxx, base, base_w};
   all_reduce(sums, MPI_SUM, mpi_communicator);
   eyy = sums[0], nyy = sums[1], exx = sums[2], nxx = sums[3];
   result.column.evaluated = true;
   result.column.k0 = column.k0;
   result.column.sigma_yy_rel_l2 = std::sqrt(eyy / nyy);
   result.column.sigma_xx_rel_l2 = std::sqrt(exx / nxx);
+  result.column.base_sigma_yy = sums[5] > 0 ? sums[4] / sums[5] : NAN;
+  result.column.base_sigma_yy_exact =
+      layered ? -layers.weight_above(column.base) : column.stress(column.base).yy;
 }
 
 // Centre line of the plastic-strain band: Gauss points binned by x (bins of one element size);
@@ -191,7 +267,8 @@ void StrengthReductionSolver<Algebra>::postprocess() {
 }
 
 // options.vtu_path: the displacement (nodal) and cell means of the Gauss-point fields eps_p,
-// the stress components, sqrt(J2) and the yield function f at this SRF. N ranks: each rank
+// the stress components, sqrt(J2) and the yield function f at this SRF (each point's own
+// material's), and in a layered scene the points' material index. N ranks: each rank
 // writes its own cells to STEM.RANK.vtu (with a "subdomain" field) and rank 0 writes the record
 // STEM.pvtu naming them (what DataOut::write_vtu_with_pvtu_record does, without the counter
 // in the names that it would add).
@@ -208,6 +285,9 @@ void StrengthReductionSolver<Algebra>::output_results() {
   const unsigned int nq = quadrature.size();
   const std::vector<std::string> fields{"eps_p", "sigma_xx", "sigma_yy", "sigma_zz", "sigma_xy", "sqrt_J2", "yield_f"};
   std::vector<Vector<double>> data(fields.size(), Vector<double>(triangulation.n_active_cells()));
+  // Layered scenes: the cell mean of the points' material indices (an integer where the cell
+  // lies in one region, between two where an interface cuts it).
+  Vector<double> material_mean(layered ? triangulation.n_active_cells() : 0);
   for (const auto& cell : triangulation.active_cell_iterators()) {
     if (!cell->is_locally_owned()) continue;
     const unsigned int c = cell->active_cell_index();
@@ -215,12 +295,14 @@ void StrengthReductionSolver<Algebra>::output_results() {
     for (unsigned int q = 0; q < nq; ++q) {
       const PointHistory& s = *history[q];
       const double v[] = {s.eps_p, s.stress[0], s.stress[1], s.stress[2], s.stress[3] / sqrt2,
-                          std::sqrt(j2(s.stress)), yield_function(dp, s.stress)};
+                          std::sqrt(j2(s.stress)), yield_function(materials[s.material].dp, s.stress)};
       for (size_t f = 0; f < fields.size(); ++f) data[f][c] += v[f] / nq;
+      if (layered) material_mean[c] += static_cast<double>(s.material) / nq;
     }
   }
   for (size_t f = 0; f < fields.size(); ++f)
     data_out.add_data_vector(data[f], fields[f], DataOut<2>::type_cell_data);
+  if (layered) data_out.add_data_vector(material_mean, "material", DataOut<2>::type_cell_data);
   if constexpr (!Algebra::distributed) {
     data_out.build_patches(scene.fem.degree);
     slope::write_file_atomically(options.vtu_path, [&](std::ostream& out) { data_out.write_vtu(out); });

@@ -26,6 +26,7 @@
 #include <deal.II/base/function.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/vector_tools_boundary.h>
@@ -46,6 +47,24 @@ namespace slope::fem {
 using namespace dealii;
 
 namespace {
+
+// The constants of every material at the SRF, in the order of Scene::materials (a Scene built in
+// code with an empty list: its one Scene::material).
+std::vector<MaterialConstants> material_constants(const Scene& scene, double srf) {
+  const std::vector<Material> one{scene.material};
+  std::vector<MaterialConstants> list;
+  for (const Material& m : scene.materials.empty() ? one : scene.materials) {
+    MaterialConstants c;
+    c.elasticity = Elasticity::from_young_poisson(m.youngs_modulus, m.poisson_ratio, scene.plane == PlaneMode::stress);
+    c.D = elastic_tangent(c.elasticity);
+    c.plastic = m.model == MaterialModel::drucker_prager;
+    const DruckerPragerConstants k = drucker_prager_constants(m, srf);
+    c.dp = {k.alpha_phi, k.k_c, k.alpha_psi};
+    for (int d = 0; d < 2; ++d) c.body_force[d] = m.density * scene.gravity[d];
+    list.push_back(c);
+  }
+  return list;
+}
 
 template <class Tria>
 Tria make_triangulation(const MPI_Comm& communicator) {
@@ -69,10 +88,8 @@ StrengthReductionSolver<Algebra>::StrengthReductionSolver(const Scene& scene_, d
       this_rank(mpi_rank(mpi_communicator)),
       pcout(std::cout, this_rank == 0),
       options(options_),
-      elasticity(Elasticity::from_young_poisson(scene_.material.youngs_modulus,
-                                                scene_.material.poisson_ratio,
-                                                scene_.plane == PlaneMode::stress)),
-      plastic(scene_.material.model == MaterialModel::drucker_prager),
+      materials(material_constants(scene_, srf_)),
+      layered(materials.size() > 1),
       b_bar(scene_.fem.volumetric_strain != FemVolumetricStrain::gauss_point),
       dilatation(scene_.fem.volumetric_strain == FemVolumetricStrain::cell_linear ? DilatationSpace::linear
                                                                                  : DilatationSpace::constant),
@@ -82,9 +99,6 @@ StrengthReductionSolver<Algebra>::StrengthReductionSolver(const Scene& scene_, d
       quadrature(scene_.fem.integration == FemIntegration::full ? scene_.fem.degree + 1 : scene_.fem.degree),
       // Sections are always timed; the summary is printed by run() only when options.timing.
       computing_timer(pcout, TimerOutput::never, TimerOutput::wall_times) {
-  const DruckerPragerConstants k = drucker_prager_constants(scene.material, srf);
-  dp = {k.alpha_phi, k.k_c, k.alpha_psi};
-  for (int d = 0; d < 2; ++d) body_force[d] = scene.material.density * scene.gravity[d];
   result.srf = srf;
 }
 
@@ -223,11 +237,24 @@ void StrengthReductionSolver<Algebra>::make_constraints() {
 }
 
 // One PointHistory per Gauss point of every locally owned cell (every cell on one rank),
-// unstressed.
+// unstressed. Layered scenes: each point's material is Scene::material_at of its physical
+// position (the cells of an adaptively refined mesh included: the history is set up on the
+// mesh of this solve); one material: material 0, no look-up.
 template <class Algebra>
 void StrengthReductionSolver<Algebra>::setup_quadrature_point_history() {
   for (const auto& cell : triangulation.active_cell_iterators())
     if (cell->is_locally_owned()) quadrature_point_history.initialize(cell, quadrature.size());
+  if (!layered) return;
+  FEValues<2> fe_values(fe, quadrature, update_quadrature_points);
+  for (const auto& cell : dof_handler.active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
+    fe_values.reinit(cell);
+    const std::vector<std::shared_ptr<PointHistory>> history = quadrature_point_history.get_data(cell);
+    for (unsigned int q = 0; q < quadrature.size(); ++q) {
+      const Point<2>& x = fe_values.quadrature_point(q);
+      history[q]->material = static_cast<unsigned int>(scene.material_at({x[0], x[1]}));
+    }
+  }
 }
 
 template <class Algebra>

@@ -108,11 +108,30 @@ namespace slope::fem {
 // return mapping gave from it for the current iterate, and become the converged state when the
 // load step converges. Post-processing and output read the trial fields: at the end of a solve
 // they belong to the last iterate, converged or not.
+//
+// `material` is the point's material: the index into Scene::materials (and into the solver's
+// MaterialConstants) of Scene::material_at at the point's physical position, set once when the
+// history is set up (setup.cc; every solve builds its mesh, adaptive refinement included, and
+// its history afresh, so the points of refined cells take it from their own positions). The
+// mesh is not aligned to the interfaces between regions: a cell that an interface cuts has
+// points of both materials, so the interface is resolved to O(h). 0 in a one-material scene.
 struct PointHistory {
   Mandel converged_stress{};
   double converged_eps_p = 0.0;
   Mandel stress{};     // trial sigma_{n+1}
   double eps_p = 0.0;  // trial accumulated equivalent plastic strain
+  unsigned int material = 0;
+};
+
+// The constants of one material of the scene at the solve's SRF: its elasticity and elastic
+// tangent D, its Drucker-Prager constants (strength c/SRF, tan(phi)/SRF: every material is
+// reduced by the same factor), whether it is plastic (material.model) and its body force rho g.
+struct MaterialConstants {
+  Elasticity elasticity;
+  MandelMatrix D{};
+  DruckerPrager dp;
+  bool plastic = false;
+  dealii::Tensor<1, 2> body_force;  // N/m^3
 };
 
 // Per-assembly scratch space of the cell integration (assembly.cc).
@@ -211,12 +230,12 @@ private:
   const unsigned int n_ranks, this_rank;
   dealii::ConditionalOStream pcout;  // std::cout on rank 0
   const SolveOptions options;
-  const Elasticity elasticity;
-  DruckerPrager dp;
-  const bool plastic;
+  // One per Scene::materials (PointHistory::material indexes it); layered: more than one, the
+  // points' materials set from their positions.
+  const std::vector<MaterialConstants> materials;
+  const bool layered;
   const bool b_bar;                 // fem.volumetric_strain is "cell_mean" or "cell_linear"
   const DilatationSpace dilatation;  // the space theta is projected onto (B-bar only)
-  dealii::Tensor<1, 2> body_force;  // rho g, N/m^3
 
   typename Algebra::Tria triangulation;
   const dealii::FESystem<2> fe;
