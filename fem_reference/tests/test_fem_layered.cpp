@@ -35,13 +35,13 @@
 //   fos.json records both materials.
 // - FemLayered.GriffithsLaneExample4StrongFoundation: Griffiths & Lane (1999) Example 4 at
 //   cu2/cu1 = 1.5 (verification/scenes/griffiths_lane_ex4_cu2_1p5.toml; h 1, Q9/P1): the
-//   foundation is stronger than the slope, the deep base mechanism of cu2 = cu1 (FOS 1.4531 from
-//   this program at h 1; Griffiths & Lane 1.448) is suppressed and the FOS rises, towards
-//   Griffiths & Lane's 2.032. The search starts at SRF 1.5 (above the cu2 = cu1 value: a stable
-//   run there is the rise) with a bisection tolerance of 0.02 (the scene's 0.01 costs one more
-//   failed run, 11-17 s); asserted: bracketed, FOS >= 1.4531 + 0.3, and within 10 % of 2.032
+//   foundation is stronger than the slope, and the FOS rises above that of cu2 = cu1 (1.4531
+//   from this program at h 1; Griffiths & Lane 1.448), towards Griffiths & Lane's 2.032. The
+//   search starts at SRF 1.5 (above the cu2 = cu1 value: a stable run there is the rise) with a
+//   bisection tolerance of 0.02 (the scene's 0.01 costs one more failed run, 11-17 s); asserted: bracketed, FOS >= 1.4531 + 0.3, and within 10 % of 2.032
 //   (a published FE value on a coarse Q8 mesh, not an exact one). Measured: the scene's own
-//   plan (tolerance 0.01) gives 2.0281, bracket [2.0250, 2.0313], -0.2 % from 2.032.
+//   plan (tolerance 0.01) gives 2.0281, bracket [2.0250, 2.0313], -0.2 % from 2.032; this
+//   test's search 2.0313, bracket [2.0250, 2.0375], 10 SRF runs.
 #include "fem_cli.h"
 
 #include <gtest/gtest.h>
