@@ -87,4 +87,132 @@ inline constexpr Value all[] = {griffiths_lane_fe_fos,     griffiths_lane_bishop
                                 rod_column_spread_low_coefficient, rod_column_spread_low_exponent,
                                 rod_column_spread_high_coefficient, rod_column_spread_high_exponent};
 
+// The published benchmark suite (verification/benchmarks/benchmarks.py, docs/benchmarks.md):
+// factors of safety of other codes, compared with, not exact. Keys <case>_<code>, <case> the
+// scene's name in verification/benchmarks/scenes.
+//
+// Pruska (2003), "Comparison of geotechnic softwares - Geo FEM, Plaxis, Z-Soil": 17 homogeneous
+// slopes (H = 7, 10.5, 14 m over a 10 m run; E = 5000 kPa, psi = 0), the FOS of RS2, Z-Soil,
+// PLAXIS, GEO FEM and Slide2 as the RS2 slope stability verification manual (Rocscience)
+// reproduces them: one secondary (quoting) source for all 85 values.
+inline constexpr const char* kPruskaRS2 =
+    "Pruska (2003), as reproduced in the RS2 slope stability verification manual (Rocscience): RS2 FOS";
+inline constexpr const char* kPruskaZSoil =
+    "Pruska (2003), as reproduced in the RS2 slope stability verification manual (Rocscience): Z-Soil FOS";
+inline constexpr const char* kPruskaPLAXIS =
+    "Pruska (2003), as reproduced in the RS2 slope stability verification manual (Rocscience): PLAXIS FOS";
+inline constexpr const char* kPruskaGEOFEM =
+    "Pruska (2003), as reproduced in the RS2 slope stability verification manual (Rocscience): GEO FEM FOS";
+inline constexpr const char* kPruskaSlide2 =
+    "Pruska (2003), as reproduced in the RS2 slope stability verification manual (Rocscience): Slide2 FOS";
+// code_aster validation case ssnp006 (a Plaxis test case): a 1:2 slope, H = 4.5 m, gamma =
+// 16 kN/m3, c = 5 kPa, phi = 20 deg, psi = 0; Plaxis's strength reduction and Verruijt's
+// simplified Bishop, as code_aster's own document (V6.03.006) gives them.
+inline constexpr Value benchmark_suite[] = {
+    // H = 7 m, gamma = 24 kN/m3, c = 20 kPa, phi = 10 deg
+    {"pruska_h7_g24_c20_phi10_rs2", 1.22, kPruskaRS2},
+    {"pruska_h7_g24_c20_phi10_zsoil", 1.21, kPruskaZSoil},
+    {"pruska_h7_g24_c20_phi10_plaxis", 1.22, kPruskaPLAXIS},
+    {"pruska_h7_g24_c20_phi10_geofem", 1.31, kPruskaGEOFEM},
+    {"pruska_h7_g24_c20_phi10_slide2", 1.22, kPruskaSlide2},
+    // H = 7 m, gamma = 18 kN/m3, c = 5 kPa, phi = 10 deg
+    {"pruska_h7_g18_c5_phi10_rs2", 0.67, kPruskaRS2},
+    {"pruska_h7_g18_c5_phi10_zsoil", 0.71, kPruskaZSoil},
+    {"pruska_h7_g18_c5_phi10_plaxis", 0.68, kPruskaPLAXIS},
+    {"pruska_h7_g18_c5_phi10_geofem", 0.73, kPruskaGEOFEM},
+    {"pruska_h7_g18_c5_phi10_slide2", 0.66, kPruskaSlide2},
+    // H = 7 m, gamma = 24 kN/m3, c = 20 kPa, phi = 20 deg
+    {"pruska_h7_g24_c20_phi20_rs2", 1.68, kPruskaRS2},
+    {"pruska_h7_g24_c20_phi20_zsoil", 1.64, kPruskaZSoil},
+    {"pruska_h7_g24_c20_phi20_plaxis", 1.65, kPruskaPLAXIS},
+    {"pruska_h7_g24_c20_phi20_geofem", 1.71, kPruskaGEOFEM},
+    {"pruska_h7_g24_c20_phi20_slide2", 1.64, kPruskaSlide2},
+    // H = 7 m, gamma = 18 kN/m3, c = 5 kPa, phi = 20 deg
+    {"pruska_h7_g18_c5_phi20_rs2", 1.05, kPruskaRS2},
+    {"pruska_h7_g18_c5_phi20_zsoil", 0.95, kPruskaZSoil},
+    {"pruska_h7_g18_c5_phi20_plaxis", 0.99, kPruskaPLAXIS},
+    {"pruska_h7_g18_c5_phi20_geofem", 1.17, kPruskaGEOFEM},
+    {"pruska_h7_g18_c5_phi20_slide2", 1.02, kPruskaSlide2},
+    // H = 7 m, gamma = 24 kN/m3, c = 20 kPa, phi = 30 deg
+    {"pruska_h7_g24_c20_phi30_rs2", 2.14, kPruskaRS2},
+    {"pruska_h7_g24_c20_phi30_zsoil", 1.98, kPruskaZSoil},
+    {"pruska_h7_g24_c20_phi30_plaxis", 2.09, kPruskaPLAXIS},
+    {"pruska_h7_g24_c20_phi30_geofem", 2.19, kPruskaGEOFEM},
+    {"pruska_h7_g24_c20_phi30_slide2", 2.08, kPruskaSlide2},
+    // H = 10.5 m, gamma = 18 kN/m3, c = 5 kPa, phi = 10 deg
+    {"pruska_h10p5_g18_c5_phi10_rs2", 0.44, kPruskaRS2},
+    {"pruska_h10p5_g18_c5_phi10_zsoil", 0.46, kPruskaZSoil},
+    {"pruska_h10p5_g18_c5_phi10_plaxis", 0.44, kPruskaPLAXIS},
+    {"pruska_h10p5_g18_c5_phi10_geofem", 0.48, kPruskaGEOFEM},
+    {"pruska_h10p5_g18_c5_phi10_slide2", 0.44, kPruskaSlide2},
+    // H = 10.5 m, gamma = 24 kN/m3, c = 20 kPa, phi = 10 deg
+    {"pruska_h10p5_g24_c20_phi10_rs2", 0.79, kPruskaRS2},
+    {"pruska_h10p5_g24_c20_phi10_zsoil", 0.83, kPruskaZSoil},
+    {"pruska_h10p5_g24_c20_phi10_plaxis", 0.85, kPruskaPLAXIS},
+    {"pruska_h10p5_g24_c20_phi10_geofem", 0.91, kPruskaGEOFEM},
+    {"pruska_h10p5_g24_c20_phi10_slide2", 0.80, kPruskaSlide2},
+    // H = 10.5 m, gamma = 18 kN/m3, c = 5 kPa, phi = 20 deg
+    {"pruska_h10p5_g18_c5_phi20_rs2", 0.69, kPruskaRS2},
+    {"pruska_h10p5_g18_c5_phi20_zsoil", 0.71, kPruskaZSoil},
+    {"pruska_h10p5_g18_c5_phi20_plaxis", 0.71, kPruskaPLAXIS},
+    {"pruska_h10p5_g18_c5_phi20_geofem", 0.73, kPruskaGEOFEM},
+    {"pruska_h10p5_g18_c5_phi20_slide2", 0.69, kPruskaSlide2},
+    // H = 10.5 m, gamma = 24 kN/m3, c = 20 kPa, phi = 20 deg
+    {"pruska_h10p5_g24_c20_phi20_rs2", 1.11, kPruskaRS2},
+    {"pruska_h10p5_g24_c20_phi20_zsoil", 1.14, kPruskaZSoil},
+    {"pruska_h10p5_g24_c20_phi20_plaxis", 1.17, kPruskaPLAXIS},
+    {"pruska_h10p5_g24_c20_phi20_geofem", 1.18, kPruskaGEOFEM},
+    {"pruska_h10p5_g24_c20_phi20_slide2", 1.10, kPruskaSlide2},
+    // H = 10.5 m, gamma = 18 kN/m3, c = 5 kPa, phi = 30 deg
+    {"pruska_h10p5_g18_c5_phi30_rs2", 0.96, kPruskaRS2},
+    {"pruska_h10p5_g18_c5_phi30_zsoil", 0.98, kPruskaZSoil},
+    {"pruska_h10p5_g18_c5_phi30_plaxis", 0.97, kPruskaPLAXIS},
+    {"pruska_h10p5_g18_c5_phi30_geofem", 1.03, kPruskaGEOFEM},
+    {"pruska_h10p5_g18_c5_phi30_slide2", 0.95, kPruskaSlide2},
+    // H = 10.5 m, gamma = 24 kN/m3, c = 20 kPa, phi = 30 deg
+    {"pruska_h10p5_g24_c20_phi30_rs2", 1.42, kPruskaRS2},
+    {"pruska_h10p5_g24_c20_phi30_zsoil", 1.52, kPruskaZSoil},
+    {"pruska_h10p5_g24_c20_phi30_plaxis", 1.45, kPruskaPLAXIS},
+    {"pruska_h10p5_g24_c20_phi30_geofem", 1.54, kPruskaGEOFEM},
+    {"pruska_h10p5_g24_c20_phi30_slide2", 1.40, kPruskaSlide2},
+    // H = 14 m, gamma = 18 kN/m3, c = 5 kPa, phi = 10 deg
+    {"pruska_h14_g18_c5_phi10_rs2", 0.33, kPruskaRS2},
+    {"pruska_h14_g18_c5_phi10_zsoil", 0.34, kPruskaZSoil},
+    {"pruska_h14_g18_c5_phi10_plaxis", 0.35, kPruskaPLAXIS},
+    {"pruska_h14_g18_c5_phi10_geofem", 0.35, kPruskaGEOFEM},
+    {"pruska_h14_g18_c5_phi10_slide2", 0.34, kPruskaSlide2},
+    // H = 14 m, gamma = 24 kN/m3, c = 20 kPa, phi = 10 deg
+    {"pruska_h14_g24_c20_phi10_rs2", 0.59, kPruskaRS2},
+    {"pruska_h14_g24_c20_phi10_zsoil", 0.61, kPruskaZSoil},
+    {"pruska_h14_g24_c20_phi10_plaxis", 0.59, kPruskaPLAXIS},
+    {"pruska_h14_g24_c20_phi10_geofem", 0.63, kPruskaGEOFEM},
+    {"pruska_h14_g24_c20_phi10_slide2", 0.60, kPruskaSlide2},
+    // H = 14 m, gamma = 18 kN/m3, c = 5 kPa, phi = 20 deg
+    {"pruska_h14_g18_c5_phi20_rs2", 0.52, kPruskaRS2},
+    {"pruska_h14_g18_c5_phi20_zsoil", 0.54, kPruskaZSoil},
+    {"pruska_h14_g18_c5_phi20_plaxis", 0.53, kPruskaPLAXIS},
+    {"pruska_h14_g18_c5_phi20_geofem", 0.59, kPruskaGEOFEM},
+    {"pruska_h14_g18_c5_phi20_slide2", 0.53, kPruskaSlide2},
+    // H = 14 m, gamma = 24 kN/m3, c = 20 kPa, phi = 20 deg
+    {"pruska_h14_g24_c20_phi20_rs2", 0.83, kPruskaRS2},
+    {"pruska_h14_g24_c20_phi20_zsoil", 0.84, kPruskaZSoil},
+    {"pruska_h14_g24_c20_phi20_plaxis", 0.82, kPruskaPLAXIS},
+    {"pruska_h14_g24_c20_phi20_geofem", 0.86, kPruskaGEOFEM},
+    {"pruska_h14_g24_c20_phi20_slide2", 0.84, kPruskaSlide2},
+    // H = 14 m, gamma = 18 kN/m3, c = 5 kPa, phi = 30 deg
+    {"pruska_h14_g18_c5_phi30_rs2", 0.72, kPruskaRS2},
+    {"pruska_h14_g18_c5_phi30_zsoil", 0.75, kPruskaZSoil},
+    {"pruska_h14_g18_c5_phi30_plaxis", 0.74, kPruskaPLAXIS},
+    {"pruska_h14_g18_c5_phi30_geofem", 0.73, kPruskaGEOFEM},
+    {"pruska_h14_g18_c5_phi30_slide2", 0.73, kPruskaSlide2},
+    // H = 14 m, gamma = 24 kN/m3, c = 20 kPa, phi = 30 deg
+    {"pruska_h14_g24_c20_phi30_rs2", 1.06, kPruskaRS2},
+    {"pruska_h14_g24_c20_phi30_zsoil", 1.07, kPruskaZSoil},
+    {"pruska_h14_g24_c20_phi30_plaxis", 1.06, kPruskaPLAXIS},
+    {"pruska_h14_g24_c20_phi30_geofem", 1.10, kPruskaGEOFEM},
+    {"pruska_h14_g24_c20_phi30_slide2", 1.08, kPruskaSlide2},
+    {"ssnp006_plaxis", 1.54, "code_aster ssnp006 (document V6.03.006): Plaxis strength reduction FOS"},
+    {"ssnp006_bishop", 1.534, "code_aster ssnp006 (document V6.03.006): Verruijt's simplified Bishop FOS"},
+};
+
 }  // namespace slope::published

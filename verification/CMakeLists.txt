@@ -224,6 +224,30 @@ if(SLOPE_BUILD_FEM)
   set_tests_properties(exact_fos_full PROPERTIES LABELS "full;verification" TIMEOUT 14400)
 endif()
 
+# The published benchmark suite (verification/benchmarks/benchmarks.py, docs/benchmarks.md):
+# Pruska's 17 slopes (the FOS of RS2, Z-Soil, PLAXIS, GEO FEM and Slide2) and code_aster's
+# ssnp006 (Plaxis, Bishop), each run by slope-lem, slope-sph fos and slope-fem fos and compared
+# with the published codes' range. A comparison, not a verification: a case's failed verdict is
+# reported (table, record), not a test failure; the test fails when a run crashes, a result or
+# record is missing, or a solver's passes fall below the measured floor of cases.toml. quick:
+# three Pruska cases and ssnp006 (its spacings halved), LEM, SPH dx 1 and FEM h 1 (233 s
+# measured on 2 cores with other solvers beside it, docs/benchmarks.md); full: every case with
+# three spacings per solver and the GCI.
+if(SLOPE_BUILD_FEM)
+  add_test(NAME benchmarks_quick
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/benchmarks.py --build ${CMAKE_BINARY_DIR}
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/benchmarks_quick --level quick --records ${SLOPE_RECORDS})
+  set_tests_properties(benchmarks_quick PROPERTIES LABELS "quick;verification" TIMEOUT 900)
+  add_test(NAME benchmarks_full
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/benchmarks.py --build ${CMAKE_BINARY_DIR}
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/benchmarks_full --level full --records ${SLOPE_RECORDS})
+  set_tests_properties(benchmarks_full PROPERTIES LABELS "full;verification" TIMEOUT 86400)
+endif()
+# The committed benchmark scenes are the generator's (make_scenes.py --check).
+add_test(NAME benchmarks_scenes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/make_scenes.py --check)
+set_tests_properties(benchmarks_scenes PROPERTIES LABELS "quick;verification" TIMEOUT 60)
+
 # Physics fuzz (verification/fuzz/physics_fuzz.py): random scenes within the accepted input
 # ranges (geometry, walls, strength, stiffness, dx, kernel, correction, cfl, a release
 # velocity), a bounded number of steps each, for a fixed wall-time budget; every run must

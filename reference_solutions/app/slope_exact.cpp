@@ -62,6 +62,8 @@ int main(int argc, char** argv) {
     nlohmann::json values = nlohmann::json::object();
     for (const slope::published::Value& v : slope::published::all)
       values[v.key] = {{"value", v.value}, {"source", v.source}};
+    for (const slope::published::Value& v : slope::published::benchmark_suite)
+      values[v.key] = {{"value", v.value}, {"source", v.source}};
     return write(out, {{"case", "published"}, {"values", values}});
   }
   slope::Scene scene;
