@@ -43,7 +43,7 @@ namespace {
 
 // Checks what the FEM reference needs beyond the scene module's validation; throws SceneError.
 void validate_for_fem(const Scene& s) {
-  for (const Material& m : s.materials.empty() ? std::vector<Material>{s.material} : s.materials)
+  for (const Material& m : s.layered() ? s.materials : std::vector<Material>{s.material})
     if (s.plane == PlaneMode::stress && m.model != MaterialModel::elastic)
       throw SceneError(s.file, "loading.plane",
                        "the FEM reference supports plane stress for elastic material only" +

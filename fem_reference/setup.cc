@@ -48,12 +48,12 @@ using namespace dealii;
 
 namespace {
 
-// The constants of every material at the SRF, in the order of Scene::materials (a Scene built in
-// code with an empty list: its one Scene::material).
+// The constants of every material at the SRF, in the order of Scene::materials; a one-material
+// scene (or a Scene built in code with an empty list): its Scene::material, as before layers.
 std::vector<MaterialConstants> material_constants(const Scene& scene, double srf) {
   const std::vector<Material> one{scene.material};
   std::vector<MaterialConstants> list;
-  for (const Material& m : scene.materials.empty() ? one : scene.materials) {
+  for (const Material& m : scene.layered() ? scene.materials : one) {
     MaterialConstants c;
     c.elasticity = Elasticity::from_young_poisson(m.youngs_modulus, m.poisson_ratio, scene.plane == PlaneMode::stress);
     c.D = elastic_tangent(c.elasticity);
