@@ -108,7 +108,7 @@ step() {
   local resume=()
   if [ "$kind" = fos_sph ] && [ -f "$dir/fos_runs.json" ]; then
     resume=(--resume); rm -f "$dir/.failed" "$dir/.finished"
-  elif [ "$kind" = exact_fos ] && [ -d "$dir/work" ]; then
+  elif { [ "$kind" = exact_fos ] || [ "$kind" = benchmark_suite ]; } && [ -d "$dir/work" ]; then
     rm -f "$dir/.failed" "$dir/.finished"  # exact_fos.py reuses the searches it finished (work/)
   else
     rm -rf "$dir"; mkdir -p "$dir"
@@ -314,6 +314,16 @@ for c in "${exact_configs[@]}"; do
   step "exact_fos_$c" exact_fos -- /usr/bin/python3 "$src/verification/exact_fos/exact_fos.py" --build "$build" \
     --out @OUT --level "$level" --solver "$c" "${exact_opt[@]}"
 done
+
+# 3c. The published benchmark suite (verification/benchmarks/benchmarks.py, docs/benchmarks.md)
+#    into @OUT/benchmarks.json; it fails only on a crash, a missing result or a solver's passes
+#    below the measured floor, not on a case's verdict. One level below the campaign's, since
+#    the suite's SPH searches are long (its standard level: 18 cases at dx 0.5, hours on one
+#    core): quick (the report fixture) the LEM of the suite's quick cases (under a second),
+#    standard the suite's quick level (4 cases, about 4 minutes), full its standard level.
+case $level in full) bench_opt=(--level standard) ;; standard) bench_opt=(--level quick) ;; *) bench_opt=(--level quick --solver lem) ;; esac
+step benchmark_suite benchmark_suite -- /usr/bin/python3 "$src/verification/benchmarks/benchmarks.py" --build "$build" \
+  --out @OUT "${bench_opt[@]}"
 
 # 4. Factors of safety: LEM, FEM and SPH on both slopes at every resolution. The FEM ladders of
 #    these non-associated slopes keep the 8-node displacement element (the convergence studies'

@@ -3,7 +3,7 @@
 Add a section by writing a module with a build function and listing it here."""
 from collections import namedtuple
 
-from . import accuracy_cost, benchmarks, collapse, column, convergence, exact_fos, fos, records, stability, time_to_fos, validation
+from . import accuracy_cost, benchmark_suite, benchmarks, collapse, column, convergence, exact_fos, fos, records, stability, time_to_fos, validation
 
 SectionSpec = namedtuple("SectionSpec", "id title build")
 
@@ -15,6 +15,7 @@ SECTIONS = (
     SectionSpec("fos", "Factor of safety", fos.build),
     SectionSpec("convergence", "Convergence of the factor of safety", convergence.build),
     SectionSpec("exact_fos", "Exact factors of safety", exact_fos.build),
+    SectionSpec("benchmark_suite", "Benchmark suite", benchmark_suite.build),
     SectionSpec("accuracy_cost", "Accuracy against cost", accuracy_cost.build),
     SectionSpec("time_to_fos", "Time to a factor of safety", time_to_fos.build),
     SectionSpec("records", "Verification records", records.build),

@@ -46,7 +46,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SRC = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(SRC, "verification", "convergence"))
 from gci import gci  # noqa: E402
-from gci_study import run_fos  # noqa: E402
+from gci_study import program_digest, run_fos  # noqa: E402
 sys.path.insert(0, os.path.join(SRC, "reports"))
 from write_records import write  # noqa: E402
 sys.path.insert(0, os.path.join(SRC, "verification", "exact_fos"))
@@ -213,7 +213,8 @@ def table(doc):
     p = doc["passes"]
     lines.append("")
     lines.append(f"Passes: LEM {p['lem']}/{doc['judged']['lem']}, SPH {p['sph']}/{doc['judged']['sph']}, "
-                 f"FEM {p['fem']}/{doc['judged']['fem']}; level {doc['level']}, {doc['wall_time_s']:.0f} s wall, "
+                 f"FEM {p['fem']}/{doc['judged']['fem']}; level {doc['level']}, {doc['wall_time_s']:.0f} s wall "
+                 f"({doc['searches_wall_time_s']:.0f} s in the searches, reused ones included), "
                  f"commit {doc.get('commit')}, {doc['date']}.")
     return "\n".join(lines) + "\n"
 
@@ -236,13 +237,14 @@ def main():
     pub = published(a.build)
     t_all = time.monotonic()
     doc = {"schema": SCHEMA, "level": a.level, "commit": commit(),
+           "programs": {s: program_digest(os.path.join(a.build, "bin", f"slope-{s}"))[:12] for s in SOLVERS},
            "date": datetime.date.today().isoformat(), "spacings": LEVELS[a.level], "cases": []}
     hard = []  # what makes the exit status 1
     solvers = a.solver or list(SOLVERS)
     for case in cases:
         if a.case and case["name"] not in a.case:
             continue
-        if a.level == "quick" and not case.get("quick") and not a.case:
+        if a.level == "quick" and not case.get("quick") and not a.case and case.get("run", True):
             continue
         src = sources[case["source"]]
         entry = {"case": case["name"], "scene": case["scene"], "source": src["citation"], "run": case.get("run", True)}
@@ -281,6 +283,8 @@ def main():
                      for s in SOLVERS}
     doc["judged"] = {s: sum(1 for e in run for st in e["results"] if st["solver"] == s) for s in SOLVERS}
     doc["wall_time_s"] = time.monotonic() - t_all
+    # The searches' own wall times (from their fos.json / lem run): the same when a rerun reuses them.
+    doc["searches_wall_time_s"] = sum(st.get("wall_time_s") or 0.0 for e in run for st in e["results"])
     whole = not a.case and not a.solver
     floor = floors.get(a.level, {})
     doc["floors"] = floor
