@@ -203,6 +203,11 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
 Scene read_scene_text(const std::string& text, const std::string& path,
                       const std::vector<std::string>& overrides = {});
 
+// A scene built in code that sets `material` alone (tests, benchmarks): gives it the one
+// material and the one region over the domain that read_scene gives the table [material].
+// Leaves a scene that has its materials as it is.
+void fill_single_material(Scene& scene);
+
 // Geometry queries shared by both solvers.
 struct BoundingBox {
   double xmin, xmax, ymin, ymax;

@@ -213,6 +213,7 @@ bool segments_meet(const Vec2& p1, const Vec2& p2, const Vec2& q1, const Vec2& q
 }
 
 constexpr size_t kMaxPolygonVertices = 10000;
+constexpr size_t kMaxMaterials = 255;  // SPH stores a particle's material in one byte
 
 // geometry.polygon must be a simple polygon: finite vertices (checked when read), no vertex
 // repeated, no two edges meeting except neighbours at their shared vertex, positive area.
@@ -767,6 +768,9 @@ Scene read_scene_text(const std::string& text, const std::string& path, const st
     } else {
       const auto tables = array_of_tables("material");
       if (tables.empty()) top.fail("material", "expected a table [material] or tables [[material]]");
+      if (tables.size() > kMaxMaterials)
+        top.fail("material", "has " + std::to_string(tables.size()) + " [[material]] tables, more than " +
+                                 std::to_string(kMaxMaterials));
       for (size_t i = 0; i < tables.size(); ++i) {
         TableReader r(path, "material[" + std::to_string(i) + "]", tables[i]);
         Material m;
@@ -863,6 +867,12 @@ double Region::distance(const Vec2& p) const {
   if (!top.empty()) d = std::max(d, p[1] - polyline_y(top, p[0]));
   if (!bottom.empty()) d = std::max(d, polyline_y(bottom, p[0]) - p[1]);
   return d;
+}
+
+void fill_single_material(Scene& s) {
+  if (!s.materials.empty()) return;
+  s.materials = {s.material};
+  s.regions = {Region{"domain", 0, {}, {}, {}}};
 }
 
 int Scene::material_at(const Vec2& p) const {

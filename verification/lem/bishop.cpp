@@ -140,7 +140,27 @@ Evaluation evaluate_mass(const Slope& s, const Circle& c, double xa, double xb, 
       f = std::min(1.0, f);
     }
     sl.crack_fraction = f;
-    sl.weight = s.unit_weight * b * height;
+    if (!s.layers) {
+      sl.weight = s.unit_weight * b * height;
+      sl.cohesion = coh;
+      sl.tan_phi = tan_phi;
+    } else {
+      const slope::Scene& layers = *s.layers;
+      const slope::Material& base = layers.materials[layers.material_at({xm, sl.y_base})];
+      if (base.model != slope::MaterialModel::drucker_prager)
+        return fail("slip surface through an elastic material");
+      sl.cohesion = base.cohesion / srf;
+      sl.tan_phi = std::tan(base.friction_angle * kPi / 180.0) / srf;
+      // gamma over the column by the midpoint rule, scaled to the height left by the cracks.
+      const double column = sl.y_top - sl.y_base;
+      double gamma = 0.0;
+      for (int k = 0; k < kColumnSamples; ++k) {
+        const double y = sl.y_base + (k + 0.5) * column / kColumnSamples;
+        gamma += layers.materials[layers.material_at({xm, y})].density;
+      }
+      gamma *= std::hypot(layers.gravity[0], layers.gravity[1]) / kColumnSamples;
+      sl.weight = gamma * b * height;
+    }
     driving += sl.weight * (xc - xm) / R;
   }
   const double total_weight = [&] {
@@ -164,7 +184,7 @@ Evaluation evaluate_mass(const Slope& s, const Circle& c, double xa, double xb, 
   double F = 0.0;
   for (const Slice& sl : ev.slices) {
     const double g = 1.0 - sl.crack_fraction;
-    F += (coh * g * b / std::cos(sl.alpha) + sl.weight * std::cos(sl.alpha) * tan_phi * g);
+    F += (sl.cohesion * g * b / std::cos(sl.alpha) + sl.weight * std::cos(sl.alpha) * sl.tan_phi * g);
   }
   F = F / D;
   if (!(F > 1e-6)) F = 1.0;
@@ -175,9 +195,9 @@ Evaluation evaluate_mass(const Slope& s, const Circle& c, double xa, double xb, 
     double num = 0.0;
     for (const Slice& sl : ev.slices) {
       const double g = 1.0 - sl.crack_fraction;
-      const double m = std::cos(sl.alpha) + std::sin(sl.alpha) * tan_phi * g / F;
+      const double m = std::cos(sl.alpha) + std::sin(sl.alpha) * sl.tan_phi * g / F;
       if (!(m > 1e-9)) return fail("m_alpha <= 0");
-      num += (coh * g * b + sl.weight * tan_phi * g) / m;
+      num += (sl.cohesion * g * b + sl.weight * sl.tan_phi * g) / m;
     }
     const double Fn = num / D;
     ev.iterations = it;
@@ -191,7 +211,7 @@ Evaluation evaluate_mass(const Slope& s, const Circle& c, double xa, double xb, 
   }
   if (!converged) return fail("iteration did not converge");
   for (Slice& sl : ev.slices) {
-    sl.m_alpha = std::cos(sl.alpha) + std::sin(sl.alpha) * tan_phi * (1.0 - sl.crack_fraction) / F;
+    sl.m_alpha = std::cos(sl.alpha) + std::sin(sl.alpha) * sl.tan_phi * (1.0 - sl.crack_fraction) / F;
     // Where the base rises in the slide direction (alpha < 0, near the toe) a small m_alpha makes
     // the base normal force, and F, unreliable (Whitman & Bailey 1967): reject such circles.
     if (sl.alpha < 0 && sl.weight > 0 && sl.m_alpha < o.min_m_alpha) return fail("m_alpha below the limit at the toe");
@@ -315,6 +335,7 @@ Slope slope_from_scene(const slope::Scene& scene) {
   Slope s = make_slope(scene.polygon, scene.material.density * g, scene.material.cohesion,
                        scene.material.friction_angle);
   s.cracks = scene.cracks;
+  if (scene.layered()) s.layers = std::make_shared<const slope::Scene>(scene);
   return s;
 }
 

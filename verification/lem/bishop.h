@@ -22,6 +22,11 @@
 //   put walls there), unless that end is declared free (Options::free_left_end/free_right_end):
 //   the slip surface may then end on the vertical end face below the ground, which carries no
 //   force (a free face, or a cut whose interslice forces cancel, as in the infinite slope).
+// Materials by region (a layered scene): each slice's base takes the strength (c, phi) of the
+// material at its midpoint, and its weight is the integral of gamma over its column, by the
+// midpoint rule on kColumnSamples points (an interface inside a column is resolved to
+// 1/kColumnSamples of the column's height). A circle whose base passes through an elastic
+// material is rejected: that material does not yield.
 // Pre-cracks (open slots of the scene's width around segment a-b):
 // - the slot's area is not weight;
 // - on the part of a slice base inside a slot the strength is zero: c_i = c (1 - f_i),
@@ -35,6 +40,7 @@
 
 #include "scene.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -62,7 +68,11 @@ struct Slope {
   double cohesion = 0.0;        // Pa
   double friction_angle = 0.0;  // degrees
   std::vector<slope::Crack> cracks;
+  // A layered scene (its materials and regions); null for one material, whose strength and
+  // weight are the fields above.
+  std::shared_ptr<const slope::Scene> layers;
 };
+constexpr int kColumnSamples = 64;
 
 // gamma = density * |g|; surface, base and cracks from the scene.
 Slope slope_from_scene(const slope::Scene& scene);
@@ -90,6 +100,8 @@ struct Slice {
   double y_top = 0, y_base = 0;  // at the slice centre
   double alpha = 0;              // base inclination, radians, positive descending in the slide direction
   double weight = 0;             // N/m
+  double cohesion = 0;           // reduced c of the base's material, Pa
+  double tan_phi = 0;            // reduced tan(phi) of the base's material
   double crack_fraction = 0;     // f: part of the base chord inside crack slots
   double m_alpha = 0;
 };

@@ -93,6 +93,16 @@ int main(int argc, char** argv) {
     j["unit_weight"] = slope.unit_weight;
     j["cohesion"] = slope.cohesion;
     j["friction_angle"] = slope.friction_angle;
+    if (slope.layers) {  // a layered scene: the material of each slice's base, and each material
+      nlohmann::json mats = nlohmann::json::array(), base = nlohmann::json::array();
+      for (const slope::Material& m : slope.layers->materials)
+        mats.push_back({{"name", m.name}, {"unit_weight", m.density * std::hypot(scene.gravity[0], scene.gravity[1])},
+                        {"cohesion", m.cohesion}, {"friction_angle", m.friction_angle}});
+      for (const lem::Slice& sl : e.slices)
+        base.push_back(slope.layers->materials[slope.layers->material_at({0.5 * (sl.x_left + sl.x_right), sl.y_base})].name);
+      j["materials"] = mats;
+      j["slice_base_material"] = base;
+    }
     j["free_end"] = free_end;
     j["evaluations"] = r.evaluations;
     j["iterations"] = e.iterations;

@@ -204,7 +204,7 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   const SrfRunSettings settings = srf_run_settings(scene, opt, geo);
   const std::unique_ptr<const FosVerdict> verdict =
       make_verdict(criterion_settings(opt, 4.0 * scene.height() / geo.sound_speed()));
-  const bool warm_start = warm_starts(opt.start, scene.material);
+  const bool warm_start = warm_starts(opt.start, scene.materials);
   slope::srm::SolverInfo info = solver_info(scene, opt, geo, settings, *verdict, layout.workers, warm_start);
   const nlohmann::json kept_settings = run_settings(scene, info);
   const std::vector<slope::srm::SrfRun> finished =

@@ -57,6 +57,14 @@ inline bool warm_starts(SrfStartRule rule, const slope::Material& material) {
   if (rule == SrfStartRule::by_flow_rule) return material.dilatancy_angle == material.friction_angle;
   return rule == SrfStartRule::warm;
 }
+// The same for a scene's materials: by the flow rule, warm only when every Drucker-Prager
+// material is associated.
+inline bool warm_starts(SrfStartRule rule, const std::vector<slope::Material>& materials) {
+  if (rule != SrfStartRule::by_flow_rule) return rule == SrfStartRule::warm;
+  for (const slope::Material& m : materials)
+    if (m.model == slope::MaterialModel::drucker_prager && !warm_starts(rule, m)) return false;
+  return true;
+}
 
 struct FosOptions {
   std::string out_dir;     // must exist; fos.json goes there

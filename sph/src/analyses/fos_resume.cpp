@@ -21,14 +21,17 @@ nlohmann::json scene_settings(const slope::Scene& s) {
   for (const slope::Crack& c : s.cracks) cracks.push_back({vec(c.a), vec(c.b), c.width});
   for (const slope::Wall& w : s.walls)
     walls.push_back({static_cast<int>(w.type), vec(w.a), vec(w.b), w.extend_a, w.extend_b});
-  const slope::Material& m = s.material;
+  auto material = [](const slope::Material& m) {
+    return nlohmann::json{{"model", static_cast<int>(m.model)}, {"density", m.density},
+                          {"youngs_modulus", m.youngs_modulus}, {"poisson_ratio", m.poisson_ratio},
+                          {"cohesion", m.cohesion}, {"friction_angle", m.friction_angle},
+                          {"dilatancy_angle", m.dilatancy_angle}, {"fit", static_cast<int>(m.fit)}};
+  };
   const slope::SphSettings& p = s.sph;
-  return {{"geometry", {{"polygon", polygon}, {"cracks", cracks}, {"walls", walls}, {"gravity", vec(s.gravity)},
+  nlohmann::json out = {
+          {"geometry", {{"polygon", polygon}, {"cracks", cracks}, {"walls", walls}, {"gravity", vec(s.gravity)},
                         {"plane", static_cast<int>(s.plane)}, {"feature_point", vec(s.feature_point)}}},
-          {"material", {{"model", static_cast<int>(m.model)}, {"density", m.density},
-                        {"youngs_modulus", m.youngs_modulus}, {"poisson_ratio", m.poisson_ratio},
-                        {"cohesion", m.cohesion}, {"friction_angle", m.friction_angle},
-                        {"dilatancy_angle", m.dilatancy_angle}, {"fit", static_cast<int>(m.fit)}}},
+          {"material", material(s.material)},
           {"sph", {{"dx", p.dx}, {"h_over_dx", p.h_over_dx}, {"kernel", static_cast<int>(p.kernel)},
                    {"kernel_correction", static_cast<int>(p.kernel_correction)}, {"cfl", p.cfl},
                    {"viscosity_alpha", p.viscosity_alpha}, {"viscosity_beta", p.viscosity_beta},
@@ -36,6 +39,23 @@ nlohmann::json scene_settings(const slope::Scene& s) {
                    {"plastic_factor", p.plastic_factor}, {"plastic_factor_strain", p.plastic_factor_strain},
                    {"boundary", static_cast<int>(p.boundary)}, {"crack_faces", static_cast<int>(p.crack_faces)},
                    {"ghost_range", p.ghost_range}, {"geostatic_time", p.geostatic_time}, {"damping", p.damping}}}};
+  // A layered scene: every material and region (a one-material scene keeps the record it had).
+  if (s.layered()) {
+    nlohmann::json materials = nlohmann::json::array(), regions = nlohmann::json::array();
+    for (const slope::Material& m : s.materials) materials.push_back(material(m));
+    for (const slope::Region& r : s.regions) {
+      nlohmann::json shape = nlohmann::json::array();
+      for (const auto* line : {&r.polygon, &r.top, &r.bottom}) {
+        nlohmann::json pts = nlohmann::json::array();
+        for (const slope::Vec2& v : *line) pts.push_back(vec(v));
+        shape.push_back(pts);
+      }
+      regions.push_back({r.material, shape});
+    }
+    out["materials"] = materials;
+    out["regions"] = regions;
+  }
+  return out;
 }
 
 nlohmann::json run_settings(const slope::Scene& scene, const slope::srm::SolverInfo& info) {

@@ -25,6 +25,22 @@ namespace sph {
 
 namespace {
 
+// A layered scene's materials, by name, with the regions each fills.
+nlohmann::json materials_record(const slope::Scene& scene) {
+  nlohmann::json out = nlohmann::json::array();
+  for (size_t k = 0; k < scene.materials.size(); ++k) {
+    const slope::Material& m = scene.materials[k];
+    nlohmann::json regions = nlohmann::json::array();
+    for (const slope::Region& r : scene.regions)
+      if (r.material == static_cast<int>(k)) regions.push_back(r.name);
+    out.push_back({{"name", m.name}, {"model", slope::to_string(m.model)}, {"density", m.density},
+                   {"youngs_modulus", m.youngs_modulus}, {"poisson_ratio", m.poisson_ratio},
+                   {"cohesion", m.cohesion}, {"friction_angle", m.friction_angle},
+                   {"dilatancy_angle", m.dilatancy_angle}, {"regions", regions}});
+  }
+  return out;
+}
+
 nlohmann::json feature_record(const SphSolver& s) {
   const Particles& p = s.particles();
   const size_t i = s.feature_index();
@@ -76,8 +92,7 @@ public:
   SceneRun(const slope::Scene& scene, const RunOptions& opt)
       : scene_(scene), opt_(opt), cfg_(scene.sph), solver_(scene),
         checkpoint_path_(opt.out_dir.empty() ? std::string() : opt.out_dir + "/checkpoint.h5"),
-        t_geo_(cfg_.geostatic_time), t_end_(cfg_.geostatic_time + cfg_.end_time),
-        moduli_(ElasticModuli::from(scene.material.youngs_modulus, scene.material.poisson_ratio, scene.plane)) {}
+        t_geo_(cfg_.geostatic_time), t_end_(cfg_.geostatic_time + cfg_.end_time) {}
 
   nlohmann::json run() {
     solver_.setup();
@@ -211,7 +226,7 @@ private:
     dt_max_ = std::max(dt_max_, d.dt);
     stability_.add_step(d.contacts, d.contact_depth);
     if (solver_.time() >= stability_.next_energy_time - 1e-12) {
-      const MechanicalEnergy e = mechanical_energy(solver_.particles(), scene_.gravity, moduli_);
+      const MechanicalEnergy e = mechanical_energy(solver_.particles(), scene_.gravity, solver_.moduli());
       stability_.add_energy(e, energy_scale_ + e.kinetic, solver_.time());  // the scale is fixed at the first sample
       stability_.next_energy_time = solver_.time() + kCheckInterval;
     }
@@ -265,7 +280,7 @@ private:
     // The energy at the end too (a diverged run's last state included: a blow-up shows as a
     // drift, or as a non-finite one).
     if (solver_.time() >= t_geo_ - 1e-12)
-      stability_.add_energy(mechanical_energy(solver_.particles(), scene_.gravity, moduli_), energy_scale_,
+      stability_.add_energy(mechanical_energy(solver_.particles(), scene_.gravity, solver_.moduli()), energy_scale_,
                           solver_.time());
   }
 
@@ -291,6 +306,7 @@ private:
                            {"plastic_factor", cfg_.plastic_factor},
                            {"geostatic_damping", geostatic_stage(scene_, solver_).damping},
                            {"sound_speed", solver_.sound_speed()}};
+    if (scene_.layered()) summary["run"]["materials"] = materials_record(scene_);
     summary["steps"] = solver_.steps();
     summary["simulated_time"] = solver_.time();
     summary["dt"] = {{"min", std::isfinite(dt_min_) ? dt_min_ : 0.0}, {"max", dt_max_}};
@@ -336,7 +352,6 @@ private:
   SphSolver solver_;
   const std::string checkpoint_path_;
   const double t_geo_, t_end_;
-  const ElasticModuli moduli_;
   Checkpoint resumed_;
   std::unique_ptr<FieldWriter> writer_;
   std::unique_ptr<FailureTracker> tracker_;

@@ -36,7 +36,7 @@ void for_each_output_field(const Particles& p, Kind kind, F&& f) {
     return out;
   };
   std::vector<double> ux(idx.size()), uy(idx.size()), speed(idx.size()), state(idx.size()),
-      cracked(idx.size()),
+      cracked(idx.size()), material(idx.size()),
       id(idx.size());
   for (size_t k = 0; k < idx.size(); ++k) {
     const size_t i = idx[k];
@@ -45,6 +45,7 @@ void for_each_output_field(const Particles& p, Kind kind, F&& f) {
     speed[k] = std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
     state[k] = p.state[i];
     cracked[k] = p.cracked[i];
+    material[k] = p.material[i];
     id[k] = p.id[i];
   }
   f("x", gather(p.x));
@@ -64,6 +65,7 @@ void for_each_output_field(const Particles& p, Kind kind, F&& f) {
   f("eps_p", gather(p.eps_p));
   f("state", state);
   f("cracked", cracked);
+  f("material", material);
   f("id", id);
 }
 

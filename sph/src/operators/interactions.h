@@ -94,6 +94,11 @@ struct InteractionParams {
   bool wall_repulsion = false;      // untreated dummies
   double repulsion_D = 0.0, repulsion_r0 = 0.0;
   bool kernel_correction = false;   // Bonet-Lok corrected gradients (kernel_correction.h)
+  // More than one rest density among the materials: the stress term of a pair of two rest
+  // densities takes the density-jump form of the header comment. `rest_density` by material
+  // (Particles::material).
+  bool layered = false;
+  std::vector<double> rest_density;
 };
 
 
@@ -219,8 +224,9 @@ struct StressOverRho2 {
 
 namespace detail {
 
-// Art: artificial stress on; Repel: Lennard-Jones repulsion of untreated dummies.
-template <bool Corrected, bool Art, bool Repel>
+// Art: artificial stress on; Repel: Lennard-Jones repulsion of untreated dummies; Layered: pairs
+// of two materials take the density-jump form of the stress term (header comment).
+template <bool Corrected, bool Art, bool Repel, bool Layered>
 void compute_acceleration(Particles& p, const VerletList& list, const PairGradients& g,
                           const ArtificialStressFactors& art, const InteractionParams& prm,
                           const StressOverRho2& A) {
@@ -240,6 +246,8 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
   const double *Sxx = A.sxx.data(), *Sxy = A.sxy.data(), *Syx = A.syx.data(), *Syy = A.syy.data();
   const double *Rxx = A.rxx.data(), *Ryy = A.ryy.data(), *Rxy = A.rxy.data();
   const uint8_t *cr = p.cracked.data(), *comp = A.compressed.data(), *st = p.state.data();
+  const uint8_t* mat = p.material.data();
+  const double* rho0 = prm.rest_density.data();
   const Kind* kd = p.kind.data();
   for_each_block(list.step_work(), n, [&](size_t first, size_t last) {
     for (size_t i = first; i < last; ++i) {
@@ -278,10 +286,29 @@ void compute_acceleration(Particles& p, const VerletList& list, const PairGradie
         // Corrected: the stress term (S_i + S_j) g, S = (sigma/rho^2) C, kept in (sx, sy); t
         // then holds only the artificial stress and viscosity (plain gradient).
         double sx = 0, sy = 0;
+        // Density jump (Layered): sigma_i/rho_i^2 + sigma_j/rho_j^2 -> (sigma_i + sigma_j)/(rho_i rho_j)
+        // for a pair of two rest densities, i.e. each side scaled by q = rho_i/rho_j (1/q); q = 1
+        // exactly for a pair of one rest density, so those pairs add what they add without it.
+        double qi = 1.0, qj = 1.0;
+        if constexpr (Layered) {
+          if (rho0[mat[i]] != rho0[mat[j]]) {
+            qi = rhoi / rho[j];
+            qj = rho[j] / rhoi;
+          }
+        }
         if constexpr (Corrected) {
           txx = tyy = txy = 0.0;
-          sx = ex * ((sixx + Sxx[j]) * gxw + (sixy + Sxy[j]) * gyw);
-          sy = ex * ((siyx + Syx[j]) * gxw + (siyy + Syy[j]) * gyw);
+          if constexpr (Layered) {
+            sx = ex * ((sixx * qi + Sxx[j] * qj) * gxw + (sixy * qi + Sxy[j] * qj) * gyw);
+            sy = ex * ((siyx * qi + Syx[j] * qj) * gxw + (siyy * qi + Syy[j] * qj) * gyw);
+          } else {
+            sx = ex * ((sixx + Sxx[j]) * gxw + (sixy + Sxy[j]) * gyw);
+            sy = ex * ((siyx + Syx[j]) * gxw + (siyy + Syy[j]) * gyw);
+          }
+        } else if constexpr (Layered) {
+          txx = ex * (axx * qi + Axx[j] * qj);
+          tyy = ex * (ayy * qi + Ayy[j] * qj);
+          txy = ex * (axy * qi + Axy[j] * qj);
         } else {
           txx = ex * (axx + Axx[j]);
           tyy = ex * (ayy + Ayy[j]);
@@ -350,9 +377,11 @@ void compute_acceleration_repel(Particles& p, const VerletList& list, const Pair
                                 const ArtificialStressFactors& art, const InteractionParams& prm,
                                 const StressOverRho2& A) {
   if (prm.wall_repulsion)
-    compute_acceleration<Corrected, Art, true>(p, list, g, art, prm, A);
+    prm.layered ? compute_acceleration<Corrected, Art, true, true>(p, list, g, art, prm, A)
+                : compute_acceleration<Corrected, Art, true, false>(p, list, g, art, prm, A);
   else
-    compute_acceleration<Corrected, Art, false>(p, list, g, art, prm, A);
+    prm.layered ? compute_acceleration<Corrected, Art, false, true>(p, list, g, art, prm, A)
+                : compute_acceleration<Corrected, Art, false, false>(p, list, g, art, prm, A);
 }
 
 template <bool Corrected>

@@ -20,6 +20,7 @@ void Particles::resize(size_t n) {
   kind.resize(n, Kind::real);
   state.resize(n, 0);
   cracked.resize(n, 0);
+  material.resize(n, 0);
 }
 
 void Particles::reserve(size_t n) {
@@ -30,6 +31,7 @@ void Particles::reserve(size_t n) {
   kind.reserve(n);
   state.reserve(n);
   cracked.reserve(n);
+  material.reserve(n);
 }
 
 size_t Particles::add(Kind k, double px, double py, double m, double density) {
@@ -64,6 +66,7 @@ void Particles::permute(const std::vector<uint32_t>& order) {
     std::vector<uint8_t> t;
     apply_order(state, order, t);
     apply_order(cracked, order, t);
+    apply_order(material, order, t);
   }
   // Ghost sources refer to old indices: map them through the inverse permutation.
   std::vector<int32_t> inverse(order.size());

@@ -41,6 +41,7 @@ struct Particles {
   std::vector<Kind> kind;
   std::vector<uint8_t> state;      // plastic state (0 elastic, 1 shear, 2 tension)
   std::vector<uint8_t> cracked;    // 1: plastic for the plastic factor (no stress exchange)
+  std::vector<uint8_t> material;   // index into the scene's materials (a ghost: its source's)
 
   size_t size() const { return x.size(); }
   void resize(size_t n);
@@ -77,7 +78,7 @@ struct Particles {
   template <typename F>
   void for_each_integer_field(F&& f) {
     f("id", id); f("source", source); f("wall", wall); f("kind", kind); f("state", state);
-    f("cracked", cracked);
+    f("cracked", cracked); f("material", material);
   }
 };
 

@@ -16,10 +16,15 @@ namespace sph {
 SphSolver::SphSolver(const slope::Scene& scene)
     : scene_(scene),
       dx_(scene.sph.dx),
-      h_(scene.sph.h_over_dx * scene.sph.dx),
-      moduli_(ElasticModuli::from(scene.material.youngs_modulus, scene.material.poisson_ratio,
-                                  scene.plane)) {
-  sound_speed_ = std::sqrt(moduli_.p_wave_modulus() / scene.material.density);
+      h_(scene.sph.h_over_dx * scene.sph.dx) {
+  slope::fill_single_material(scene_);
+  // The sound speed of the time step and the artificial viscosity: the fastest material's
+  // P-wave speed sqrt(M / rho0).
+  sound_speed_ = 0.0;
+  for (const slope::Material& mat : scene_.materials) {
+    moduli_.push_back(ElasticModuli::from(mat.youngs_modulus, mat.poisson_ratio, scene.plane));
+    sound_speed_ = std::max(sound_speed_, std::sqrt(moduli_.back().p_wave_modulus() / mat.density));
+  }
   set_strength_reduction(scene.strength_reduction.srf);
   params_.h = h_;
   params_.dx = dx_;
@@ -30,18 +35,29 @@ SphSolver::SphSolver(const slope::Scene& scene)
   params_.art_stress_eps = scene.sph.artificial_stress;
   params_.plastic_factor = scene.sph.plastic_factor && plastic();
   params_.kernel_correction = scene.sph.kernel_correction == slope::KernelCorrection::bonet_lok;
+  for (const slope::Material& mat : scene_.materials) {
+    params_.rest_density.push_back(mat.density);
+    params_.layered = params_.layered || mat.density != scene_.materials[0].density;
+  }
   params_.gx = scene.gravity[0];
   params_.gy = scene.gravity[1];
 }
 
 SphSolver::~SphSolver() = default;
 
+// Every Drucker-Prager material's strength divided by the same factor (c / SRF, tan phi / SRF).
 void SphSolver::set_strength_reduction(double srf) {
-  if (scene_.material.model == slope::MaterialModel::drucker_prager)
-    dp_ = std::make_unique<DruckerPrager>(slope::drucker_prager_constants(scene_.material, srf),
-                                          moduli_);
-  else
-    dp_.reset();
+  dp_.clear();
+  plastic_ = false;
+  for (size_t k = 0; k < scene_.materials.size(); ++k) {
+    const slope::Material& mat = scene_.materials[k];
+    if (mat.model == slope::MaterialModel::drucker_prager) {
+      dp_.push_back(std::make_unique<DruckerPrager>(slope::drucker_prager_constants(mat, srf), moduli_[k]));
+      plastic_ = true;
+    } else {
+      dp_.push_back(nullptr);
+    }
+  }
 }
 
 void SphSolver::set_body_force(BodyForce b) {
@@ -193,12 +209,12 @@ double SphSolver::next_time_step() const {
 
 void SphSolver::update_stress(double dt) {
   const size_t n = p_.size();
-  const DruckerPrager* dp = dp_.get();
-  const ElasticModuli m = moduli_;
   const double crack_strain = scene_.sph.plastic_factor_strain;
   for_each_block(verlet_->step_work(), n, [&](size_t first, size_t last) {
     for (size_t i = first; i < last; ++i) {
       if (p_.kind[i] != Kind::real) continue;
+      const ElasticModuli& m = moduli_[p_.material[i]];
+      const DruckerPrager* dp = dp_[p_.material[i]].get();
       const Stress s{p_.sxx[i], p_.syy[i], p_.sxy[i], p_.szz[i]};
       const VelocityGradient L{p_.lxx[i], p_.lxy[i], p_.lyx[i], p_.lyy[i]};
       Stress out = jaumann_elastic_update(s, L, dt, m);

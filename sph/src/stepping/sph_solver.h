@@ -105,7 +105,10 @@ public:
   size_t real_count() const { return n_real_; }
   size_t dummy_count() const { return n_dummy_; }
   size_t ghost_count() const { return p_.size() - n_real_ - n_dummy_; }
-  bool plastic() const { return dp_ != nullptr; }
+  // Some material is Drucker-Prager (the others, if any, elastic).
+  bool plastic() const { return plastic_; }
+  // Elastic moduli by material (index Particles::material, Scene::materials).
+  const std::vector<ElasticModuli>& moduli() const { return moduli_; }
   // The Verlet list (after setup): rebuild count, rows, reachable dummies.
   const VerletList& neighbour_list() const { return *verlet_; }
   // The walls' contact lines and distance (after setup).
@@ -142,8 +145,9 @@ private:
 
   slope::Scene scene_;
   double dx_, h_, sound_speed_;
-  ElasticModuli moduli_;
-  std::unique_ptr<DruckerPrager> dp_;
+  std::vector<ElasticModuli> moduli_;               // by material
+  std::vector<std::unique_ptr<DruckerPrager>> dp_;  // by material; null for an elastic one
+  bool plastic_ = false;
   Particles p_;
   std::optional<CellList> cells_;
   std::optional<DummyWallBoundary> dummies_;

@@ -5,10 +5,11 @@
 
 namespace sph {
 
-MechanicalEnergy mechanical_energy(const Particles& p, const slope::Vec2& g, const ElasticModuli& m) {
+MechanicalEnergy mechanical_energy(const Particles& p, const slope::Vec2& g, const std::vector<ElasticModuli>& moduli) {
   MechanicalEnergy e;
   for (size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::real) continue;
+    const ElasticModuli& m = moduli[p.material[i]];
     e.kinetic += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
     e.potential -= p.mass[i] * (g[0] * p.x[i] + g[1] * p.y[i]);
     const double pm = (p.sxx[i] + p.syy[i] + p.szz[i]) / 3.0;

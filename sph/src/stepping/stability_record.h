@@ -32,9 +32,10 @@ struct MechanicalEnergy {
   double total() const { return kinetic + potential + elastic; }
 };
 
-// The energy of the real particles of p (per metre of thickness).
+// The energy of the real particles of p (per metre of thickness); `moduli` by material
+// (Particles::material).
 MechanicalEnergy mechanical_energy(const Particles& p, const slope::Vec2& gravity,
-                                   const ElasticModuli& m);
+                                   const std::vector<ElasticModuli>& moduli);
 
 // Real particles of p on the far side of one of the wall lines of `walls` (the solver's
 // WallContact), along its extent and deeper than `tolerance` (m).

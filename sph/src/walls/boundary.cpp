@@ -98,6 +98,7 @@ void FreeSlipGhosts::refresh(Particles& p, const WorkPartition& part) const {
       p.mass[g] = in_band ? p.mass[i] : 0.0;
       p.state[g] = p.state[i];
       p.cracked[g] = p.cracked[i];
+      p.material[g] = p.material[i];
       p.eps_p[g] = p.eps_p[i];
     }
   });

@@ -9,6 +9,19 @@ bool LatticeCover::fits() const {
   return std::abs(cover_x - length_x) <= 1e-9 * length_x && std::abs(cover_y - length_y) <= 1e-9 * length_y;
 }
 
+namespace {
+// Appends a particle of the material at q (Scene::material_at: a dummy below a wall takes the
+// nearest region's), with that material's density and the mass rho0 dx^2 of its lattice cell.
+size_t add_particle(const slope::Scene& scene, Kind k, const slope::Vec2& q, double dx, Particles& p) {
+  const int mat = scene.material_at(q);
+  // A scene built in code may set `material` alone (slope::fill_single_material).
+  const double rho0 = scene.materials.empty() ? scene.material.density : scene.materials[mat].density;
+  const size_t i = p.add(k, q[0], q[1], rho0 * dx * dx, rho0);
+  p.material[i] = static_cast<uint8_t>(mat);
+  return i;
+}
+}  // namespace
+
 LatticeCover lattice_cover(const slope::Scene& scene, double dx) {
   const auto [xmin, xmax, ymin, ymax] = slope::bounding_box(scene.polygon);
   const double lx = xmax - xmin, ly = ymax - ymin;
@@ -18,7 +31,6 @@ LatticeCover lattice_cover(const slope::Scene& scene, double dx) {
 
 size_t generate_real_particles(const slope::Scene& scene, double dx, Particles& p) {
   const auto [xmin, xmax, ymin, ymax] = slope::bounding_box(scene.polygon);
-  const double rho0 = scene.material.density, m = rho0 * dx * dx;
   const LatticeCover cover = lattice_cover(scene, dx);
   const int ni = cover.n_x, nj = cover.n_y;
   size_t n = 0;
@@ -26,14 +38,13 @@ size_t generate_real_particles(const slope::Scene& scene, double dx, Particles& 
     for (int i = 0; i < ni; ++i) {
       const slope::Vec2 q{xmin + (i + 0.5) * dx, ymin + (j + 0.5) * dx};
       if (!slope::point_in_material(scene, q)) continue;
-      p.add(Kind::real, q[0], q[1], m, rho0);
+      add_particle(scene, Kind::real, q, dx, p);
       ++n;
     }
   return n;
 }
 
 size_t generate_dummy_particles(const slope::Scene& scene, double dx, Particles& p) {
-  const double rho0 = scene.material.density, m = rho0 * dx * dx;
   std::vector<std::array<double, 2>> placed;
   size_t n = 0;
   for (size_t w = 0; w < scene.walls.size(); ++w) {
@@ -65,7 +76,7 @@ size_t generate_dummy_particles(const slope::Scene& scene, double dx, Particles&
           if (std::abs(q[0] - px) < 0.1 * dx && std::abs(q[1] - py) < 0.1 * dx) duplicate = true;
         if (duplicate) continue;
         placed.push_back({px, py});
-        const size_t i = p.add(Kind::dummy, px, py, m, rho0);
+        const size_t i = add_particle(scene, Kind::dummy, {px, py}, dx, p);
         p.nx[i] = nx;
         p.ny[i] = ny;
         p.wall[i] = static_cast<int16_t>(w);

@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kFields = {
     "x", "y", "x0", "y0", "ux", "uy", "vx", "vy", "speed", "rho", "sigma_xx", "sigma_yy",
-    "sigma_xy", "sigma_zz", "eps_p", "state", "cracked", "id"};
+    "sigma_xy", "sigma_zz", "eps_p", "state", "cracked", "material", "id"};
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() /
@@ -85,6 +85,7 @@ std::map<std::string, std::vector<double>> expected_fields(const sph::Particles&
     f["eps_p"].push_back(p.eps_p[i]);
     f["state"].push_back(p.state[i]);
     f["cracked"].push_back(p.cracked[i]);
+    f["material"].push_back(p.material[i]);
     f["id"].push_back(p.id[i]);
   }
   return f;
