@@ -42,6 +42,15 @@
 // torque of each particle's own sum vanishes when M C^T = I (angular momentum, for uniform
 // density). Artificial stress, viscosity and wall repulsion keep the plain gradient.
 //
+// Materials of several rest densities (a layered scene, InteractionParams::layered): a pair of
+// two rest densities takes the stress term m_j (sigma_i + sigma_j) / (rho_i rho_j), i.e.
+// m_i a_i = sum_j V_i V_j (sigma_i + sigma_j) grad_i W_ij (corrected: sigma C for sigma), which is
+// independent of the density jump, antisymmetric in the pair (momentum conserved) and
+// work-conjugate with L_i = sum_j V_j (v_j - v_i) (x) grad_i W_ij. The usual sigma/rho^2 form
+// weighs the two sides of an interface by their densities: a two-layer column of 1000 over
+// 2000 kg/m^3 then settled 8.2 % off its exact stress (1.4 % with this form, dx 0.1 m). Pairs of
+// one rest density keep sigma_i/rho_i^2 + sigma_j/rho_j^2.
+//
 // Contact of plastic pairs: with f_ij = 0 two plastic particles would pass through each other
 // under compression. A plastic pair whose particles are both in compression (in-plane mean
 // stress < 0) therefore still exchanges its stress terms: the faces of a crack pressed
