@@ -43,6 +43,8 @@ def shown(st):
         return "-"
     if "error" in st:
         return "crash"
+    if st.get("not_run"):
+        return "not run"
     if not st.get("bracketed"):
         return f"not bracketed (beyond {st['beyond']:g})"
     if st.get("uncertainty_from") == "GCI band":
@@ -78,7 +80,7 @@ def fig_cases(run):
         by = {st["solver"]: st for st in e["results"]}
         for k, (s, name, mk, col) in enumerate(SOLVERS):
             st = by.get(s)
-            if not st or "error" in st:
+            if not st or "error" in st or st.get("not_run"):
                 continue
             x = i - 0.2 + 0.2 * k
             if st.get("bracketed"):

@@ -4,7 +4,7 @@ values (docs/benchmarks.md). A comparison, not a verification: the published val
 codes' answers, not exact ones.
 
     benchmarks.py --build BUILD --out OUT_DIR --level quick|standard|full [--records DIR]
-                  [--case NAME ...] [--solver lem|sph|fem ...]
+                  [--case NAME ...] [--solver lem|sph|fem ...] [--reuse-only]
 
 The cases are data (verification/benchmarks/cases.toml: scene, source, published codes); their
 published values come from `slope-exact published` (reference_solutions/published_values.h,
@@ -119,6 +119,10 @@ def run_solver(a, case, solver, spacings):
     key = KEYS[solver]
     runs = []
     for v in spacings:
+        if a.reuse_only and not (os.path.isfile(os.path.join(work, f"{solver}_{v}", "fos.json")) and
+                                 os.path.isfile(os.path.join(work, f"{solver}_{v}.args.json"))):
+            return {"solver": solver, "parameter": key, "spacings": spacings, "runs": runs, "not_run": True,
+                    "resolution": f"{key.split('.')[-1]} = {v:g} m", "wall_time_s": 0.0}
         t0 = time.monotonic()
         j = run_fos(a.build, solver, scene, key, v, [], work, OPTIONS[solver], unbracketed_ok=True)
         if j is None:
@@ -168,6 +172,9 @@ def judge(a, case, st, lo, hi, rounding, ref):
     if "error" in st:
         st["verdict"] = "ERROR"
         return
+    if st.get("not_run"):
+        st["verdict"] = "NOT RUN"
+        return
     widen = rounding + st["uncertainty"]
     if st["bracketed"]:
         value = st["fos"]
@@ -192,6 +199,8 @@ def fmt(st):
         return "-"
     if "error" in st:
         return "crash"
+    if st.get("not_run"):
+        return "not run"
     if not st["bracketed"]:
         return f"n.b. (beyond {st['beyond']:g})"
     u = st.get("uncertainty") if st["solver"] != "lem" and st.get("uncertainty_from") == "GCI band" else None
@@ -228,6 +237,9 @@ def main():
     ap.add_argument("--cases", default=os.path.join(HERE, "cases.toml"))
     ap.add_argument("--case", action="append", help="run only these cases (no floor check)")
     ap.add_argument("--solver", action="append", choices=SOLVERS, help="run only these solvers (no floor check)")
+    ap.add_argument("--reuse-only", action="store_true",
+                    help="start no SPH or FEM search: report the finished ones of OUT_DIR/work, the others as not run "
+                         "(no floor check; the table of a run cut short)")
     a = ap.parse_args()
     a.build, a.out = os.path.abspath(a.build), os.path.abspath(a.out)
     if a.records:
@@ -271,6 +283,8 @@ def main():
             judge(a, case, st, lo, hi, entry["rounding"], ref)
             if st["verdict"] == "ERROR":
                 hard.append(f"{case['name']} {solver}: {st['error']}")
+            elif st["verdict"] == "NOT RUN":
+                pass
             elif a.records and not os.path.isfile(os.path.join(a.records, st["record"])):
                 hard.append(f"{case['name']} {solver}: record missing")
             entry["results"].append(st)
@@ -281,11 +295,12 @@ def main():
     run = [e for e in doc["cases"] if e.get("run", True)]
     doc["passes"] = {s: sum(1 for e in run for st in e["results"] if st["solver"] == s and st["verdict"] == "PASS")
                      for s in SOLVERS}
-    doc["judged"] = {s: sum(1 for e in run for st in e["results"] if st["solver"] == s) for s in SOLVERS}
+    doc["judged"] = {s: sum(1 for e in run for st in e["results"] if st["solver"] == s and st["verdict"] != "NOT RUN")
+                     for s in SOLVERS}
     doc["wall_time_s"] = time.monotonic() - t_all
     # The searches' own wall times (from their fos.json / lem run): the same when a rerun reuses them.
     doc["searches_wall_time_s"] = sum(st.get("wall_time_s") or 0.0 for e in run for st in e["results"])
-    whole = not a.case and not a.solver
+    whole = not a.case and not a.solver and not a.reuse_only
     floor = floors.get(a.level, {})
     doc["floors"] = floor
     if whole:
