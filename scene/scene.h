@@ -61,6 +61,10 @@ enum class FemRefinementIndicator { displacement, load_increment, mechanism };
 // Which cells an adaptive step flags (deal.II's GridRefinement): those holding a fixed fraction
 // of the estimated error, or a fixed fraction of the cells, largest indicators first.
 enum class FemRefinementRule { fixed_fraction, fixed_number };
+// How gravity is applied at one SRF: fem.load_steps equal increments of the load factor, each
+// solved by Newton's method (load_steps), or arc-length continuation in the load factor, which
+// fails at a limit point of the equilibrium path (arc_length; docs/fem_reference.md).
+enum class FemPath { load_steps, arc_length };
 
 // A pre-crack: an open, traction-free slot of given width around the segment a-b.
 struct Crack {
@@ -138,6 +142,7 @@ struct FemSettings {
   double tolerance = 1e-6;    // relative residual of the Newton iterations
   int load_steps = 5;
   int load_step_cuts = 0;     // halvings of a load increment that does not converge; 0: none
+  FemPath path = FemPath::load_steps;
   double jump_factor = 10.0;  // SRM second failure signal: |u_feature| > jump_factor |u_feature(SRF_0)|
   FemIntegration integration = FemIntegration::full;  // Gauss points per direction: degree+1 (full), degree (reduced)
   double max_cells = 1e6;     // ceiling on the cell count estimated from the element size

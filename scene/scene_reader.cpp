@@ -462,6 +462,7 @@ void read_fem(TableReader& r, FemSettings& f, PlaneMode plane) {
   f.tolerance = r.number("tolerance", f.tolerance);
   f.load_steps = r.integer("load_steps", f.load_steps, 1, 100000);
   f.load_step_cuts = r.integer("load_step_cuts", f.load_step_cuts, 0, 20);
+  f.path = r.choice<FemPath>("path", f.path, {{"load_steps", FemPath::load_steps}, {"arc_length", FemPath::arc_length}});
   f.max_cells = r.number("max_cells", f.max_cells);
   f.jump_factor = r.number("jump_factor", f.jump_factor);
   f.integration = r.choice<FemIntegration>("integration", f.integration,
