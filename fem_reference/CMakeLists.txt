@@ -74,6 +74,11 @@ set_tests_properties(fem_griffiths_lane_refinement PROPERTIES LABELS full TIMEOU
 slope_fem_cli_test(test_fem_newton)
 gtest_discover_tests(test_fem_newton NO_PRETTY_VALUES PROPERTIES LABELS quick TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
+# Path following (fem.path = "arc_length"): an elastic path to lambda = 1, limit points on the
+# Tresca cut, Griffiths & Lane at h 2 m by both paths (quick).
+slope_fem_cli_test(test_fem_path)
+gtest_discover_tests(test_fem_path NO_PRETTY_VALUES PROPERTIES LABELS quick TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
 # Adaptive refinement: hanging nodes on the gravity column, one cycle of Griffiths & Lane (quick).
 slope_fem_cli_test(test_fem_adaptive)
 gtest_discover_tests(test_fem_adaptive NO_PRETTY_VALUES PROPERTIES LABELS quick TIMEOUT 300 DISCOVERY_TIMEOUT 60)

@@ -70,6 +70,17 @@ struct SolveResult {
   // quadratically (summary.json's newton_history; FemNewton test).
   std::vector<std::vector<std::array<double, 2>>> newton_history;
   double lambda_converged = 0.0; // fraction of gravity of the last converged increment
+  // fem.path = "arc_length" only (path empty otherwise): the signal that decided ("converged",
+  // "limit_point", "iteration_ceiling", "non_finite_residual", "path_step_ceiling"), the largest
+  // load factor on the converged path, the converged path steps and the restarts at half dl.
+  std::string path;
+  std::string path_signal;
+  std::string path_limit;       // limit_point: "turned" (d lambda < 0) or "flat" (stiffness below 1e-3)
+  double lambda_max = 0.0;
+  int path_steps = 0;
+  int path_cuts = 0;
+  int path_divergences = 0;     // of those cuts, correctors stopped at |R| > 10 |F_ext|
+  double path_stiffness = 1.0;  // current stiffness parameter of the last path step
   double final_residual = 0.0;   // relative residual of the last iteration
   std::array<double, 2> feature_displacement{0.0, 0.0};
   double feature_displacement_norm = 0.0;

@@ -71,6 +71,10 @@ void validate_for_fem(const Scene& s) {
     }
   }
   fem::build_quad_mesh(s);  // throws when the polygon cannot be meshed
+  if (s.fem.path == FemPath::arc_length && fem::MpiSession::size() > 1)
+    throw SceneError(s.file, "fem.path",
+                     "\"arc_length\" runs on one MPI rank only (got " + std::to_string(fem::MpiSession::size()) +
+                         "): run slope-fem without mpirun, or use \"load_steps\"");
   if (s.fem.refinement == FemRefinement::adaptive && fem::MpiSession::size() > 1)
     throw SceneError(s.file, "fem.refinement",
                      "\"adaptive\" runs on one MPI rank only (got " + std::to_string(fem::MpiSession::size()) +
@@ -98,7 +102,7 @@ double unit_weight(const Scene& s) { return s.material.density * std::hypot(s.gr
 
 // The FEM reference's own figures of one solve (fos.json's runs, summary.json's run).
 json run_record(const fem::SolveResult& r) {
-  return {{"converged", r.converged},
+  json j = {{"converged", r.converged},
           {"iterations", r.iterations},
           {"load_steps_converged", r.load_steps_done},
           {"load_step_cuts", r.load_step_cuts},
@@ -108,6 +112,20 @@ json run_record(const fem::SolveResult& r) {
           {"feature_displacement_norm", r.feature_displacement_norm},
           {"max_plastic_strain", r.max_plastic_strain},
           {"plastic_gauss_points", r.plastic_points}};
+  // fem.path = "arc_length": the signal that decided, the load factor reached, the path's steps
+  // (absent with the default load steps, whose records stay as they were)
+  if (!r.path.empty())
+    j["path"] = {{"method", r.path},
+                 {"signal", r.path_signal},
+                 {"limit", r.path_limit.empty() ? json(nullptr) : json(r.path_limit)},
+                 {"lambda_max", r.lambda_max},
+                 {"lambda_reached", r.lambda_converged},
+                 {"path_steps", r.path_steps},
+                 {"step_cuts", r.path_cuts},
+                 {"diverged_correctors", r.path_divergences},
+                 {"current_stiffness", r.path_stiffness},
+                 {"newton_iterations", r.iterations}};
+  return j;
 }
 
 // The nonlinear solver's settings, as summary.json's "fem" block and fos.json's criterion state them.
@@ -242,7 +260,27 @@ srm::SrfRun srf_run_record(const Scene& s, double srf, const fem::SolveResult& r
   run.details["initial_stiffness_steps"] = r.initial_stiffness_steps;
   // The signal that decided: convergence of every load step, or the iteration ceiling of one.
   std::ostringstream reason;
-  if (r.converged) {
+  if (!r.path.empty()) {
+    // fem.path = "arc_length"
+    if (r.path_signal == "converged")
+      reason << "converged: the arc-length path reached lambda = 1 in " << r.path_steps << " path steps";
+    else if (r.path_signal == "limit_point")
+      reason << "limit point at lambda = " << r.lambda_max
+             << (r.path_limit == "turned" ? ": the equilibrium path turned back below lambda = 1"
+                                          : ": the equilibrium path went flat below lambda = 1 (current stiffness " +
+                                                std::to_string(r.path_stiffness) + " < 1e-3)")
+             << " (no equilibrium at full gravity on the path)";
+    else if (r.path_signal == "non_finite_residual")
+      reason << "a non-finite residual on the path from lambda = " << r.lambda_converged;
+    else if (r.path_signal == "path_step_ceiling")
+      reason << "the path-step ceiling: " << r.path_steps << " path steps without reaching lambda = 1 or a "
+             << "limit point (lambda_max " << r.lambda_max << ")";
+    else
+      reason << "the iteration ceiling (last resort): the path step from lambda = " << r.lambda_converged
+             << " did not converge within fem.max_iterations = " << s.fem.max_iterations
+             << " Newton iterations at arc lengths halved " << r.path_cuts << " time(s) in the run (last |R|/|F_ext| "
+             << r.final_residual << ")";
+  } else if (r.converged) {
     reason << "every load step converged (|R| <= fem.tolerance |F_ext|)";
   } else if (!std::isfinite(r.final_residual)) {
     reason << "a non-finite residual in the load step from lambda = " << r.lambda_converged;
@@ -261,8 +299,11 @@ srm::SrfRun srf_run_record(const Scene& s, double srf, const fem::SolveResult& r
 
 // The progress line of a finished SRF solve.
 void print_srf_line(double srf, const fem::SolveResult& r) {
-  std::cout << "SRF " << srf_tag(srf) << ": " << (r.converged ? "stable (converged)" : "FAILED (no convergence)")
-            << ", " << r.iterations << " Newton iterations, |u_feature| = " << r.feature_displacement_norm << " m, "
+  std::cout << "SRF " << srf_tag(srf) << ": " << (r.converged ? "stable (converged)" : "FAILED (no convergence)");
+  if (!r.path.empty())
+    std::cout << " [path: " << r.path_signal << ", lambda_max " << std::to_string(r.lambda_max) << ", " << r.path_steps
+              << " steps]";
+  std::cout << ", " << r.iterations << " Newton iterations, |u_feature| = " << r.feature_displacement_norm << " m, "
             << std::setprecision(3) << r.wall_time << " s" << std::setprecision(6) << std::endl;
 }
 
@@ -272,6 +313,18 @@ srm::SolverInfo fem_solver_info(const Scene& s) {
   info.solver = "fem";
   info.batch = 1;
   info.criterion = newton_settings(s);
+  if (s.fem.path == FemPath::arc_length) {
+    info.criterion["path"] = "arc_length";
+    info.criterion["text"] =
+        "failure = the arc-length path in the gravity load factor lambda (Riks' normal plane on the "
+        "displacements, first step 1/fem.load_steps of gravity) turns back below lambda = 1: a converged path step "
+        "with d lambda < 0 (limit point; no equilibrium at full gravity on the path), strength c/SRF, tan(phi)/SRF; "
+        "as a last resort a path step that does not converge within fem.max_iterations at 10 halvings of the arc "
+        "length in a row. Stable = the path reaches lambda = 1 (the last step by load control). Each run's "
+        "details.path.signal states which decided. Second signal (reported, not used): feature-point "
+        "displacement above fem.jump_factor times that of the smallest converged SRF.";
+    return info;
+  }
   info.criterion["text"] =
       "failure = Newton's method does not reach |R| <= fem.tolerance * |F_ext| within "
       "fem.max_iterations iterations in a load step (gravity in fem.load_steps increments, each "

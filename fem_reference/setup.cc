@@ -266,7 +266,7 @@ SolveResult StrengthReductionSolver<Algebra>::run() {
     setup_system();
   }
   compute_external_force_norm();
-  result.converged = solve_load_steps();
+  result.converged = scene.fem.path == FemPath::arc_length ? solve_arc_length() : solve_load_steps();
   postprocess();
   if (!options.vtu_path.empty()) output_results();
   if (options.mark_refinement) {

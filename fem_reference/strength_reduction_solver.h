@@ -25,7 +25,8 @@
 //                                         sparsity, vectors,
 //                                         setup_quadrature_point_history()
 //     compute_external_force_norm()       |F_ext| at full gravity, the scale of the tolerance
-//     solve_load_steps()                  for lambda = 1/N, ..., 1:
+//     solve_load_steps()                  for lambda = 1/N, ..., 1 (fem.path = "arc_length":
+//                                         solve_arc_length(), continuation in lambda):
 //       solve_newton(lambda)                Newton's method with a line search:
 //         assemble_newton_system()            tangent K and residual -R
 //         solve_newton_system()               K du = -R (UMFPACK; MUMPS on N > 1 ranks)
@@ -45,7 +46,8 @@
 //                       which picks the algebra, and MpiSession
 //   assembly.cc         integrate_cell(), assemble_newton_system(), compute_nonlinear_residual()
 //   nonlinear_solve.cc  compute_external_force_norm(), solve_newton_system(), solve_newton(),
-//                       accept_load_step(), reset_trial_state(), solve_load_steps()
+//                       accept_load_step(), reset_trial_state(), solve_load_steps(),
+//                       solve_arc_length()
 //   postprocessing.cc   postprocess(), feature_displacement(), compute_column_errors(),
 //                       extract_failure_surface(), output_results()
 //   refinement.cc       refine_mesh(), estimate_error(), mark_cells_for_refinement() (serial)
@@ -207,8 +209,10 @@ private:
   // The nonlinear solve (nonlinear_solve.cc).
   void compute_external_force_norm();
   void solve_newton_system();
-  bool solve_newton(double load_factor, int step, int n_steps);
+  // max_iterations <= 0: fem.max_iterations
+  bool solve_newton(double load_factor, int step, int n_steps, int max_iterations = 0);
   bool solve_load_steps();
+  bool solve_arc_length();  // fem.path = "arc_length" (serial only)
   void accept_load_step();
   void reset_trial_state();
 
