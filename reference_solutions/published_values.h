@@ -103,6 +103,8 @@ inline constexpr const char* kPruskaPLAXIS =
     "Pruska (2003), as reproduced in the RS2 slope stability verification manual (Rocscience): PLAXIS FOS";
 inline constexpr const char* kPruskaGEOFEM =
     "Pruska (2003), as reproduced in the RS2 slope stability verification manual (Rocscience): GEO FEM FOS";
+inline constexpr const char* kGriffithsLaneEx4FE =
+    "Griffiths & Lane (1999) Example 4, FE strength reduction, as code_aster ssnp507 takes it from the paper";
 inline constexpr const char* kPruskaSlide2 =
     "Pruska (2003), as reproduced in the RS2 slope stability verification manual (Rocscience): Slide2 FOS";
 // code_aster validation case ssnp006 (a Plaxis test case): a 1:2 slope, H = 4.5 m, gamma =
@@ -213,6 +215,14 @@ inline constexpr Value benchmark_suite[] = {
     {"pruska_h14_g24_c20_phi30_slide2", 1.08, kPruskaSlide2},
     {"ssnp006_plaxis", 1.54, "code_aster ssnp006 (document V6.03.006): Plaxis strength reduction FOS"},
     {"ssnp006_bishop", 1.534, "code_aster ssnp006 (document V6.03.006): Verruijt's simplified Bishop FOS"},
+    // Griffiths & Lane (1999) Example 4 in two materials, cu2 the foundation's strength: their FE
+    // FOS at cu2/cu1 = 1, 1.5 and 4 as code_aster's validation case ssnp507 takes them from the
+    // paper (from 1.5 up a toe mechanism governs and the FOS no longer depends on cu2), and
+    // Taylor's (1937) chart at cu2/cu1 = 1 as the paper quotes it.
+    {"griffiths_lane_ex4_cu2_1_fe", 1.448, kGriffithsLaneEx4FE},
+    {"griffiths_lane_ex4_cu2_1_taylor", 1.47, "Taylor (1937) chart, as quoted by Griffiths & Lane (1999) Example 4"},
+    {"griffiths_lane_ex4_cu2_1p5_fe", 2.032, kGriffithsLaneEx4FE},
+    {"griffiths_lane_ex4_cu2_4_fe", 2.032, kGriffithsLaneEx4FE},
 };
 
 }  // namespace slope::published

@@ -34,7 +34,7 @@
 //   not below the homogeneous slope's by more than the bisection tolerance (measured: above it);
 //   fos.json records both materials.
 // - FemLayered.GriffithsLaneExample4StrongFoundation: Griffiths & Lane (1999) Example 4 at
-//   cu2/cu1 = 1.5 (verification/scenes/griffiths_lane_ex4_cu2_1p5.toml; h 1, Q9/P1): the
+//   cu2/cu1 = 1.5 (verification/benchmarks/scenes/griffiths_lane_ex4_cu2_1p5.toml; h 1, Q9/P1): the
 //   foundation is stronger than the slope, and the FOS rises above that of cu2 = cu1 (1.4531
 //   from this program at h 1; Griffiths & Lane 1.448), towards Griffiths & Lane's 2.032. The
 //   search starts at SRF 1.5 (above the cu2 = cu1 value: a stable run there is the rise) with a
@@ -210,7 +210,7 @@ TEST(FemLayered, ElasticLayerAmongPlastic) {
 }
 
 TEST(FemLayered, GriffithsLaneExample4StrongFoundation) {
-  const FosRun f = fos("griffiths_lane_ex4_cu2_1p5.toml",
+  const FosRun f = fos("../benchmarks/scenes/griffiths_lane_ex4_cu2_1p5.toml",
                        {"strength_reduction.min = 1.5", "strength_reduction.tolerance = 0.02"}, "ex4_cu2_1p5");
   ASSERT_FALSE(f.result.is_null());
   const json& j = f.result;

@@ -106,11 +106,47 @@ def fig_cases(run):
     return fig, cap
 
 
+def fig_curve(points, name):
+    """FOS against the curve's parameter (Griffiths & Lane Example 4: cu2/cu1), each solver a line,
+    the published values as crosses."""
+    if not points:
+        raise NotAvailable(f"no case of the curve {name} ran")
+    points = sorted(points, key=lambda e: e["curve"]["x"])
+    fig, ax = plt.subplots(figsize=(7.5, 4.8))
+    for s, label, mk, col in SOLVERS:
+        xs, ys = [], []
+        for e in points:
+            st = {r["solver"]: r for r in e["results"]}.get(s)
+            if st and st.get("bracketed") and "error" not in st and not st.get("not_run"):
+                xs.append(e["curve"]["x"])
+                ys.append(st["fos"])
+        if xs:
+            ax.plot(xs, ys, "-" + mk, color=col, label=label, ms=5)
+    pubs = {}
+    for e in points:
+        for code, v in e.get("published") or []:
+            pubs.setdefault(code, []).append((e["curve"]["x"], v))
+    for k, (code, xy) in enumerate(sorted(pubs.items())):
+        ref(ax.plot([x for x, _ in xy], [v for _, v in xy], "x" if k == 0 else "+", color="k", ms=9, mew=1.8,
+                    ls="none", label=f"published: {code}")[0])
+    ax.set_xlabel("foundation strength ratio cu2 / cu1")
+    ax.set_ylabel("factor of safety")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    cap = ("Griffiths & Lane's Example 4: the factor of safety of the undrained 2:1 slope against the strength of "
+           "its foundation, cu2/cu1, by slope-lem (Bishop), slope-sph and slope-fem at the suite's resolution, "
+           "with the values the paper publishes (its FE at 1, 1.5 and 4, as code_aster's ssnp507 takes them; Taylor's "
+           "chart at 1). Below about 1.5 the critical mechanism runs deep through the foundation and the FOS grows "
+           "with cu2; above it a toe mechanism in the slope governs and the FOS stays at about 2.03.")
+    return fig, cap
+
+
 def build(ctx, sec):
     sec.intro("A comparison with published codes, not an exact verification: each case's factor of safety from "
               "slope-lem (Bishop), slope-sph fos and slope-fem fos against the range of the factors of safety that "
               "other codes published for it (Pruska 2003, as the RS2 verification manual reproduces it: RS2, Z-Soil, "
-              "PLAXIS, GEO FEM, Slide2; code_aster's ssnp006: Plaxis and Bishop). The published values are read "
+              "PLAXIS, GEO FEM, Slide2; code_aster's ssnp006: Plaxis and Bishop; Griffiths & Lane's Example 4, a slope on a "
+              "foundation of another strength, over cu2/cu1 from 0.6 to 4). The published values are read "
               "from <code>slope-exact published</code> (reference_solutions/published_values.h); the exact and "
               "bounded cases are those of the section Exact factors of safety (docs/benchmarks.md).")
     try:
@@ -124,8 +160,8 @@ def build(ctx, sec):
     rows = []
     for e in run:
         by = {st["solver"]: st for st in e["results"]}
-        rows.append([e["case"], "; ".join(f"{n} {v:g}" for n, v in e["published"]),
-                     f"{e['range'][0]:g}-{e['range'][1]:g}"] +
+        rows.append([e["case"], "; ".join(f"{n} {v:g}" for n, v in e["published"]) or "none (a point of the curve)",
+                     f"{e['range'][0]:g}-{e['range'][1]:g}" if e["range"][0] is not None else "-"] +
                     [shown(by.get(s)) for s, _, _, _ in SOLVERS] + [verdict_cell(by.get(s)) for s, _, _, _ in SOLVERS])
     for e in j["cases"]:
         if not e.get("run", True):
@@ -144,4 +180,10 @@ def build(ctx, sec):
              "and by the solver's own uncertainty (the half-width of its final SRF bracket; at level full the GCI "
              "band). A failed verdict is reported here, not a test failure (verification/benchmarks/benchmarks.py). "
              "Cases listed by reference are run and judged by the exact-FOS suite.")
-    sec.figure("benchmark_suite", "Benchmark cases against the published codes", lambda: fig_cases(run))
+    judged = [e for e in run if e["range"][0] is not None]
+    sec.figure("benchmark_suite", "Benchmark cases against the published codes", lambda: fig_cases(judged))
+    curves = sorted({e["curve"]["name"] for e in run if e.get("curve")})
+    for name in curves:
+        pts = [e for e in run if e.get("curve", {}).get("name") == name]
+        sec.figure(f"benchmark_curve_{name}", "Griffiths & Lane Example 4: FOS against cu2/cu1",
+                   lambda pts=pts, name=name: fig_curve(pts, name))

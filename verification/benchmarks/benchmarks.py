@@ -175,6 +175,9 @@ def judge(a, case, st, lo, hi, rounding, ref):
     if st.get("not_run"):
         st["verdict"] = "NOT RUN"
         return
+    if lo is None:  # no published value: a curve's point, shown and not judged
+        st["verdict"] = "NOT JUDGED"
+        return
     widen = rounding + st["uncertainty"]
     if st["bracketed"]:
         value = st["fos"]
@@ -217,7 +220,8 @@ def table(doc):
         pubs = ", ".join(f"{n} {v:g}" for n, v in e["published"])
         by = {s["solver"]: s for s in e["results"]}
         v = "/".join(by[s]["verdict"].lower() if s in by else "-" for s in SOLVERS)
-        lines.append(f"| {e['case']} | {pubs} | {e['range'][0]:g}-{e['range'][1]:g} | {fmt(by.get('lem'))} | "
+        rng = f"{e['range'][0]:g}-{e['range'][1]:g}" if e["range"][0] is not None else "-"
+        lines.append(f"| {e['case']} | {pubs or 'none'} | {rng} | {fmt(by.get('lem'))} | "
                      f"{fmt(by.get('sph'))} | {fmt(by.get('fem'))} | {v} |")
     p = doc["passes"]
     lines.append("")
@@ -270,32 +274,39 @@ def main():
             doc["cases"].append(entry)
             continue
         vals, missing = published_of(case, src, pub)
-        if missing or not vals:
+        if missing or (not vals and case["codes"]):
             hard.append(f"{case['name']}: published values missing: {', '.join(missing) or 'none listed'}")
             continue
-        lo, hi = min(v for _, v in vals), max(v for _, v in vals)
+        if "curve" in case:
+            entry["curve"] = case["curve"]
+        lo, hi = (min(v for _, v in vals), max(v for _, v in vals)) if vals else (None, None)
         entry.update(published=vals, range=[lo, hi], rounding=src.get("rounding", 0.0), results=[])
-        ref = f"published ({src['citation']}): " + ", ".join(f"{n} {v:g}" for n, v in vals) + f"; range [{lo:g}, {hi:g}]"
+        ref = (f"published ({src['citation']}): " + ", ".join(f"{n} {v:g}" for n, v in vals) + f"; range [{lo:g}, {hi:g}]"
+               if vals else "no published value")
         for solver in solvers:
             scale = case.get("spacing_scale", 1.0)
+            if isinstance(scale, dict):
+                scale = scale.get(solver, 1.0)
             st = run_lem(a, case) if solver == "lem" else \
                 run_solver(a, case, solver, [scale * v for v in LEVELS[a.level][solver]])
             judge(a, case, st, lo, hi, entry["rounding"], ref)
             if st["verdict"] == "ERROR":
                 hard.append(f"{case['name']} {solver}: {st['error']}")
-            elif st["verdict"] == "NOT RUN":
+            elif st["verdict"] in ("NOT RUN", "NOT JUDGED"):
                 pass
             elif a.records and not os.path.isfile(os.path.join(a.records, st["record"])):
                 hard.append(f"{case['name']} {solver}: record missing")
             entry["results"].append(st)
             print(f"benchmarks: {case['name']} {solver}: {fmt(st)} in [{lo:g}, {hi:g}] widened to "
-                  f"[{st.get('widened', [0, 0])[0]:.4f}, {st.get('widened', [0, 0])[1]:.4f}] -> {st['verdict']}",
+                  f"[{st.get('widened', [0, 0])[0]:.4f}, {st.get('widened', [0, 0])[1]:.4f}] -> {st['verdict']}"
+                  if lo is not None else f"benchmarks: {case['name']} {solver}: {fmt(st)} (no published value)",
                   flush=True)
         doc["cases"].append(entry)
     run = [e for e in doc["cases"] if e.get("run", True)]
     doc["passes"] = {s: sum(1 for e in run for st in e["results"] if st["solver"] == s and st["verdict"] == "PASS")
                      for s in SOLVERS}
-    doc["judged"] = {s: sum(1 for e in run for st in e["results"] if st["solver"] == s and st["verdict"] != "NOT RUN")
+    doc["judged"] = {s: sum(1 for e in run for st in e["results"]
+                            if st["solver"] == s and st["verdict"] not in ("NOT RUN", "NOT JUDGED"))
                      for s in SOLVERS}
     doc["wall_time_s"] = time.monotonic() - t_all
     # The searches' own wall times (from their fos.json / lem run): the same when a rerun reuses them.

@@ -13,6 +13,8 @@ the RS2 slope stability verification manual (Rocscience): a homogeneous slope of
 over a 10 m horizontal run, 15 m of toe flat, 15 m of crest flat, 8 m of foundation below the
 toe; E = 5000 kPa, psi = 0; three heights (7, 10.5, 14 m) and sets of (gamma, c, phi).
 code_aster ssnp006 (a Plaxis test case): a 1:2 slope of H = 4.5 m in an 18 m x 6.5 m model.
+Griffiths & Lane (1999) Example 4 in two materials: an undrained slope on a foundation of
+strength cu2, at cu2/cu1 from 0.6 to 4.
 """
 import argparse
 import math
@@ -140,6 +142,119 @@ def pruska_name(h, g, c, phi):
     return f"pruska_h{h:g}_g{g}_c{c}_phi{phi}".replace(".", "p")
 
 
+# Griffiths & Lane (1999) Example 4 in two materials: the ratios cu2/cu1 of the curve.
+EX4_RATIOS = [0.6, 0.8, 1.0, 1.25, 1.5, 2.0, 3.0, 4.0]
+def ex4_tag(r):
+    return ("%g" % r).replace(".", "p")
+def ex4_scene(r):
+    name = "griffiths_lane_ex4_cu2_" + ex4_tag(r)
+    cu2 = 5.0e4 * r
+    return name, f'''# Griffiths & Lane (1999) Example 4: an undrained (phi = psi = 0) 2:1 slope of height H = 10 m
+# on a foundation of the same unit weight, depth factor D = 2 (the base H below the toe),
+# cu1/(gamma H) = 0.25 in the slope and cu2 = {r:g} cu1 in the foundation, everything below the
+# toe's level y = 10 m. Published: Griffiths & Lane's strength-reduction FE gave 1.448 at
+# cu2/cu1 = 1 and 2.032 at cu2/cu1 = 1.5 and 4, where a toe mechanism above the foundation
+# governs and the FOS no longer depends on cu2 (the values code_aster's validation case ssnp507
+# takes from the paper): reference_solutions/published_values.h, keys {name}_<code>. The other
+# ratios have no published value the suite can cite; they draw the curve. Written by
+# verification/benchmarks/make_scenes.py.
+#
+# - The geometry, walls, loading, elasticity and numerical settings of
+#   verification/scenes/griffiths_lane_ex4_undrained.toml (the one-material scene of
+#   cu2/cu1 = 1): slope 2:1 from the toe (50, 10) to the crest edge (30, 20), 30 m of crest flat,
+#   25 m in front of the toe, base at y = 0 fixed, rollers on both sides.
+# - gamma = 20 kN/m3 (density 2000 kg/m3, g = 10 m/s2), E = 1e5 kPa, nu = 0.3 in both materials;
+#   cu1 = 50 kPa, cu2 = {cu2 / 1e3:g} kPa; Drucker-Prager with the plane-strain fit (von Mises, Tresca
+#   at collapse in plane strain).
+# - The interface y = 10 lies between two rows of SPH particles at dx = 1 m and on a row line of
+#   the FEM mesh, so no cell is cut.
+# - Feature point: the crest edge (30, 20). Search: SRF in [0.5, 2.5], tolerance 0.01.
+[scene]
+name = "{name}"
+description = "Griffiths & Lane Example 4, cu2/cu1 = {r:g}: undrained 2:1 slope, H = 10 m, D = 2, cu1/(gamma H) = 0.25"
+
+[geometry]
+polygon = [[0.0, 0.0], [75.0, 0.0], [75.0, 10.0], [50.0, 10.0], [30.0, 20.0], [0.0, 20.0]]
+feature_point = [30.0, 20.0]
+
+[[wall]]
+name = "base"
+type = "fixed"
+from = [0.0, 0.0]
+to = [75.0, 0.0]
+
+[[wall]]
+name = "left"
+type = "free_slip"
+from = [0.0, 0.0]
+to = [0.0, 20.0]
+
+[[wall]]
+name = "right"
+type = "free_slip"
+from = [75.0, 0.0]
+to = [75.0, 10.0]
+
+[loading]
+gravity = [0.0, -10.0]
+plane = "strain"
+
+[[material]]
+name = "slope"
+model = "drucker_prager"
+density = 2000.0
+youngs_modulus = 1.0e8
+poisson_ratio = 0.3
+cohesion = 5.0e4
+friction_angle = 0.0
+dilatancy_angle = 0.0
+mc_fit = "plane_strain_psi0"
+
+[[material]]
+name = "foundation"
+model = "drucker_prager"
+density = 2000.0
+youngs_modulus = 1.0e8
+poisson_ratio = 0.3
+cohesion = {cu2:.1f}
+friction_angle = 0.0
+dilatancy_angle = 0.0
+mc_fit = "plane_strain_psi0"
+
+[[region]]
+name = "slope"
+material = "slope"
+bottom = [[0.0, 10.0], [75.0, 10.0]]
+
+[[region]]
+name = "foundation"
+material = "foundation"
+top = [[0.0, 10.0], [75.0, 10.0]]
+
+# SPH: dx = 1 m (10 particle rows over H); no plastic factor (a ductile continuum).
+[sph]
+dx = 1.0
+plastic_factor = false
+geostatic_time = 2.0
+end_time = 2.0
+kernel = "cubic_spline"
+
+[fem]
+element_size = 1.0
+degree = 2
+max_iterations = 100
+tolerance = 1e-6
+load_steps = 4
+
+[strength_reduction]
+srf = 1.0
+plan = "bisect"
+min = 0.5
+max = 2.5
+step = 0.1
+tolerance = 0.01
+'''
+
 def scenes():
     out = {}
     e, nu = 5.0e6, 0.3
@@ -162,6 +277,9 @@ def scenes():
     out["ssnp006"] = SSNP006_HEADER + body(
         "ssnp006", "code_aster ssnp006 (Plaxis test): 1:2 slope, H = 4.5 m, gamma = 16 kN/m3, c = 5 kPa, phi = 20 deg",
         poly, (13.5, 6.5), walls, rho, e, nu, 5e3, 20.0, geostatic_time(6.5, e, nu, rho))
+    for r in EX4_RATIOS:
+        name, text = ex4_scene(r)
+        out[name] = text
     return out
 
 
