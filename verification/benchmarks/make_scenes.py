@@ -84,6 +84,34 @@ def geostatic_time(height, e, nu, rho):
     return float(math.ceil(13 * 4 * height / p_wave_speed(e, nu, rho)))
 
 
+def numerics(dx, tg, srf_min, srf_max):
+    """The [sph], [fem] and [strength_reduction] tables every suite scene shares: SPH at dx with a
+    geostatic stage of tg s, the default FEM element at h = 1 m, a bisection over [srf_min, srf_max]."""
+    return f"""[sph]
+dx = {dx:.1f}
+plastic_factor = false
+geostatic_time = {tg:g}
+end_time = 2.0
+kernel = "cubic_spline"
+
+# FEM: the default element (Q9/P1 in plane strain) at h = 1 m.
+[fem]
+element_size = 1.0
+degree = 2
+max_iterations = 100
+tolerance = 1e-6
+load_steps = 4
+
+[strength_reduction]
+srf = 1.0
+plan = "bisect"
+min = {srf_min:.1f}
+max = {srf_max:.1f}
+step = 0.1
+tolerance = 0.01
+"""
+
+
 def body(name, description, polygon, feature, walls, rho, e, nu, c, phi, tg):
     pts = ", ".join(f"[{x:g}, {y:g}]" for x, y in polygon)
     w = "".join(f'\n[[wall]]\nname = "{n}"\ntype = "{t}"\nfrom = [{a[0]:g}, {a[1]:g}]\nto = [{b[0]:g}, {b[1]:g}]\n'
@@ -113,29 +141,7 @@ mc_fit = "plane_strain_psi0"
 # SPH: dx = 0.5 m, the suite's coarse spacing (docs/benchmarks.md); geostatic stage {tg:g} s, about
 # 13 fundamental periods 4 H / c_p of the model's height at critical damping; no plastic factor
 # (a ductile continuum, as the published codes' Mohr-Coulomb models).
-[sph]
-dx = 0.5
-plastic_factor = false
-geostatic_time = {tg:g}
-end_time = 2.0
-kernel = "cubic_spline"
-
-# FEM: the default element (Q9/P1 in plane strain) at h = 1 m.
-[fem]
-element_size = 1.0
-degree = 2
-max_iterations = 100
-tolerance = 1e-6
-load_steps = 4
-
-[strength_reduction]
-srf = 1.0
-plan = "bisect"
-min = 0.2
-max = 3.0
-step = 0.1
-tolerance = 0.01
-"""
+{numerics(0.5, tg, 0.2, 3.0)}"""
 
 
 def pruska_name(h, g, c, phi):
@@ -232,28 +238,8 @@ material = "foundation"
 top = [[0.0, 10.0], [75.0, 10.0]]
 
 # SPH: dx = 1 m (10 particle rows over H); no plastic factor (a ductile continuum).
-[sph]
-dx = 1.0
-plastic_factor = false
-geostatic_time = 2.0
-end_time = 2.0
-kernel = "cubic_spline"
+'''+numerics(1.0, 2.0, 0.5, 2.5)
 
-[fem]
-element_size = 1.0
-degree = 2
-max_iterations = 100
-tolerance = 1e-6
-load_steps = 4
-
-[strength_reduction]
-srf = 1.0
-plan = "bisect"
-min = 0.5
-max = 2.5
-step = 0.1
-tolerance = 0.01
-'''
 
 def scenes():
     out = {}
