@@ -142,6 +142,16 @@ int run_main(int argc, char** argv) {
   fos->add_flag("--cold-start", cold_start,
                 "start each SRF run from the geostatic state (default: so for a non-associated material)")
       ->excludes(warm_flag);
+  double geostatic_srf = sph::FosOptions{}.geostatic_srf;
+  fos->add_option("--geostatic-srf", geostatic_srf,
+                  "strength reduction factor of the geostatic stage, in [0.05, 1] (default: min(1, "
+                  "strength_reduction.min); docs/fos.md)")
+      ->check(CLI::Range(0.05, 1.0));
+  std::string kinematics = "small_strain";
+  fos->add_option("--kinematics", kinematics,
+                  "the SRF runs' kinematics: small_strain (default: the configuration of the start state) or "
+                  "large_strain (the particles move, the paper's; docs/fos.md)")
+      ->check(CLI::IsMember({"large_strain", "small_strain"}));
   bool fields = false;
   fos->add_flag("--fields", fields,
                 "write the final particle fields of every SRF run to DIR/runs/srf_<SRF>/ (fields.h5, fields.xdmf)");
@@ -180,6 +190,8 @@ int run_main(int argc, char** argv) {
                : cold_start ? sph::SrfStartRule::geostatic
                             : sph::SrfStartRule::by_flow_rule;
     fo.write_fields = fields;
+    fo.geostatic_srf = geostatic_srf;
+    fo.small_strain = kinematics == "small_strain";
     if (criterion == "onset") sph::use_onset_criterion(fo);
     else if (criterion == "arrest") sph::use_arrest_criterion(fo);
     else sph::use_creep_criterion(fo, criterion == "threshold" ? sph::FosCriterion::threshold : sph::FosCriterion::creep);

@@ -32,7 +32,12 @@ double seconds_since(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
 }
 
-// The geostatic stage, once, at full strength (all cores): the same stage as `run`'s, or with
+// The geostatic stage's SRF: the option's, or by default the scene's (geostatic_srf_of).
+double geostatic_srf(const slope::Scene& scene, const FosOptions& opt) {
+  return std::isnan(opt.geostatic_srf) ? geostatic_srf_of(scene) : opt.geostatic_srf;
+}
+
+// The geostatic stage, once, at the SRF geostatic_srf() (all cores): the same stage as `run`'s, or with
 // --resume the state a search in the folder kept (not when its runs were made with other scene
 // settings: the state is that scene's). Under MPI rank 0 runs it and hands its state to the
 // other ranks, bit for bit. `geo` ends in that state.
@@ -41,12 +46,15 @@ SphSolver::State geostatic_start(const slope::Scene& scene, SphSolver& geo, cons
   SphSolver::State geostatic;
   if (layout.root()) {
     std::optional<SphSolver::State> kept;
-    if (opt.resume && !records.runs_of_other_scene()) kept = records.kept_geostatic(geo.particles().size(), quiet);
+    if (opt.resume && !records.runs_of_other_scene() && !records.runs_of_other_geostatic_srf(geostatic_srf(scene, opt)))
+      kept = records.kept_geostatic(geo.particles().size(), quiet);
     if (kept) {
       geo.restore_state(*kept);
       geostatic = std::move(*kept);
     } else {
-      run_stage(geo, geostatic_stage(scene, geo), quiet);
+      Stage stage = geostatic_stage(scene, geo);
+      stage.srf = geostatic_srf(scene, opt);
+      run_stage(geo, stage, quiet);
       geostatic = geo.save_state();
       records.write_geostatic(geostatic);
     }
@@ -73,6 +81,7 @@ SrfRunSettings srf_run_settings(const slope::Scene& scene, const FosOptions& opt
   s.local_damping = opt.local_damping;
   s.viscosity_alpha = opt.viscosity_alpha >= 0.0 ? opt.viscosity_alpha : scene.sph.viscosity_alpha;
   s.artificial_stress = opt.artificial_stress;
+  s.small_strain = opt.small_strain;
   return s;
 }
 
@@ -96,6 +105,8 @@ slope::srm::SolverInfo solver_info(const slope::Scene& scene, const FosOptions& 
                                                                           : scene.sph.artificial_stress},
                          {"artificial_stress_form", s.artificial_stress >= 0.0 ? "relative" : "gray"},
                          {"warm_start", warm},
+                         {"geostatic_srf", geostatic_srf(scene, opt)},
+                         {"kinematics", opt.small_strain ? "small_strain" : "large_strain"},
                          {"start_rule", opt.start == SrfStartRule::by_flow_rule ? "by_flow_rule"
                                         : opt.start == SrfStartRule::warm       ? "warm"
                                                                                 : "geostatic"},

@@ -28,6 +28,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace sph {
@@ -99,9 +101,22 @@ struct FosOptions {
   double max_over_settle = 4.0;     // threshold: t_max / t_settle (creep: t_max = t_settle)
   bool interpolate_search = true;   // place bisection points by the runs' creep exponents
   SrfStartRule start = SrfStartRule::by_flow_rule;  // where the runs start (above)
+  // The strength reduction factor of the geostatic stage (docs/fos.md, SPH: procedure); NaN
+  // (default): geostatic_srf_of(scene), at least as strong as every run of the search, so that
+  // a slope whose FOS lies below 1 does not slump before its runs start.
+  double geostatic_srf = NAN;
+  // The SRF runs' kinematics (docs/fos.md, Small strain): true (default), small strain
+  // (SphSolver::set_small_strain: the configuration of the start state, as in limit analysis
+  // and the FEM reference); false, large strain (the paper's: the slope moves, and a slide can
+  // come to rest in a new, flatter shape that stands, which the verdict then calls stable).
+  bool small_strain = true;
   bool write_fields = false;        // the final particle fields of every SRF run, to
                                     // out_dir/runs/srf_<SRF>/fields.{h5,xdmf} (field_writer.h)
 };
+
+// The geostatic stage's SRF by default: min(1, strength_reduction.min), full strength unless
+// the search tries SRFs below 1.
+inline double geostatic_srf_of(const slope::Scene& scene) { return std::min(1.0, scene.strength_reduction.min); }
 
 // The onset criterion with its defaults (those of FosOptions): no viscous damping, Cundall's
 // alpha 0.8 (the value of explicit finite-difference codes for static problems), a cap t_settle

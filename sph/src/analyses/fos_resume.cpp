@@ -108,6 +108,23 @@ bool FosRecords::runs_of_other_scene() const {
   return true;
 }
 
+bool FosRecords::runs_of_other_geostatic_srf(double geostatic_srf) const {
+  if (runs_path_.empty()) return false;
+  const std::vector<char> kept = read_bytes(runs_path_);
+  const nlohmann::json j = nlohmann::json::parse(kept.begin(), kept.end(), nullptr, false);
+  if (kept.empty() || j.is_discarded() || !j.is_object()) return false;
+  const nlohmann::json* c = nullptr;
+  if (j.contains("settings") && j["settings"].is_object() && j["settings"].contains("criterion"))
+    c = &j["settings"]["criterion"];
+  const double kept_srf = c && c->is_object() && c->contains("geostatic_srf") && (*c)["geostatic_srf"].is_number()
+                              ? (*c)["geostatic_srf"].get<double>()
+                              : 1.0;
+  if (kept_srf == geostatic_srf) return false;
+  std::fprintf(stderr, "slope-sph: warning: %s: its geostatic stage ran at SRF %g, not %g; running it again\n",
+               runs_path_.c_str(), kept_srf, geostatic_srf);
+  return true;
+}
+
 std::optional<SphSolver::State> FosRecords::kept_geostatic(size_t particles, bool quiet) const {
   if (geostatic_path_.empty()) return std::nullopt;
   const std::vector<char> bytes = read_bytes(geostatic_path_);

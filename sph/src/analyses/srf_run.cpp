@@ -33,6 +33,7 @@ void prepare(SphSolver& solver, const SrfStart& start, double srf, const SrfRunS
   solver.set_local_damping(s.local_damping);
   solver.set_viscosity_alpha(s.viscosity_alpha);
   if (s.artificial_stress >= 0.0) solver.set_artificial_stress(s.artificial_stress, true);
+  solver.set_small_strain(s.small_strain);
 }
 
 // The feature point's history of one run (fos_verdict.h's RunHistory): delta since its
@@ -56,10 +57,7 @@ public:
 
 private:
   // The feature point's position (one search of the particles by id per sample).
-  std::array<double, 2> position() const {
-    const size_t i = solver_.feature_index();
-    return {solver_.particles().x[i], solver_.particles().y[i]};
-  }
+  std::array<double, 2> position() const { return solver_.feature_position(); }
   double distance(const std::array<double, 2>& p, const std::array<double, 2>& q) const {
     return std::hypot(p[0] - q[0], p[1] - q[1]) / u_ref_;
   }
@@ -131,6 +129,7 @@ slope::srm::SrfRun SrfRunner::run(const SrfStart& start, double srf, SphSolver::
   const RunHistory& h = track.history();
   const Particles& p = solver.particles();
   const size_t i = solver.feature_index();
+  const std::array<double, 2> fp = solver.feature_position();
   const double t_run = track.time();
   slope::srm::SrfRun run;
   run.srf = srf;
@@ -142,7 +141,7 @@ slope::srm::SrfRun SrfRunner::run(const SrfStart& start, double srf, SphSolver::
                  {"simulated_time", t_run},
                  {"early_stop", t_run < verdict_.cap() - 1e-12},
                  {"steps", stepped.steps},
-                 {"final_displacement", {p.x[i] - origin_[0], p.y[i] - origin_[1]}},
+                 {"final_displacement", {fp[0] - origin_[0], fp[1] - origin_[1]}},
                  {"final_speed", std::hypot(p.vx[i], p.vy[i])},
                  {"history", h.delta},
                  {"start_srf", std::isfinite(start.srf) ? nlohmann::json(start.srf) : nlohmann::json()}};

@@ -29,6 +29,7 @@ struct SrfRunSettings {
   double local_damping = 0.0;      // Cundall's alpha (SphSolver::set_local_damping)
   double viscosity_alpha = 0.0;    // artificial viscosity of the SRF runs
   double artificial_stress = -1.0; // relative-form artificial stress (< 0: the scene's, Gray's form)
+  bool small_strain = false;       // SphSolver::set_small_strain
 };
 
 // The state an SRF run starts from: the end state of the run at `srf`, or the geostatic state

@@ -160,9 +160,25 @@ void SphSolver::restore_state(const State& s) {
   time_ = s.time;
   steps_ = s.steps;
   last_ = s.last;
+  geometry_frozen_ = false;
   // The list of the state's last rebuild, from the positions it was built from (the
   // particles are still in the order of that rebuild's sort), so the run goes on bit for bit.
   if (verlet_) verlet_->build(p_, p_.xr, p_.yr, all_dummies_);
+}
+
+void SphSolver::set_small_strain(bool on) {
+  small_strain_ = on;
+  geometry_frozen_ = false;
+  feature_index_ = feature_index();
+  feature_ux_ = feature_uy_ = 0.0;
+}
+
+std::array<double, 2> SphSolver::feature_position() const {
+  if (!small_strain_) {
+    const size_t i = feature_index();
+    return {p_.x[i], p_.y[i]};
+  }
+  return {p_.x[feature_index_] + feature_ux_, p_.y[feature_index_] + feature_uy_};
 }
 
 size_t SphSolver::feature_index() const {
@@ -190,6 +206,8 @@ void SphSolver::rebuild_neighbours() {
   p_.xr = p_.x;
   p_.yr = p_.y;
   verlet_->build(p_, p_.xr, p_.yr, all_dummies_);
+  geometry_frozen_ = false;
+  if (small_strain_) feature_index_ = feature_index();
 }
 
 void SphSolver::update_neighbours() {
@@ -237,8 +255,9 @@ void SphSolver::update_stress(double dt) {
       // Continuity, less the opening: a particle whose dilation went beyond the apex of the
       // yield surface this step (tension branch) separates from its neighbours; the volume
       // of that opening is void, not material, so it does not lower the density
-      // (rho (1 - d_eps_open) -> rho, to first order in the step's strain).
-      p_.rho[i] += dt * p_.drho[i] + p_.rho[i] * opening;
+      // (rho (1 - d_eps_open) -> rho, to first order in the step's strain). Under small
+      // strain the density is that of the reference configuration.
+      if (!small_strain_) p_.rho[i] += dt * p_.drho[i] + p_.rho[i] * opening;
     }
   });
 }
@@ -253,9 +272,15 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
         << " m/s, max acceleration " << last_.amax << " m/s^2)";
     throw Diverged(msg.str());
   }
-  // 1. neighbours
-  update_neighbours();
-  gradients_.compute(p_, *verlet_, kernel, params_.kernel_correction);
+  // 1. neighbours. Under small strain no particle moves: the list, the kernel gradients and the
+  // artificial stress factors of the first step hold for the run, and only the ghosts' mirrored
+  // state is refreshed.
+  if (small_strain_ && geometry_frozen_) {
+    if (!ghosts_->empty()) ghosts_->refresh(p_, verlet_->step_work());
+  } else {
+    update_neighbours();
+    gradients_.compute(p_, *verlet_, kernel, params_.kernel_correction);
+  }
   // 2. kinematics
   compute_kinematics(p_, *verlet_, gradients_, params_);
   // 3. stress
@@ -269,8 +294,9 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
   // 5. momentum
   stress_over_rho2_.compute(p_, params_.art_stress_eps, params_.kernel_correction,
                             verlet_->step_work());
-  if (!stress_over_rho2_.rxx.empty())
+  if (!stress_over_rho2_.rxx.empty() && !(small_strain_ && geometry_frozen_))
     art_factors_.compute(p_, *verlet_, kernel, params_.dx, params_.art_stress_n, params_.art_stress_relative);
+  geometry_frozen_ = small_strain_;
   compute_acceleration(p_, *verlet_, gradients_, art_factors_, params_, stress_over_rho2_);
   if (!body_x_.empty()) add_body_force();
   // 6. integrate (symplectic Euler: kick with the new stress, then drift)
@@ -287,9 +313,11 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
       if (p_.kind[i] != Kind::real) continue;
       p_.vx[i] += dt * p_.ax[i];
       p_.vy[i] += dt * p_.ay[i];
-      p_.x[i] += dt * p_.vx[i];
-      p_.y[i] += dt * p_.vy[i];
-      contacts += contact.apply(p_, i, depth);
+      if (!small_strain_) {
+        p_.x[i] += dt * p_.vx[i];
+        p_.y[i] += dt * p_.vy[i];
+        contacts += contact.apply(p_, i, depth);
+      }
       const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
       const double a2 = p_.ax[i] * p_.ax[i] + p_.ay[i] * p_.ay[i];
       if (!std::isfinite(v2) || !std::isfinite(p_.sxx[i] + p_.syy[i] + p_.sxy[i])) bad = static_cast<long>(i);
@@ -303,6 +331,10 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
     msg << "diverged at t = " << time_ << " s (step " << steps_ << "): particle " << p_.id[i]
         << " at (" << p_.x[i] << ", " << p_.y[i] << ") has a non-finite velocity or stress";
     throw Diverged(msg.str());
+  }
+  if (small_strain_) {
+    feature_ux_ += dt * p_.vx[feature_index_];
+    feature_uy_ += dt * p_.vy[feature_index_];
   }
   verlet_->rebalance_work();
   time_ += dt;

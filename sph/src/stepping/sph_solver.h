@@ -29,6 +29,7 @@
 #include "verlet_list.h"
 #include "wall_contact.h"
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -74,9 +75,22 @@ public:
   // relative form (interactions.h) when `relative`: the SRF runs' restoring term against the
   // 2 dx mode (docs/fos.md, The tensile instability of the rest state).
   void set_artificial_stress(double eps, bool relative) {
+    geometry_frozen_ = false;
     params_.art_stress_eps = eps;
     params_.art_stress_relative = relative;
   }
+  // Small-strain stepping (the strength-reduction runs' `--kinematics small_strain`, docs/fos.md):
+  // the configuration stays that of the state the run starts from, as in the small-strain
+  // theory of the limit analysis and of the FEM reference: positions, density, neighbours and
+  // kernel gradients are frozen; velocities and stresses evolve (v += dt a, the Jaumann stress
+  // update with L of the velocities), and the feature particle's displacement is integrated,
+  // u += dt v. A slope past its collapse load then flows without end instead of sliding to a
+  // new, flatter shape that stands. Off (large strain, the paper's) by default.
+  void set_small_strain(bool on);
+  bool small_strain() const { return small_strain_; }
+  // The feature particle's position: its particle's position, plus under small strain the
+  // displacement integrated since set_small_strain(true).
+  std::array<double, 2> feature_position() const;
   // Critical damping of the fundamental vertical mode, 2 omega_1, omega_1 = pi c_p / (2 H).
   double critical_damping() const;
   // Strength reduction: c / srf, tan(phi) / srf (no effect on an elastic scene).
@@ -164,6 +178,10 @@ private:
   std::vector<double> body_x_, body_y_;  // b(X) by particle id; empty without a body force
   size_t n_real_ = 0, n_dummy_ = 0;
   uint32_t feature_id_ = 0;
+  bool small_strain_ = false;
+  bool geometry_frozen_ = false;  // under small strain: the gradients and factors of the run's first step hold
+  size_t feature_index_ = 0;              // under small strain (no particle moves or is re-sorted)
+  double feature_ux_ = 0.0, feature_uy_ = 0.0;  // under small strain: its integrated displacement
   double time_ = 0.0;
   long steps_ = 0;
   double dt_initial_ = 0.0;
