@@ -162,7 +162,19 @@ void write_state_snapshot(const std::string& out_dir, const std::string& name, c
   const std::string dir = out_dir + "/" + name;
   std::filesystem::create_directories(dir);
   FieldWriter writer(dir, true);
-  writer.write(state.particles, state.time);
+  if (state.ux.empty()) {
+    writer.write(state.particles, state.time);
+    return;
+  }
+  // A small-strain run's state: drawn in its deformed configuration, start positions plus the
+  // displacements the run integrated.
+  Particles deformed = state.particles;
+  for (size_t i = 0; i < deformed.size(); ++i)
+    if (deformed.kind[i] == Kind::real) {
+      deformed.x[i] += state.ux[deformed.id[i]];
+      deformed.y[i] += state.uy[deformed.id[i]];
+    }
+  writer.write(deformed, state.time);
 }
 
 void write_run_fields(const std::string& out_dir, slope::srm::SrfRun& run, const SphSolver::State& end) {

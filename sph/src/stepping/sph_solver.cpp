@@ -169,16 +169,14 @@ void SphSolver::restore_state(const State& s) {
 void SphSolver::set_small_strain(bool on) {
   small_strain_ = on;
   geometry_frozen_ = false;
-  feature_index_ = feature_index();
-  feature_ux_ = feature_uy_ = 0.0;
+  ux_.assign(on ? n_real_ + n_dummy_ : 0, 0.0);
+  uy_.assign(on ? n_real_ + n_dummy_ : 0, 0.0);
 }
 
 std::array<double, 2> SphSolver::feature_position() const {
-  if (!small_strain_) {
-    const size_t i = feature_index();
-    return {p_.x[i], p_.y[i]};
-  }
-  return {p_.x[feature_index_] + feature_ux_, p_.y[feature_index_] + feature_uy_};
+  const size_t i = feature_index();
+  if (!small_strain_) return {p_.x[i], p_.y[i]};
+  return {p_.x[i] + ux_[feature_id_], p_.y[i] + uy_[feature_id_]};
 }
 
 size_t SphSolver::feature_index() const {
@@ -207,7 +205,6 @@ void SphSolver::rebuild_neighbours() {
   p_.yr = p_.y;
   verlet_->build(p_, p_.xr, p_.yr, all_dummies_);
   geometry_frozen_ = false;
-  if (small_strain_) feature_index_ = feature_index();
 }
 
 void SphSolver::update_neighbours() {
@@ -317,6 +314,9 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
         p_.x[i] += dt * p_.vx[i];
         p_.y[i] += dt * p_.vy[i];
         contacts += contact.apply(p_, i, depth);
+      } else {
+        ux_[p_.id[i]] += dt * p_.vx[i];
+        uy_[p_.id[i]] += dt * p_.vy[i];
       }
       const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
       const double a2 = p_.ax[i] * p_.ax[i] + p_.ay[i] * p_.ay[i];
@@ -331,10 +331,6 @@ StepDiagnostics SphSolver::step_with(const Kernel& kernel) {
     msg << "diverged at t = " << time_ << " s (step " << steps_ << "): particle " << p_.id[i]
         << " at (" << p_.x[i] << ", " << p_.y[i] << ") has a non-finite velocity or stress";
     throw Diverged(msg.str());
-  }
-  if (small_strain_) {
-    feature_ux_ += dt * p_.vx[feature_index_];
-    feature_uy_ += dt * p_.vy[feature_index_];
   }
   verlet_->rebalance_work();
   time_ += dt;

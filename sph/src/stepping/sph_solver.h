@@ -91,6 +91,10 @@ public:
   // The feature particle's position: its particle's position, plus under small strain the
   // displacement integrated since set_small_strain(true).
   std::array<double, 2> feature_position() const;
+  // Under small strain, each real particle's displacement integrated since set_small_strain(true),
+  // by particle id (Particles::id); empty in large strain.
+  const std::vector<double>& small_strain_ux() const { return ux_; }
+  const std::vector<double>& small_strain_uy() const { return uy_; }
   // Critical damping of the fundamental vertical mode, 2 omega_1, omega_1 = pi c_p / (2 H).
   double critical_damping() const;
   // Strength reduction: c / srf, tan(phi) / srf (no effect on an elastic scene).
@@ -137,14 +141,18 @@ public:
   // Kinetic energy of the real particles, J per m of thickness.
   double kinetic_energy() const;
 
-  // The state needed to restart (strength-reduction runs from one geostatic state).
+  // The state needed to restart (strength-reduction runs from one geostatic state). Under small
+  // strain also the particles' displacements by id (ux, uy): what a snapshot of the state
+  // draws (write_state_snapshot); a restart does not read them, since a run's small-strain
+  // displacement counts from its own start.
   struct State {
     Particles particles;
     double time = 0.0;
     long steps = 0;
     StepDiagnostics last;
+    std::vector<double> ux, uy;
   };
-  State save_state() const { return {p_, time_, steps_, last_}; }
+  State save_state() const { return {p_, time_, steps_, last_, ux_, uy_}; }
   void restore_state(const State& s);
 
 private:
@@ -180,8 +188,7 @@ private:
   uint32_t feature_id_ = 0;
   bool small_strain_ = false;
   bool geometry_frozen_ = false;  // under small strain: the gradients and factors of the run's first step hold
-  size_t feature_index_ = 0;              // under small strain (no particle moves or is re-sorted)
-  double feature_ux_ = 0.0, feature_uy_ = 0.0;  // under small strain: its integrated displacement
+  std::vector<double> ux_, uy_;  // under small strain: each real particle's integrated displacement, by id
   double time_ = 0.0;
   long steps_ = 0;
   double dt_initial_ = 0.0;
