@@ -6,6 +6,9 @@
 //   Step/yielding/N/threads    the same with Drucker-Prager, c = 1 kPa, phi = 20 deg
 //   Step/corrected/N/threads   the yielding column with the Bonet-Lok kernel-gradient correction
 //                              (sph.kernel_correction = "bonet_lok")
+//   Step/small_strain/N/threads  the corrected column stepped in small strain (the strength-
+//                              reduction runs' kinematics, SphSolver::set_small_strain: the list
+//                              and kernel gradients of the first step kept)
 //   ThreeCracks/{skip,all}/threads  one step of the three-crack slope at the paper's dx = 0.04
 //                              (verification/scenes/slope_three_cracks.toml: 4345 real, 2250
 //                              dummy particles) from its stress-free start, settling under
@@ -101,9 +104,9 @@ double dx_for(size_t n_real) { return std::sqrt(8.0 / static_cast<double>(n_real
 // The solver of one row, built and settled at its first repetition and kept: the
 // repetitions run interleaved in a random order (main), each stepping on from where the row's
 // last one ended.
-Column& column(bool yielding, bool corrected, size_t n_target, int threads) {
-  static std::map<std::tuple<bool, bool, size_t, int>, std::unique_ptr<Column>> cache;
-  auto& c = cache[{yielding, corrected, n_target, threads}];
+Column& column(bool yielding, bool corrected, bool small_strain, size_t n_target, int threads) {
+  static std::map<std::tuple<bool, bool, bool, size_t, int>, std::unique_ptr<Column>> cache;
+  auto& c = cache[{yielding, corrected, small_strain, n_target, threads}];
   if (c) return *c;
   c.reset(new Column);
   const slope::Scene scene = bench::column_scene(dx_for(n_target), yielding, corrected);
@@ -111,6 +114,7 @@ Column& column(bool yielding, bool corrected, size_t n_target, int threads) {
   c->solver.reset(new sph::SphSolver(scene));
   c->solver->setup();
   bench::set_geostatic_stress(*c->solver);
+  c->solver->set_small_strain(small_strain);
   c->solver->step();
   const size_t held = g_live.load() - before;
   g_peak.store(g_live.load());
@@ -125,13 +129,13 @@ Column& column(bool yielding, bool corrected, size_t n_target, int threads) {
   return *c;
 }
 
-void BM_Step(benchmark::State& st, bool yielding, bool corrected) {
+void BM_Step(benchmark::State& st, bool yielding, bool corrected, bool small_strain) {
   const size_t n_target = static_cast<size_t>(st.range(0));
   const int threads = static_cast<int>(st.range(1));
   omp_set_num_threads(threads);
   Column* column_of_row = nullptr;
   try {
-    column_of_row = &column(yielding, corrected, n_target, threads);
+    column_of_row = &column(yielding, corrected, small_strain, n_target, threads);
     sph::SphSolver& s = *column_of_row->solver;
     const long full_before = s.governor().steps_on_full(), one_before = s.governor().steps_on_one();
     const size_t builds_before = s.neighbour_list().builds();
@@ -223,13 +227,14 @@ void register_all(bool quick, int repetitions) {
             : std::vector<Size>{{1000, 200, 3}, {10000, 40, 3}, {100000, 6, 3}, {1000000, 2, 2}};
   struct Variant {
     const char* name;
-    bool yielding, corrected;
+    bool yielding, corrected, small_strain;
   };
-  for (const Variant& v : {Variant{"Step/elastic", false, false}, Variant{"Step/yielding", true, false},
-                           Variant{"Step/corrected", true, true}})
+  for (const Variant& v : {Variant{"Step/elastic", false, false, false}, Variant{"Step/yielding", true, false, false},
+                           Variant{"Step/corrected", true, true, false},
+                           Variant{"Step/small_strain", true, true, true}})
     for (const Size& sz : sizes)
       for (int64_t t : {1, 2})
-        benchmark::RegisterBenchmark(v.name, BM_Step, v.yielding, v.corrected)
+        benchmark::RegisterBenchmark(v.name, BM_Step, v.yielding, v.corrected, v.small_strain)
             ->Args({sz.n, t})
             ->ArgNames({"", "threads"})
             ->UseRealTime()
