@@ -108,6 +108,11 @@ int run_main(int argc, char** argv) {
   fos->add_option("--onset-peak-fraction", onset_peak_fraction,
                   "onset criterion: a speed rise counts from this fraction of the run's peak speed on (default 0.25)")
       ->check(CLI::Range(0.0, 1.0));
+  double onset_decay_ratio = sph::FosOptions{}.onset_decay_ratio;
+  fos->add_option("--onset-decay-ratio", onset_decay_ratio,
+                  "onset criterion: stable once the mean speed is at most this times that at half the run's time "
+                  "(from 10 periods on; default 0.5: a speed that falls faster than 1/t; 0: off)")
+      ->check(CLI::Range(0.0, 1.0));
   double creep_exponent = sph::FosOptions{}.creep_exponent_fail;
   fos->add_option("--creep-exponent", creep_exponent, "creep criterion: failed when log2(u(t)/u(t/2)) >= this (default 0.5)")
       ->check(CLI::Range(0.01, 1.0));
@@ -204,6 +209,7 @@ int run_main(int argc, char** argv) {
     fo.creep_exponent_fail = creep_exponent;
     fo.onset_window_periods = onset_window;
     fo.onset_peak_fraction = onset_peak_fraction;
+    fo.onset_decay_ratio = onset_decay_ratio;
     fo.quiet = quiet;
     fo.resume = resume;
     const nlohmann::json j = sph::run_factor_of_safety(scene, fo);

@@ -82,6 +82,8 @@ struct FosOptions {
   double arrest_from_periods = 2.0;  // arrest, onset: the convergence and onset tests start after this many periods
   double onset_window_periods = 1.0; // onset: the window of the mean speeds, in fundamental periods
   double onset_peak_fraction = 0.25; // onset: a rise counts while the speed is at least this fraction of the run's peak
+  double onset_decay_ratio = 0.5;    // onset: stable once the speed v(t) <= this * v(t/2) (0: off; motion_onset.h)
+  double onset_decay_from_periods = 10.0;  // onset: that test from this many periods on
   double delta_fail = 5.0;          // failure threshold on E |du| / (gamma H^2) (creep: runaway)
   double settle_fraction = 0.02;    // threshold: stable when the last window moved less than this * delta_fail
   double damping_fraction = 0.0;    // of critical damping, during the SRF runs (creep: 0.25)
@@ -122,9 +124,11 @@ inline double geostatic_srf_of(const slope::Scene& scene) { return std::min(1.0,
 // alpha 0.8 (the value of explicit finite-difference codes for static problems), a cap t_settle
 // of 160 periods (most runs are decided by an event well before it; docs/fos.md), artificial
 // viscosity 1.0 and the relative artificial stress 0.3; failed as soon as the slope
-// accelerates after its first response.
+// accelerates after its first response, stable once at rest or, from 10 periods on, once its
+// speed falls faster than 1/t (onset_decay_ratio 0.5).
 inline void use_onset_criterion(FosOptions& o) {
   o.criterion = FosCriterion::onset;
+  o.onset_decay_ratio = 0.5;
   o.damping_fraction = 0.0;
   o.local_damping = 0.8;
   o.viscosity_alpha = 1.0;

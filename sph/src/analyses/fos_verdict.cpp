@@ -17,6 +17,8 @@ CriterionSettings criterion_settings(const FosOptions& opt, double period) {
   s.arrest_from = opt.arrest_from_periods * period;
   s.onset_window_periods = opt.onset_window_periods;
   s.onset_peak_fraction = opt.onset_peak_fraction;
+  s.decay_ratio = opt.onset_decay_ratio;
+  s.decay_from = opt.onset_decay_from_periods * period;
   return s;
 }
 
@@ -74,6 +76,9 @@ std::optional<Verdict> MotionVerdict::judge_motion(const RunHistory& h) const {
     return Verdict{false, converged_reason(), 0.0};
   if (accelerates(h.u))
     return Verdict{true, "the slope accelerates: mean speed over the last window above that over the window before"};
+  if (creeps_to_rest(h.u))
+    return Verdict{false, "the slope creeps to rest: mean speed over the last window at most decay_ratio times that at t/2",
+                   creep_exponent(h.u, t, s_.converged_change)};
   if (t >= s_.t_settle) {
     const double n = creep_exponent(h.u, t, s_.converged_change);
     const bool failed = n >= s_.creep_exponent_fail;
@@ -147,6 +152,10 @@ bool OnsetVerdict::accelerates(const DisplacementHistory& u) const {
   return accelerating(u, window(), s_.arrest_from, s_.converged_change / s_.period, s_.onset_peak_fraction);
 }
 
+bool OnsetVerdict::creeps_to_rest(const DisplacementHistory& u) const {
+  return creeping_to_rest(u, window(), s_.decay_from, s_.decay_ratio);
+}
+
 nlohmann::json OnsetVerdict::own_description() const {
   nlohmann::json j = ArrestVerdict::own_description();
   j.update({{"name", "onset"},
@@ -159,6 +168,12 @@ nlohmann::json OnsetVerdict::own_description() const {
             {"onset_window_s", window()},
             {"onset_window_periods", s_.onset_window_periods},
             {"onset_peak_fraction", s_.onset_peak_fraction}});
+  if (s_.decay_ratio > 0.0)
+    j.update({{"onset_decay_ratio", s_.decay_ratio}, {"onset_decay_from_s", s_.decay_from},
+              {"text", j["text"].get<std::string>() +
+                           "; stable as soon as, from onset_decay_from on, the mean speed over the last onset_window is "
+                           "at most onset_decay_ratio times that over the window ending at t/2 (the slope creeps to "
+                           "rest)"}});
   return j;
 }
 

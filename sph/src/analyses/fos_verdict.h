@@ -48,6 +48,8 @@ struct CriterionSettings {
   double arrest_from = 0.0;          // arrest, onset: the convergence and onset tests from this time on (s)
   double onset_window_periods = 1.0; // onset: the window of the mean speeds, in periods
   double onset_peak_fraction = 0.25; // onset: a rise counts from this fraction of the run's peak speed on
+  double decay_ratio = 0.0;          // onset: stable once v(t) <= decay_ratio v(t/2) (0: off)
+  double decay_from = 0.0;           // onset: that test from this time on (s)
 };
 
 // The settings of `options` for a scene of fundamental period `period` (s).
@@ -134,6 +136,8 @@ protected:
   virtual std::string exponent_reason(bool failed) const = 0;
   // Whether the slope accelerates at the last sample (before the exponent is judged).
   virtual bool accelerates(const DisplacementHistory& /*u*/) const { return false; }
+  // Whether it creeps to rest at the last sample (judged after accelerates).
+  virtual bool creeps_to_rest(const DisplacementHistory& /*u*/) const { return false; }
   // The reason of a verdict by the creep exponent, without where.
   static std::string exponent_rule(bool failed);
 };
@@ -173,6 +177,7 @@ public:
 protected:
   nlohmann::json own_description() const override;
   bool accelerates(const DisplacementHistory& u) const override;
+  bool creeps_to_rest(const DisplacementHistory& u) const override;
 
 private:
   double window() const { return s_.onset_window_periods * s_.period; }

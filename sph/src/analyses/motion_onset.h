@@ -67,4 +67,18 @@ inline bool accelerating(const DisplacementHistory& h, double window, double fro
   return peak_fraction <= 0.0 || v1 >= peak_fraction * peak_mean_speed(h, window);
 }
 
+// Whether the slope creeps to rest at the last sample's time t: its mean speed over the last
+// window at most `ratio` times that over the window ending at t/2, v(t) <= ratio v(t/2), with
+// v(t/2) > 0. A speed that falls at least as 2^-1 per doubling of time decays like 1/t or
+// faster (ratio 0.5: at 1/t the displacement still grows as ln t, faster than 1/t it converges);
+// steady flow keeps v(t) = v(t/2) and a mechanism v(t) > v(t/2). False while t < from or
+// t/2 < w.
+inline bool creeping_to_rest(const DisplacementHistory& h, double window, double from, double ratio) {
+  if (h.empty() || window <= 0.0 || ratio <= 0.0) return false;
+  const double t = h.back()[0];
+  if (t < from || 0.5 * t < window) return false;
+  const double v1 = mean_speed(h, t, window), vh = mean_speed(h, 0.5 * t, window);
+  return vh > 0.0 && v1 <= ratio * vh;
+}
+
 }  // namespace sph

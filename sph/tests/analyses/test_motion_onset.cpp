@@ -82,3 +82,43 @@ TEST(MotionOnset, ARiseFarBelowTheFirstResponsesSpeedIsNotAnOnset) {
   const DisplacementHistory h{{0.0, 0.0}, {1.0, 1.0}, {2.0, 2.0}, {3.0, 3.0}, {4.0, 3.1}};
   EXPECT_DOUBLE_EQ(sph::peak_mean_speed(h, 1.0), 1.0);
 }
+
+namespace {
+
+// The first sample time (every 0.1, window 1) at which u(t) counts as creeping to rest with
+// `ratio`, from `from` on; NAN if never up to t_end.
+double first_rest(const std::function<double(double)>& u, double t_end, double from, double ratio) {
+  DisplacementHistory h;
+  for (int k = 0; k <= static_cast<int>(std::lround(t_end * 10)); ++k) {
+    const double t = 0.1 * k;
+    h.push_back({t, u(t)});
+    if (sph::creeping_to_rest(h, 1.0, from, ratio)) return t;
+  }
+  return NAN;
+}
+
+}  // namespace
+
+// Creep whose speed falls faster than 1/t, u = 1 - 1/(1 + t)^2 (speed 2/(1 + t)^3). By hand at
+// t = 10, over unit windows: u(10) - u(9) = 1/100 - 1/121 = 0.0017355, u(5) - u(4) = 1/25 - 1/36
+// = 0.012222, ratio 0.142 <= 0.5: at rest at the first sample judged.
+TEST(MotionOnset, CreepFasterThanOneOverTIsAtRestFromWhenItIsJudged) {
+  EXPECT_DOUBLE_EQ(first_rest([](double t) { return 1.0 - 1.0 / ((1.0 + t) * (1.0 + t)); }, 40.0, 10.0, 0.5), 10.0);
+}
+
+// Steady flow (u = 0.1 t) and a mechanism that speeds up (u = t^2) never creep to rest; nor
+// does logarithmic creep u = ln(1 + t), whose speed falls only as 1/t: the ratio over unit
+// windows, ln((1+t)/t) / ln((1+t/2)/(t/2)), stays above 0.5 (0.5 + O(1/t)).
+TEST(MotionOnset, SteadyFlowAMechanismAndLogarithmicCreepNeverCreepToRest) {
+  EXPECT_TRUE(std::isnan(first_rest([](double t) { return 0.1 * t; }, 40.0, 10.0, 0.5)));
+  EXPECT_TRUE(std::isnan(first_rest([](double t) { return t * t; }, 40.0, 10.0, 0.5)));
+  EXPECT_TRUE(std::isnan(first_rest([](double t) { return std::log(1.0 + t); }, 40.0, 10.0, 0.5)));
+}
+
+// Before `from`, and while t/2 is shorter than the window, nothing is judged; ratio 0 is off.
+TEST(MotionOnset, CreepToRestIsNotJudgedEarlyOrWhenOff) {
+  auto u = [](double t) { return 1.0 - std::exp(-t); };
+  EXPECT_DOUBLE_EQ(first_rest(u, 40.0, 5.0, 0.5), 5.0);
+  EXPECT_DOUBLE_EQ(first_rest(u, 40.0, 0.0, 0.5), 2.0);  // t/2 >= the window from t = 2 on
+  EXPECT_TRUE(std::isnan(first_rest(u, 40.0, 5.0, 0.0)));
+}
