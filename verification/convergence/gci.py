@@ -9,7 +9,9 @@ discretization in CFD applications", J. Fluids Eng. 130):
     extrapolated:      f_ext = (r21^q f1 - f2) / (r21^q - 1),  q = min(p, P_MAX)
     GCI (fine):        GCI21 = Fs |(f1 - f2) / f1| / (r21^q - 1)
 Fs = 1.25 when the observed order is plausible (0.5 <= p <= P_MAX + 0.05), else 3 with the
-order capped at P_MAX = 2 (Roache's factor of safety for a study whose order is not the
+order held at P_MIN = 0.5 from below (a monotonic sequence whose differences barely shrink, as
+equal steps of a bisection grid give, would otherwise extrapolate with r^p - 1 -> 0 to an
+unbounded band that contains every answer) and capped at P_MAX = 2 (Roache's factor of safety for a study whose order is not the
 expected one: a fine pair that agrees far better than the coarse pair, as when the coarsest
 grid is outside the asymptotic range or the fine difference is search noise, does not earn the
 extrapolation of a seventh-order method).
@@ -33,6 +35,7 @@ extrapolation) when it is not positive.
 import math
 
 P_MAX = 2.0
+P_MIN = 0.5
 FS_OSCILLATORY = 3.0
 
 
@@ -116,7 +119,7 @@ def gci(h, f, u=None, p_max=P_MAX):
                    band=None)
         return out
     plausible = not math.isnan(p) and 0.5 <= p <= p_max + 0.05
-    q = p if plausible else (p_max if math.isnan(p) or p > p_max else p)
+    q = p if plausible else (p_max if math.isnan(p) or p > p_max else P_MIN)
     fs = 1.25 if plausible else 3.0
     rq = r21 ** q
     ext = (rq * f1 - f2) / (rq - 1)

@@ -71,6 +71,14 @@ for hs in ((0.125, 0.25, 0.5), (0.125, 0.2, 0.5)):
     print(f"growing differences, h {hs}: {div['convergence']}, order {div['observed_order']:.3f}, "
           f"extrapolated {div['extrapolated']}")
     failures += div["convergence"] != "divergent" or div["extrapolated"] is not None or div["band"] is not None
+# Equal differences (the SPH vertical cut, dx 0.25, 0.5, 1: 1.521875, 1.528125, 1.534375, one
+# bisection step apart): order about 0, held at P_MIN = 0.5 with Fs 3, a finite band. By hand:
+# r^0.5 - 1 = 0.414214, GCI = 3 (0.00625 / 1.521875) / 0.414214 = 0.029744, uncertainty
+# 0.029744 * 1.521875 + 0.003125 = 0.048392.
+eq = gci((0.25, 0.5, 1.0), [1.521875, 1.528125, 1.534375], u=(0.003125,) * 3)
+print(f"equal differences: order {eq['observed_order']:.3g}, order used {eq['order_used']}, band {eq['band']}")
+check("equal differences: order held at 0.5", eq["order_used"], 0.5, 0)
+check("equal differences: uncertainty by hand", eq["uncertainty"], 0.048392, 1e-6)
 # The mirror image (differences shrinking) stays monotonic with a positive order.
 conv = gci((0.125, 0.25, 0.5), [1.3475, 1.3348, 1.3127])
 print(f"shrinking differences: {conv['convergence']}, order {conv['observed_order']:.3f}")
