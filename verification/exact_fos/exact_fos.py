@@ -69,10 +69,10 @@ CASES = {
         "scene": "tresca_vertical_cut.toml", "height": 10.0,
         "lower": "tresca_vertical_cut_static_bound", "upper": "tresca_vertical_cut_kinematic_bound",
         "lem_check": "tresca_vertical_cut_toe_circle",
-        # quick bounds: SPH dx 1.0 lies 1.1 % above hi with its small-strain runs (3.8 % in large
+        # quick bounds: SPH dx 1.0 lies 1.5 % above hi with its small-strain runs (3.8 % in large
         # strain, the default before 2026-12-24, which this bound must catch), the default FEM
         # element (Q9/P1) at h 1.0 2.4 % (Q8 7.3 %; 2026-12-24, on the mesh that follows the toe's
-        # step); the bounds leave 2.4 and 5 points (8 and 16 bisection half-widths of the scene's
+        # step); the bounds leave 2 and 5 points (6 and 16 bisection half-widths of the scene's
         # tolerance 0.01) for changes that do not regress.
         "quick": {"sph": ([1.0], 0.035), "fem_q9p1": ([1.0], 0.075)},
         "standard": {"sph": [2.0, 1.0, 0.5], "fem_q9p1": [4.0, 2.0, 1.0], "fem_q8": [4.0, 2.0, 1.0]},
