@@ -48,7 +48,10 @@ SCENES = os.path.join(SRC, "verification", "scenes")
 # with the uncorrected kernel (the default before 2026-12-20; the "before" variant sets it), the
 # onset value with the corrected one (the default), before the SRF runs' own viscosity (with it
 # the searches give 1.331-1.333 at dx 0.5, 0.25, 0.125). The one-crack onset FOS has no
-# converged value: no SPH sequence converges there through dx 0.0125 (LOG.md).
+# converged value: no SPH sequence converges there through dx 0.0125 (LOG.md). Every SPH value
+# here is of the large-strain SRF runs, the default before 2026-12-24: today's small-strain
+# searches (G&L 1.3219 at dx 0.5) have no converged value yet; `--studies DIR` takes one from
+# a GCI study run with them (verification/convergence/run_studies.sh).
 CONVERGED = {
     ("griffiths_lane_ex1", "sph", "onset"): (1.3352, "Richardson extrapolation, corrected SPH dx 0.5, 0.25, 0.125 m "
                                                       "at tolerance 0.0025 (GCI study of 2026-12-19, LOG.md; band "
@@ -90,7 +93,8 @@ REPORT = [
     ("slope_one_crack.toml", "fem", "fem.element_size", 0.1, ["strength_reduction.tolerance = 0.01"] + Q8),
 ]
 # --exact: the vertical cut at about 1-2 % from its exact FOS for each solver (measured 2026-12-24:
-# SPH dx 0.5 +1.85 %, FEM Q9/P1 h 0.5 +1.13 %, adaptive from h 1 after two cycles +0.67 %).
+# SPH dx 0.5 +1.13 % with its small-strain runs (+1.85 % in large strain before), FEM Q9/P1 h 0.5
+# +1.13 %, adaptive from h 1 after two cycles +0.67 %).
 Q9P1 = ['fem.quadratic = "lagrange"', 'fem.volumetric_strain = "cell_linear"']
 EXACT = [
     ("tresca_vertical_cut.toml", "sph", "sph.dx", 0.5, []),
