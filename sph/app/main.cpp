@@ -1,7 +1,8 @@
 // slope-sph: command-line front end of the SPH solver.
 //   slope-sph run SCENE --out DIR [--set key=value ...] [--threads N] [--quiet] [--resume]
 //   slope-sph fos SCENE --out DIR [--set key=value ...] [--parallel N] [--quiet] [--resume] [--warm-start | --cold-start]
-//                 [--criterion onset|arrest|creep|threshold] [--onset-window P] [--onset-peak-fraction F] [--creep-exponent N] [--damping F] [--local-damping A] [--viscosity A] [--artificial-stress E] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
+//                 [--criterion onset|arrest|creep|threshold] [--onset-window P] [--onset-peak-fraction F] [--onset-decay-ratio R] [--creep-exponent N] [--damping F] [--local-damping A] [--viscosity A] [--artificial-stress E] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
+//                 [--kinematics small_strain|large_strain] [--geostatic-srf S] [--fields]
 // Exit codes: 0 done, 2 bad input (one line FILE: KEY: message; also a command-line usage error
 // or an output directory that cannot be created; nothing written), 3 the strength-reduction
 // plan could not bracket the factor of safety, 4 the run diverged, 5 an output file could not
