@@ -26,12 +26,15 @@ the solver's own uncertainty: at quick and standard the half-width of its final 
 [strength_reduction.min, max] fails its verdict (its FOS lies outside that range).
 
 Writes OUT_DIR/benchmarks.json (schema slope-benchmarks/1), OUT_DIR/benchmarks.md (the summary
-table) and, with --records, one verification record per case and solver (the format of
-verification/cases/record.h). Prints the table, the passes per solver and the wall time.
+table) and, with --records, one verification record per solver (the format of
+verification/cases/record.h): its passes over the level's whole case set against the level's
+floor, the check that fails the run; a case's verdict against the published range is a
+comparison, reported in the table and the JSON, and is no record of its own. Prints the table,
+the passes per solver and the wall time.
 
-Exit status: a failed verdict is reported (table, record, JSON), not an error. Exit 1 only when
-a run crashes (any exit but 0, or 3 = not bracketed with its fos.json), a result or a record is
-missing, or, when the level's whole case set ran, the passes of a solver fall below the floor
+Exit status: a failed verdict is reported (table, JSON), not an error. Exit 1 only when
+a run crashes (any exit but 0, or 3 = not bracketed with its fos.json), a result is missing,
+or, when the level's whole case set ran, the passes of a solver fall below the floor
 cases.toml states for the level (a regression check, measured); 0 otherwise.
 """
 import argparse
@@ -142,7 +145,7 @@ def run_solver(a, case, solver, spacings):
           "fos": finest["fos"]}
     if not finest["bracketed"]:
         # Stable up to max (bracket [max, None]) or failed down to min ([None, min]): the FOS
-        # lies beyond that end, which is what the record carries.
+        # lies beyond that end, which is what the table shows.
         lo_b, hi_b = finest["bracket"] if finest["bracket"] else (None, None)
         st["beyond"] = lo_b if lo_b is not None else hi_b
         st["uncertainty"] = 0.0
@@ -167,8 +170,8 @@ def run_solver(a, case, solver, spacings):
     return st
 
 
-def judge(a, case, st, lo, hi, rounding, ref):
-    """Verdict and record of one solver on one case; False when the record could not be made."""
+def judge(st, lo, hi, rounding):
+    """The verdict of one solver's result `st` on one case against the published range [lo, hi]."""
     if "error" in st:
         st["verdict"] = "ERROR"
         return
@@ -179,22 +182,9 @@ def judge(a, case, st, lo, hi, rounding, ref):
         st["verdict"] = "NOT JUDGED"
         return
     widen = rounding + st["uncertainty"]
-    if st["bracketed"]:
-        value = st["fos"]
-        ok = verdict(value, lo, hi, widen)
-    else:
-        value = st["beyond"]
-        ok = False
+    ok = st["bracketed"] and verdict(st["fos"], lo, hi, widen)
     st["widened"] = [lo - widen, hi + widen]
     st["verdict"] = "PASS" if ok else "FAIL"
-    if a.records:
-        what = ref + (f", widened by {rounding:g} (rounding) + {st['uncertainty']:.4g} ({st.get('uncertainty_from', '-')})"
-                      if st["solver"] != "lem" else f", widened by {rounding:g} (rounding)")
-        if not st["bracketed"]:
-            what += f"; not bracketed: the FOS lies beyond {value:g}"
-        write(a.records, f"benchmark_{case['name']}_{st['solver']}", "fos", value, "range", lo - widen, hi + widen,
-              what, st["resolution"], st["wall_time_s"])
-        st["record"] = f"benchmark_{case['name']}_{st['solver']}__fos.json"
 
 
 def fmt(st):
@@ -281,21 +271,15 @@ def main():
             entry["curve"] = case["curve"]
         lo, hi = (min(v for _, v in vals), max(v for _, v in vals)) if vals else (None, None)
         entry.update(published=vals, range=[lo, hi], rounding=src.get("rounding", 0.0), results=[])
-        ref = (f"published ({src['citation']}): " + ", ".join(f"{n} {v:g}" for n, v in vals) + f"; range [{lo:g}, {hi:g}]"
-               if vals else "no published value")
         for solver in solvers:
             scale = case.get("spacing_scale", 1.0)
             if isinstance(scale, dict):
                 scale = scale.get(solver, 1.0)
             st = run_lem(a, case) if solver == "lem" else \
                 run_solver(a, case, solver, [scale * v for v in LEVELS[a.level][solver]])
-            judge(a, case, st, lo, hi, entry["rounding"], ref)
+            judge(st, lo, hi, entry["rounding"])
             if st["verdict"] == "ERROR":
                 hard.append(f"{case['name']} {solver}: {st['error']}")
-            elif st["verdict"] in ("NOT RUN", "NOT JUDGED"):
-                pass
-            elif a.records and not os.path.isfile(os.path.join(a.records, st["record"])):
-                hard.append(f"{case['name']} {solver}: record missing")
             entry["results"].append(st)
             print(f"benchmarks: {case['name']} {solver}: {fmt(st)} in [{lo:g}, {hi:g}] widened to "
                   f"[{st.get('widened', [0, 0])[0]:.4f}, {st.get('widened', [0, 0])[1]:.4f}] -> {st['verdict']}"
@@ -318,6 +302,11 @@ def main():
         for s in SOLVERS:
             if doc["passes"][s] < floor.get(s, 0):
                 hard.append(f"{s}: {doc['passes'][s]} passes, below the floor {floor[s]} of level {a.level}")
+            if a.records:
+                write(a.records, f"benchmarks_{a.level}_{s}", "passes", doc["passes"][s], "min", floor.get(s, 0),
+                      doc["judged"][s], f"passes of the {doc['judged'][s]} judged published cases (within the codes' "
+                      f"range, widened), against the floor of cases.toml for level {a.level}", f"level {a.level}",
+                      sum(st.get("wall_time_s") or 0.0 for e in run for st in e["results"] if st["solver"] == s))
     doc["hard_failures"] = hard
     tmp = os.path.join(a.out, "benchmarks.json.tmp")
     with open(tmp, "w") as f:

@@ -75,15 +75,10 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
+// Written by a rename: ctest runs the cases in parallel processes, each writing the shared scene
+// files at its start, and a file truncated and rewritten in place can be read empty by another
+// case (a malformed scene then read as one without scene.name).
 void write_text(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-}
-
-// The same by a rename, for the scene files every case's process writes at its start: ctest runs
-// the cases in parallel processes, and a file truncated and rewritten in place can be read
-// empty by another case (a malformed scene then read as one without scene.name).
-void write_text_atomically(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
   const fs::path tmp = p.string() + ".tmp." + std::to_string(::getpid());
   std::ofstream(tmp) << text;
@@ -341,9 +336,9 @@ void prepare_work() {
   done = true;
   const fs::path files = kWork / "scenes";
   fs::create_directories(files / "a_directory.toml");
-  write_text_atomically(files / "malformed.toml", "[scene\nname = 1\n");
-  write_text_atomically(files / "empty.toml", "");
-  write_text_atomically(files / "a_file", "not a directory\n");
+  write_text(files / "malformed.toml", "[scene\nname = 1\n");
+  write_text(files / "empty.toml", "");
+  write_text(files / "a_file", "not a directory\n");
   fs::remove(files / "missing.toml");
   fs::create_directories(kWork / "out");
 }

@@ -46,7 +46,7 @@ SphSolver::State geostatic_start(const slope::Scene& scene, SphSolver& geo, cons
   SphSolver::State geostatic;
   if (layout.root()) {
     std::optional<SphSolver::State> kept;
-    if (opt.resume && !records.runs_of_other_scene() && !records.runs_of_other_geostatic_srf(geostatic_srf(scene, opt)))
+    if (opt.resume && !records.geostatic_of_other_stage(geostatic_srf(scene, opt)))
       kept = records.kept_geostatic(geo.particles().size(), quiet);
     if (kept) {
       geo.restore_state(*kept);

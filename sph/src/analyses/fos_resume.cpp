@@ -95,30 +95,22 @@ std::string FosRecords::state_path(double srf) const {
   return dir_ + name;
 }
 
-bool FosRecords::runs_of_other_scene() const {
+bool FosRecords::geostatic_of_other_stage(double geostatic_srf) const {
   if (runs_path_.empty()) return false;
   const std::vector<char> kept = read_bytes(runs_path_);
   const nlohmann::json j = nlohmann::json::parse(kept.begin(), kept.end(), nullptr, false);
-  if (kept.empty() || j.is_discarded() || !j.is_object() || !j.contains("settings") || !j["settings"].is_object() ||
-      !j["settings"].contains("scene") || j["settings"]["scene"] == scene_settings(scene_))
+  if (kept.empty() || j.is_discarded() || !j.is_object() || !j.contains("settings") || !j["settings"].is_object())
     return false;
-  const std::string differing = "/scene" + first_difference(j["settings"]["scene"], scene_settings(scene_));
-  std::fprintf(stderr, "slope-sph: warning: %s: made with other scene settings (%s); running the geostatic stage\n",
-               runs_path_.c_str(), differing.c_str());
-  return true;
-}
-
-bool FosRecords::runs_of_other_geostatic_srf(double geostatic_srf) const {
-  if (runs_path_.empty()) return false;
-  const std::vector<char> kept = read_bytes(runs_path_);
-  const nlohmann::json j = nlohmann::json::parse(kept.begin(), kept.end(), nullptr, false);
-  if (kept.empty() || j.is_discarded() || !j.is_object()) return false;
-  const nlohmann::json* c = nullptr;
-  if (j.contains("settings") && j["settings"].is_object() && j["settings"].contains("criterion"))
-    c = &j["settings"]["criterion"];
-  const double kept_srf = c && c->is_object() && c->contains("geostatic_srf") && (*c)["geostatic_srf"].is_number()
-                              ? (*c)["geostatic_srf"].get<double>()
-                              : 1.0;
+  const nlohmann::json& settings = j["settings"];
+  if (settings.contains("scene") && settings["scene"] != scene_settings(scene_)) {
+    const std::string differing = "/scene" + first_difference(settings["scene"], scene_settings(scene_));
+    std::fprintf(stderr, "slope-sph: warning: %s: made with other scene settings (%s); running the geostatic stage\n",
+                 runs_path_.c_str(), differing.c_str());
+    return true;
+  }
+  const nlohmann::json c = settings.value("criterion", nlohmann::json::object());
+  const double kept_srf =
+      c.is_object() && c.contains("geostatic_srf") && c["geostatic_srf"].is_number() ? c["geostatic_srf"].get<double>() : 1.0;
   if (kept_srf == geostatic_srf) return false;
   std::fprintf(stderr, "slope-sph: warning: %s: its geostatic stage ran at SRF %g, not %g; running it again\n",
                runs_path_.c_str(), kept_srf, geostatic_srf);

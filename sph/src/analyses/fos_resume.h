@@ -53,12 +53,10 @@ public:
   // fos_state_<the SRF's bits, hex>.bin.
   std::string state_path(double srf) const;
 
-  // Whether fos_runs.json says it was made with other scene settings (a warning says which):
-  // its geostatic state is that scene's.
-  bool runs_of_other_scene() const;
-  // Whether fos_runs.json says its geostatic stage ran at another SRF than `geostatic_srf`
-  // (a warning says so; a file without the record ran at 1).
-  bool runs_of_other_geostatic_srf(double geostatic_srf) const;
+  // Whether fos_runs.json says its geostatic state came from another stage: other scene
+  // settings, or another SRF than `geostatic_srf` (a file without that record: SRF 1). A
+  // warning says which.
+  bool geostatic_of_other_stage(double geostatic_srf) const;
   // The geostatic state of fos_geostatic.bin if it has `particles` particles (a warning where
   // it cannot be read back); `quiet`: no line saying it was reused.
   std::optional<SphSolver::State> kept_geostatic(size_t particles, bool quiet) const;
