@@ -4,18 +4,26 @@ in one invocation, at resolutions chosen to be within 0.01 of each solver's own 
 
 For every case (scene, solver, resolution) it runs the command once (wall time measured here,
 monotonic clock, output in OUT_DIR/<case>/), reads its fos.json and records the FOS, bracket,
-SRF run count, wall time, the error against the solver's own converged FOS (Richardson
-extrapolation of the GCI studies, LOG.md, or the finest search where a sequence gives
-none) and whether that error is within `tolerance`; per scene the ratio of SPH to FEM wall time.
-The machine's load average is recorded before and after each command (a shared machine makes
-wall times noisy: compare only runs made back to back).
+SRF run count, wall time, the error against the solver's own converged FOS and whether that
+error is within `tolerance`; per scene the ratio of SPH to FEM wall time. The machine's load
+average is recorded before and after each command (a shared machine makes wall times noisy:
+compare only runs made back to back).
 
   benchmarks/time_to_fos.py --build BUILD --out OUT_DIR [--quick | --report] [--exact] [--label NAME]
                             [--variant NAME=ARGS ...] [--only SCENE] [--case SCENE:SOLVER:SPACING ...]
-                            [--studies DIR]
+                            [--converged DIR ...]
 
-Default: the cases within 0.01 of each solver's converged FOS (about 40 minutes on 2 cores, the
-FEM's fine meshes nearly all of it). --report: the comparison campaign's cases (run.sh; a few
+The converged FOS of the two non-associated slopes (Griffiths & Lane Example 1, the one-crack
+slope) is measured, not recorded: --converged DIR names a campaign (reports/run_comparison.sh's
+results, whose FOS steps hold the triples; run_comparison passes its own) or the GCI studies of
+verification/convergence/run_studies.sh (ctest gci_studies), and each configuration's converged
+FOS is the estimate of its three finest bracketed searches there (verification/convergence/gci.py:
+the Richardson extrapolation, or the finest FOS of an oscillatory sequence). A case whose
+configuration (SPH criterion, FEM element) has no such triple is timed and reported without an
+error. The vertical cut's error (--exact) is its distance from the exact interval.
+
+Default: the cases chosen within 0.01 of each solver's converged FOS (tens of minutes on 2
+cores, the FEM's fine meshes most of it). --report: the comparison campaign's cases (a few
 minutes; the FEM there is not within the tolerance). --quick: coarse resolutions (seconds; for
 the report fixture; not within the tolerance).
 --variant NAME=ARGS: run `slope-sph fos` once more per variant with these extra arguments (e.g.
@@ -25,12 +33,7 @@ first SPH case of each scene (the default, without extra arguments).
 defaults at the scene's dx 0.5, the FEM's Q9/P1 element uniform at h 0.5 and adaptive from h 1
 (two cycles). Their error is the distance from the exact interval, from `slope-exact
 published` and the scene's stability number, as verification/exact_fos/exact_fos.py takes it.
---studies DIR: take the converged FOS from the GCI studies in DIR (the output of
-verification/convergence/run_studies.sh: <slope>_<solver>.json, SPH with its defaults, the
-onset criterion and the kernel correction) wherever they extrapolate, instead of the values recorded below from the last run of
-those studies.
 Writes OUT_DIR/time_to_fos.json (schema slope-time-to-fos/1) and prints a table.
-Standard library only.
 """
 import argparse
 import json
@@ -41,32 +44,18 @@ import sys
 import time
 
 SRC = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(SRC, "reports"))
+sys.path.insert(0, os.path.join(SRC, "verification", "convergence"))
+import results as R  # noqa: E402
+from gci import gci  # noqa: E402
+
 SCENES = os.path.join(SRC, "verification", "scenes")
 
-# The converged FOS of each solver and SPH criterion (fos.json criterion.name; LOG.md,
-# section Solution verification) and its source. The threshold and creep values were measured
-# with the uncorrected kernel (the default before 2026-12-20; the "before" variant sets it), the
-# onset value with the corrected one (the default), before the SRF runs' own viscosity (with it
-# the searches give 1.331-1.333 at dx 0.5, 0.25, 0.125). The one-crack onset FOS has no
-# converged value: no SPH sequence converges there through dx 0.0125 (LOG.md). Every SPH value
-# here is of the large-strain SRF runs, the default before 2026-12-24: today's small-strain
-# searches (G&L 1.3219 at dx 0.5) have no converged value yet; `--studies DIR` takes one from
-# a GCI study run with them (verification/convergence/run_studies.sh).
-CONVERGED = {
-    ("griffiths_lane_ex1", "sph", "onset"): (1.3352, "Richardson extrapolation, corrected SPH dx 0.5, 0.25, 0.125 m "
-                                                      "at tolerance 0.0025 (GCI study of 2026-12-19, LOG.md; band "
-                                                      "+-0.0068)"),
-    ("griffiths_lane_ex1", "sph", "threshold"): (1.3416, "Richardson extrapolation, SPH dx 1, 0.7, 0.5 m (GCI 0.60 %)"),
-    ("griffiths_lane_ex1", "sph", "creep"): (1.3360, "Richardson extrapolation, SPH dx 1, 0.5, 0.25 m (GCI study of "
-                                                      "2026-12-14, LOG.md; band +-0.0075)"),
-    ("griffiths_lane_ex1", "fem", ""): (1.3344, "Richardson extrapolation, FEM h 2, 1, 0.5 m (band +-0.0344); FEM at h 0.4 "
-                                                "with 1000 Newton iterations gives 1.3344 too"),
-    ("slope_one_crack", "sph", "threshold"): (3.4537, "finest search, SPH dx 0.04 m (oscillatory sequence: no extrapolation)"),
-    ("slope_one_crack", "sph", "creep"): (3.4946, "Richardson extrapolation, SPH dx 0.1, 2/30, 2/45 m at tolerance 0.01 "
-                                                   "(GCI study of 2026-12-14; band +-0.0097; dx 0.02 gives 3.4510, outside it)"),
-    ("slope_one_crack", "fem", ""): (3.4914, "Richardson extrapolation, FEM h 0.2, 0.1, 0.05 m at tolerance 0.01 (band "
-                                             "+-0.039; h 0.025 gives 3.4969)"),
-}
+# The two non-associated slopes have no exact FOS: each solver's error is taken against its own
+# converged FOS, the estimate of a grid-convergence study (verification/convergence/gci.py) of
+# three bracketed searches of the same configuration (SPH criterion, FEM element) that this
+# script is given (--converged), never a recorded value. Their directories' names for the slopes:
+SLOPE_KEYS = {"griffiths_lane_ex1": "gl", "slope_one_crack": "one_crack"}
 
 # The FEM cases of the two non-associated slopes run the 8-node displacement element, whose
 # ladders the converged values above extrapolate (the default element, Q9/P1, converges there at
@@ -122,25 +111,45 @@ def load():
         return None
 
 
-def studies_converged(directory):
-    """The estimate of each GCI study in `directory` (its extrapolated FOS, or the finest FOS of an
-    oscillatory sequence, gci.py), keyed as CONVERGED."""
+def configuration(j):
+    """What a search's converged FOS belongs to, besides scene and solver: SPH's verdict criterion,
+    the FEM's element (fos.json)."""
+    if j.get("solver") == "sph":
+        return (j.get("criterion") or {}).get("name", "threshold")
+    return (j.get("details") or {}).get("element", "")
+
+
+def converged_from(directory):
+    """{(scene, solver, configuration): (estimate, source)} of the triples in `directory`: a
+    campaign of reports/run_comparison.sh (its FOS steps gl_sph_fos_dx*, gl_fem_fos_h*,
+    one_crack_...) or the GCI studies of verification/convergence/run_studies.sh (work/<slope>_<solver>/).
+    The three finest bracketed searches of one configuration give the study (gci.py, with each
+    FOS's half bracket); its estimate is the extrapolated FOS, or the finest of an oscillatory
+    sequence. A triple without an estimate (divergent, no observable order) gives none."""
     found = {}
-    for name in sorted(os.listdir(directory)):
-        if not name.endswith(("_sph.json", "_fem.json")):
-            continue
-        with open(os.path.join(directory, name)) as f:
-            study = json.load(f)
-        g = study.get("gci") or {}
-        if g.get("estimate") is None:
-            continue
-        scene = os.path.splitext(study["scene"])[0]
-        crit = "onset" if study["solver"] == "sph" else ""
-        spacings = ", ".join(f"{h:g}" for h in sorted(g["h"], reverse=True))
-        how = (f"Richardson extrapolation of the GCI study {name}" if g.get("extrapolated") is not None else
-               f"finest FOS of the oscillatory GCI study {name}")
-        found[(scene, study["solver"], crit)] = (
-            g["estimate"], f"{how}, {study['parameter']} {spacings} (+- {g['uncertainty']:.4f})")
+    studies = os.path.isdir(os.path.join(directory, "work"))
+    for scene, key in SLOPE_KEYS.items():
+        for solver in ("sph", "fem"):
+            runs = (R.study_fos_results(directory, key, solver) if studies else
+                    R.fos_results(directory, f"{key}_{solver}_fos_{'h' if solver == 'fem' else 'dx'}"))
+            by_config = {}
+            for r in runs:
+                if r.bracketed:
+                    by_config.setdefault(configuration(r.json), []).append(r)
+            for config, rs in by_config.items():
+                done = sorted(rs, key=lambda r: r.size)[:3]
+                if len(done) < 3:
+                    continue
+                g = gci([r.size for r in done], [r.fos for r in done],
+                        u=[0.5 * (r.bracket[1] - r.bracket[0]) for r in done])
+                if g.get("estimate") is None:
+                    continue
+                what = "Richardson extrapolation" if g.get("extrapolated") is not None else "finest FOS (oscillatory)"
+                spacings = ", ".join(f"{r.size:g}" for r in reversed(done))
+                source = (f"{what} of {solver.upper()} {done[0].size_label} {spacings} m in "
+                          f"{'the GCI studies' if studies else 'the campaign'} {os.path.basename(os.path.abspath(directory))} "
+                          f"(band +- {g['uncertainty']:.4f})")
+                found[(scene, solver, config)] = (g["estimate"], source)
     return found
 
 
@@ -200,9 +209,8 @@ def run_case(build, out_dir, scene_file, solver, key, value, sets, sph_args, tol
         rec["particles"] = d.get("particles")
     else:
         rec["newton_iterations"] = j.get("details", {}).get("total_newton_iterations")
-    crit = (j.get("criterion") or {}).get("name", "threshold") if solver == "sph" else ""
-    rec["criterion_name"] = crit
-    conv = (converged or CONVERGED).get((scene, solver, crit))
+    rec["configuration"] = configuration(j)
+    conv = (converged or {}).get((scene, solver, rec["configuration"]))
     if exact and scene in exact and j["fos"] is not None:
         lo, hi, source = exact[scene]
         rec["exact_interval"], rec["converged_source"] = [lo, hi], f"exact interval: {source}"
@@ -227,13 +235,17 @@ def main():
     ap.add_argument("--variant", action="append", default=[], help="NAME=ARGS, extra slope-sph fos arguments")
     ap.add_argument("--only", help="scene name prefix, e.g. griffiths or slope_one")
     ap.add_argument("--tolerance", type=float, default=0.01)
-    ap.add_argument("--studies", help="directory of GCI studies (run_studies.sh output) for the converged FOS")
+    ap.add_argument("--converged", action="append", default=[],
+                    help="a campaign's results or run_studies.sh's output: the triples that give each configuration's "
+                         "converged FOS (later ones take precedence)")
     ap.add_argument("--case", action="append", default=[],
                     help="SCENE_FILE:SOLVER:SPACING instead of the built-in cases, e.g. griffiths_lane_ex1.toml:fem:0.2")
     a = ap.parse_args()
-    converged = dict(CONVERGED)
-    if a.studies:
-        converged.update(studies_converged(a.studies))
+    converged = {}
+    for d in a.converged:
+        if not os.path.isdir(d):
+            ap.error(f"--converged {d!r}: no such directory")
+        converged.update(converged_from(d))
     cases = list(QUICK if a.quick else REPORT if a.report else CONVERGED_CASES)
     if a.exact:
         cases += EXACT
