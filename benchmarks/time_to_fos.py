@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Time to a factor of safety: `slope-sph fos` and `slope-fem fos` back to back, on one machine,
 in one invocation, at resolutions chosen to be within 0.01 of each solver's own converged FOS.
 
@@ -22,8 +22,8 @@ the Richardson extrapolation, or the finest FOS of an oscillatory sequence). A c
 configuration (SPH criterion, FEM element) has no such triple is timed and reported without an
 error. The vertical cut's error (--exact) is its distance from the exact interval.
 
-Default: the cases chosen within 0.01 of each solver's converged FOS (tens of minutes on 2
-cores, the FEM's fine meshes most of it). --report: the comparison campaign's cases (a few
+Default: the cases chosen within 0.01 of each solver's converged FOS on Griffiths & Lane (about
+ten minutes on 2 cores, the FEM's fine mesh most of it). --report: the comparison campaign's cases (a few
 minutes; the FEM there is not within the tolerance). --quick: coarse resolutions (seconds; for
 the report fixture; not within the tolerance).
 --variant NAME=ARGS: run `slope-sph fos` once more per variant with these extra arguments (e.g.
@@ -57,21 +57,22 @@ SCENES = os.path.join(SRC, "verification", "scenes")
 # script is given (--converged), never a recorded value. Their directories' names for the slopes:
 SLOPE_KEYS = {"griffiths_lane_ex1": "gl", "slope_one_crack": "one_crack"}
 
-# The FEM cases of the two non-associated slopes run the 8-node displacement element, whose
-# ladders the converged values above extrapolate (the default element, Q9/P1, converges there at
-# an order of about 0.4 and has no extrapolated value of its own; docs/fem_reference.md).
+# The FEM cases of the two non-associated slopes run the 8-node displacement element, the
+# element of the campaign's and the GCI studies' FEM triples there (the default element, Q9/P1,
+# converges there at an order of about 0.4 and has no extrapolated value of its own;
+# docs/fem_reference.md).
 Q8 = ['fem.quadratic = "serendipity"', 'fem.volumetric_strain = "gauss_point"']
 # (scene file, solver, resolution key, value, extra --set): for each solver the coarsest spacing
-# measured within 0.01 of its converged FOS (LOG.md). The FEM needs the 1000-iteration
-# Newton ceiling at h 0.4 on Griffiths & Lane (with the scene's 100 its failing runs stop at
-# the ceiling: 1.2906), and h 0.025 on the one-crack slope (h 0.05 gives 3.5195). The one-crack
-# slope is searched to a bisection tolerance of 0.01 (the scene's 0.05 would leave +-0.0125 of
-# bisection noise alone); SPH there at dx 2/30, a spacing that divides the domain.
+# measured within 0.01 of its converged FOS. Griffiths & Lane (2026-12-25, GCI studies of
+# run_studies.sh): SPH at dx 0.5 searched to tolerance 0.0025 (1.3216 against its extrapolated
+# 1.3307; with the scene's 0.01 the bracket's midpoint is 1.3204, 0.0103 below); the FEM's Q8 at h 0.4,
+# which needs the 1000-iteration Newton ceiling (with the scene's 100 its failing runs stop at
+# the ceiling: 1.2906; h 0.5 gives 1.3594 against the extrapolated 1.3344). The one-crack slope
+# is not among them: its SPH triple (dx 0.1, 0.05, 0.025) diverges, so SPH has no converged
+# value there to be matched (docs/fos.md); --report and --quick time it.
 CONVERGED_CASES = [
-    ("griffiths_lane_ex1.toml", "sph", "sph.dx", 0.5, []),
+    ("griffiths_lane_ex1.toml", "sph", "sph.dx", 0.5, ["strength_reduction.tolerance = 0.0025"]),
     ("griffiths_lane_ex1.toml", "fem", "fem.element_size", 0.4, ["fem.max_iterations = 1000"] + Q8),
-    ("slope_one_crack.toml", "sph", "sph.dx", 0.0666666666666667, ["strength_reduction.tolerance = 0.01"]),
-    ("slope_one_crack.toml", "fem", "fem.element_size", 0.025, ["strength_reduction.tolerance = 0.01"] + Q8),
 ]
 # --report: the comparison campaign's cases (run.sh: minutes, not the 40 of the FEM above): the
 # FEM at h 0.5 and 0.1 with the scenes' Newton ceiling, 0.025 and 0.075 from its converged FOS.
@@ -113,10 +114,13 @@ def load():
 
 def configuration(j):
     """What a search's converged FOS belongs to, besides scene and solver: SPH's verdict criterion,
-    the FEM's element (fos.json)."""
+    the FEM's element, integration and volumetric strain (fos.json)."""
     if j.get("solver") == "sph":
         return (j.get("criterion") or {}).get("name", "threshold")
-    return (j.get("details") or {}).get("element", "")
+    d = j.get("details") or {}
+    mesh = d.get("mesh") or {}
+    return ", ".join(str(x) for x in (mesh.get("element", d.get("element", "")), mesh.get("integration"),
+                                      mesh.get("volumetric_strain")) if x)
 
 
 def converged_from(directory):
@@ -147,8 +151,8 @@ def converged_from(directory):
                 what = "Richardson extrapolation" if g.get("extrapolated") is not None else "finest FOS (oscillatory)"
                 spacings = ", ".join(f"{r.size:g}" for r in reversed(done))
                 source = (f"{what} of {solver.upper()} {done[0].size_label} {spacings} m in "
-                          f"{'the GCI studies' if studies else 'the campaign'} {os.path.basename(os.path.abspath(directory))} "
-                          f"(band +- {g['uncertainty']:.4f})")
+                          f"{os.path.basename(os.path.abspath(directory))}/ "
+                          f"({'GCI studies' if studies else 'campaign'}; band +- {g['uncertainty']:.4f})")
                 found[(scene, solver, config)] = (g["estimate"], source)
     return found
 
@@ -268,7 +272,7 @@ def main():
                 ap.error(f"--case {c!r}: spacing must be a positive number, not {spacing!r}")
             sets = ["strength_reduction.tolerance = 0.01"] if scene_file.startswith("slope_one_crack") else []
             if solver == "fem" and scene_file.startswith(("griffiths_lane_ex1", "slope_one_crack")):
-                sets += Q8  # judged against the Q8 element's converged value (CONVERGED)
+                sets += Q8  # the element of the triples that give the converged value
             cases.append((scene_file, solver, "sph.dx" if solver == "sph" else "fem.element_size", spacing_value, sets))
     if a.only:
         cases = [c for c in cases if c[0].startswith(a.only)]

@@ -43,10 +43,6 @@ struct SolveOptions {
   // Checked at every Newton iteration: once set, the solve stops and returns with
   // SolveResult::cancelled (the look-ahead search's runs it no longer needs, srf_lookahead.h).
   const std::atomic<bool>* cancel = nullptr;
-  // Set (once) when a load step or path step has used more than half its Newton ceiling
-  // (fem.max_iterations): a sign, read by the look-ahead search, that the run is failing (a
-  // failed run spends most of its time at that step). It changes nothing in the solve.
-  std::atomic<bool>* struggling = nullptr;
 };
 
 // Relative L2 errors of the gravity-column stresses at the Gauss points, against the exact

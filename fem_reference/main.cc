@@ -401,12 +401,11 @@ int command_fos(const Scene& s, const fs::path& dir, bool timing, int workers) {
   // does with a run, on this thread and in the search's order.
   std::mutex solved_mutex;
   std::map<double, fem::SolveResult> solved;  // by SRF, finished solves not yet used
-  auto solve = [&](double srf, srm::RunSignals& signals) {
+  auto solve = [&](double srf, const std::atomic<bool>& cancel) {
     fem::SolveOptions o = options;
     const std::string stem = adaptive ? "solution_c" + std::to_string(cycle) + "_" : "solution_";
     o.vtu_path = (dir / (stem + srf_tag(srf) + ".vtu")).string();
-    o.cancel = &signals.cancel;
-    o.struggling = &signals.struggling;
+    o.cancel = &cancel;
     o.quiet = workers > 1;
     std::cout << ("SRF " + srf_tag(srf) + ": solving\n") << std::flush;
     fem::SolveResult r = fem::solve_at_srf(s, srf, o);
@@ -469,8 +468,7 @@ int command_fos(const Scene& s, const fs::path& dir, bool timing, int workers) {
       return fem::search_cycle(s.strength_reduction, plan, solve_one, {});
     };
     srm::LookaheadStats stats;
-    // The solves signal a load step past half its Newton ceiling (SolveOptions::struggling).
-    out = srm::search_with_lookahead(search, solve, workers, use, &stats, /*signals_struggle=*/true);
+    out = srm::search_with_lookahead(search, solve, workers, use, &stats);
     lookahead.push_back({{"workers", stats.workers}, {"runs_started", stats.runs_started},
                          {"runs_used", stats.runs_used}, {"runs_cancelled", stats.runs_cancelled},
                          {"runs_discarded", stats.runs_discarded}});

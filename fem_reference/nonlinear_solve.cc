@@ -74,7 +74,6 @@ bool StrengthReductionSolver<Algebra>::solve_newton(double load_factor, int step
   while (!converged && it < max_iterations && std::isfinite(residual)) {
     stop_if_cancelled();
     ++it;
-    signal_if_struggling(it, max_iterations);
     solve_newton_system();
 
     line_search_start = owned_solution;
@@ -299,7 +298,6 @@ bool StrengthReductionSolver<Algebra>::solve_arc_length() {
              residual <= kDivergence * external_force_norm) {
         stop_if_cancelled();
         ++it;
-        signal_if_struggling(it, scene.fem.max_iterations);
         {
           TimerOutput::Scope t(computing_timer, "Solve");
           SparseDirectUMFPACK direct;

@@ -219,10 +219,6 @@ private:
   bool solve_arc_length();  // fem.path = "arc_length" (serial only)
   void accept_load_step();
   void reset_trial_state();
-  // SolveOptions::struggling: set once iteration `it` of a step passes half of `max_iterations`.
-  void signal_if_struggling(int it, int max_iterations) const {
-    if (options.struggling && 2 * it > max_iterations) options.struggling->store(true, std::memory_order_relaxed);
-  }
   void stop_if_cancelled() const {
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw SolveCancelled{};
   }

@@ -308,7 +308,7 @@ step validation validation -- /usr/bin/python3 "$src/verification/validation/gra
 #    coarse spacing, standard the coarse triples, full the ladders): one step per solver
 #    configuration, so that they run side by side; the report merges their exact_fos.json.
 #    The quick level (the report fixture) runs them at spacing 2 m, not judged.
-case $level in full) exact_configs=(sph fem_q8 fem_q8_reduced fem_q9p1) ;; standard) exact_configs=(sph fem_q8 fem_q9p1) ;; *) exact_configs=(sph fem_q9p1) ;; esac
+case $level in full) exact_configs=(sph fem_q8 fem_q8_reduced fem_q9p1) ;; standard) exact_configs=(sph fem_q8 fem_q8_reduced fem_q9p1) ;; *) exact_configs=(sph fem_q9p1) ;; esac
 exact_opt=(); [ "$level" = quick ] && exact_opt=(--spacing 2.0)
 for c in "${exact_configs[@]}"; do
   step "exact_fos_$c" exact_fos -- /usr/bin/python3 "$src/verification/exact_fos/exact_fos.py" --build "$build" \
@@ -360,11 +360,13 @@ finish_steps "$jobs"
 # 5. Time to a factor of safety (benchmarks/time_to_fos.py): slope-sph fos and slope-fem fos on
 #    both slopes, back to back, alone (after the steps above); --quick: coarse resolutions.
 if [ $bench -eq 1 ]; then
-  ttf=(/usr/bin/python3 "$src/benchmarks/time_to_fos.py" --build "$build" --out @OUT)
-  # Full: also the search as it was before the creep criterion (docs/fos.md), uncorrected, for
-  # comparison, and the vertical cut against its exact FOS (--exact).
+  # The converged FOS of each configuration: the estimate of this campaign's own triples (step 4).
+  ttf=(/usr/bin/python3 "$src/benchmarks/time_to_fos.py" --build "$build" --out @OUT --converged "$results")
+  # Full: the cases at matched accuracy (each solver within 0.01 of its converged FOS, about 10
+  # minutes on 2 cores), the search as it was before the creep criterion (docs/fos.md),
+  # uncorrected, for comparison, and the vertical cut against its exact FOS (--exact).
   if [ "$level" != full ]; then ttf+=(--quick); else
-    ttf+=(--report --exact --variant "before=--criterion threshold --equal-spacing --set sph.kernel_correction=\"none\""); fi
+    ttf+=(--exact --variant "before=--criterion threshold --equal-spacing --set sph.kernel_correction=\"none\""); fi
   step time_to_fos bench -- "${ttf[@]}"
 fi
 

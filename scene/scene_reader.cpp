@@ -451,9 +451,11 @@ void read_sph(TableReader& r, SphSettings& s) {
 // The [fem] table. The element a scene gets when it names none: in plane strain, with degree 2
 // and full integration, the 9-node element with its dilatation projected on the linear functions
 // of the cell (Q9/P1: quadratic = "lagrange", volumetric_strain = "cell_linear"), the element
-// that locks least and lands nearest the exact factors of safety (docs/fem_reference.md,
-// Elements); otherwise the struct's Q8 displacement element (plane stress has no volumetric
-// constraint to relax, and reduced integration of the 9-node element leaves zero-energy modes).
+// that locks least and lands nearest the exact factors of safety of non-dilatant materials
+// (docs/fem_reference.md, Volumetric locking); otherwise the struct's Q8 displacement element
+// (plane stress has no volumetric constraint to relax, and reduced integration of the 9-node
+// element leaves zero-energy modes). A dilatant material changes that choice once the
+// materials are read (read_scene: Q8 with reduced integration).
 void read_fem(TableReader& r, FemSettings& f, PlaneMode plane) {
   const bool quadratic_given = r.has("quadratic"), volumetric_given = r.has("volumetric_strain");
   f.element_size = r.number("element_size", f.element_size);
@@ -790,6 +792,23 @@ Scene read_scene_text(const std::string& text, const std::string& path, const st
       }
     }
     if (s.regions.empty()) s.regions.push_back(Region{"domain", 0, {}, {}, {}});
+  }
+  // The element of a dilatant scene that names none (read_fem gave it Q9/P1): with psi > 0 the
+  // plastic flow ties the dilatation to the shear rate at every Gauss point, a constraint the
+  // projection of the dilatation alone does not relax (Q9/P1 lands 3.7 % above the kinematic
+  // bound of the associated vertical cut at h 0.25), and the 8-node element with reduced 2x2
+  // integration, with four points a cell, locks least there (docs/fem_reference.md, Volumetric
+  // locking).
+  {
+    const toml::table* f = section("fem");
+    const bool named = f && (f->contains("quadratic") || f->contains("volumetric_strain") || f->contains("integration"));
+    const bool dilatant = std::any_of(s.materials.begin(), s.materials.end(),
+                                      [](const Material& m) { return m.dilatancy_angle > 0.0; });
+    if (!named && dilatant && s.fem.degree == 2 && s.plane == PlaneMode::strain) {
+      s.fem.quadratic = FemQuadratic::serendipity;
+      s.fem.volumetric_strain = FemVolumetricStrain::gauss_point;
+      s.fem.integration = FemIntegration::reduced;
+    }
   }
   {
     auto cracks = array_of_tables("crack");

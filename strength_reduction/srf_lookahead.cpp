@@ -39,7 +39,7 @@ std::optional<double> next_needed(const SerialSearch& search, const std::vector<
 
 struct Task {
   double srf;
-  std::shared_ptr<RunSignals> signals;
+  std::shared_ptr<std::atomic<bool>> cancel;
   std::shared_future<SrfRun> result;
   std::chrono::steady_clock::time_point started;
   bool cancelled = false;
@@ -59,16 +59,15 @@ struct Task {
 }  // namespace
 
 SearchResult search_with_lookahead(const SerialSearch& search, const CancellableSolve& solve, int workers,
-                                   const std::function<void(const SrfRun&)>& on_used, LookaheadStats* stats,
-                                   bool signals_struggle) {
+                                   const std::function<void(const SrfRun&)>& on_used, LookaheadStats* stats) {
   LookaheadStats local;
   LookaheadStats& st = stats ? *stats : local;
   st = LookaheadStats{};
   st.workers = std::max(1, workers);
   if (st.workers == 1) {  // the serial search itself
+    const std::atomic<bool> never{false};
     return search([&](double srf) {
       ++st.runs_started;
-      RunSignals never;
       SrfRun r = solve(srf, never);
       ++st.runs_used;
       if (on_used) on_used(r);
@@ -84,9 +83,9 @@ SearchResult search_with_lookahead(const SerialSearch& search, const Cancellable
     return std::find_if(tasks.begin(), tasks.end(), [&](const Task& t) { return same_srf(t.srf, srf); });
   };
   auto start = [&](double srf) {
-    Task t{srf, std::make_shared<RunSignals>(), {}, clock::now()};
-    std::shared_ptr<RunSignals> signals = t.signals;
-    t.result = std::async(std::launch::async, [&solve, srf, signals]() { return solve(srf, *signals); }).share();
+    Task t{srf, std::make_shared<std::atomic<bool>>(false), {}, clock::now()};
+    std::shared_ptr<std::atomic<bool>> flag = t.cancel;
+    t.result = std::async(std::launch::async, [&solve, srf, flag]() { return solve(srf, *flag); }).share();
     tasks.push_back(std::move(t));
     ++st.runs_started;
   };
@@ -96,7 +95,7 @@ SearchResult search_with_lookahead(const SerialSearch& search, const Cancellable
     if (t.ready()) {
       ++st.runs_discarded;
     } else {
-      t.signals->cancel.store(true);
+      t.cancel->store(true);
       ++st.runs_cancelled;
     }
   };
@@ -116,14 +115,11 @@ SearchResult search_with_lookahead(const SerialSearch& search, const Cancellable
     reap(true);
   };
   // The verdict assumed of a run not yet finished (see the header): failed once any run before
-  // it in the chain has failed, once its solve signals that it struggles, or (a solve that does
-  // not signal) once it has run for more than four times the longest stable run.
+  // it in the chain has failed, or once it has run for more than twice the longest stable run.
   auto assumed_failed = [&](const std::vector<SrfRun>& before, const Task* t) {
     if (std::any_of(before.begin(), before.end(), [](const SrfRun& r) { return r.failed; })) return true;
-    if (!t) return false;
-    if (signals_struggle) return t->signals->struggling.load();
-    return longest_stable_s > 0.0 &&
-           std::chrono::duration<double>(clock::now() - t->started).count() > 4.0 * longest_stable_s;
+    return t && longest_stable_s > 0.0 &&
+           std::chrono::duration<double>(clock::now() - t->started).count() > 2.0 * longest_stable_s;
   };
   // The chain from `need`: each SRF the search would ask for after the ones before it, with the
   // verdicts of the finished runs and the assumed ones of the others; runs started for it while

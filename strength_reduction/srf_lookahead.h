@@ -12,16 +12,14 @@
 // SRF it needs next; replaying it again with that SRF's verdict (its own once finished, else an
 // assumed one) names the one after, and so on while workers are free: the chain, replanned as
 // runs finish. The verdict assumed of an unfinished run: failed once a run before it in the
-// chain has failed, once the solve itself signals that it is struggling (RunSignals; the FEM: a
-// load step past half its Newton ceiling, where a failed run spends most of its time), or, for
-// a solve that never signals, once it has run for more than four times the longest stable run
-// used so far (a failed run is the slow one: it goes to the iteration ceiling; stable runs near
-// the FOS take a few times the early ones); stable otherwise (the stepping upwards from the
-// start, whose runs are the short stable ones). The assumption steers only which runs are
-// started; the timing thus changes the runs started and cancelled, never the runs used.
+// chain has failed, or once it has run for more than twice the longest stable run used so far
+// (a failed run is the slow one: it goes to the iteration ceiling); stable otherwise (the
+// stepping upwards from the start, whose runs are the short stable ones). The assumption steers
+// only which runs are started; the timing thus changes the runs started and cancelled, never
+// the runs used.
 //
 // Each solve runs on its own std::thread; `solve` must be safe to call from several threads at
-// once and should return early (its result is discarded) once its signals' `cancel` is set. The
+// once and should return early (its result is discarded) once its `cancel` flag is set. The
 // bookkeeping of a used run (`on_used`) is called on the calling thread, in the search's order.
 // docs/fem_reference.md (Several SRF runs at once) describes its use by slope-fem.
 #pragma once
@@ -38,15 +36,8 @@ namespace slope::srm {
 // solve, and ask for the SRFs it needs in an order that depends only on the verdicts.
 using SerialSearch = std::function<SearchResult(const std::function<SrfRun(double)>& solve)>;
 
-// What the look-ahead and one running solve tell each other.
-struct RunSignals {
-  std::atomic<bool> cancel{false};      // set by the look-ahead: the search no longer needs the run
-  std::atomic<bool> struggling{false};  // set by the solve: a sign that the run is failing
-};
-
-// Solves one SRF on a worker thread; may return early once signals.cancel is set, and may set
-// signals.struggling.
-using CancellableSolve = std::function<SrfRun(double srf, RunSignals& signals)>;
+// Solves one SRF on a worker thread; may return early once `cancel` is set.
+using CancellableSolve = std::function<SrfRun(double srf, const std::atomic<bool>& cancel)>;
 
 struct LookaheadStats {
   int workers = 1;
@@ -59,10 +50,8 @@ struct LookaheadStats {
 // The serial search's result, solved on `workers` threads at once (1: the serial search itself,
 // on this thread). `on_used(run)` is called for each run of the result, in its order, as soon as
 // the search has asked for it (to print it and write partial results).
-// `signals_struggle`: whether `solve` sets RunSignals::struggling (then a run's duration is not
-// read as a sign).
 SearchResult search_with_lookahead(const SerialSearch& search, const CancellableSolve& solve, int workers,
                                    const std::function<void(const SrfRun&)>& on_used = {},
-                                   LookaheadStats* stats = nullptr, bool signals_struggle = false);
+                                   LookaheadStats* stats = nullptr);
 
 }  // namespace slope::srm

@@ -66,9 +66,11 @@ def fig_time(j):
 
 def build(ctx, sec):
     sec.intro("How long each solver takes to give a factor of safety within 0.01 of its own converged value "
-              "(benchmarks/time_to_fos.py; the converged values are the Richardson extrapolations of section "
-              "Convergence of the factor of safety, as measured in LOG.md). Wall times on a shared machine "
-              "are noisy: the load average before and after each command is recorded.")
+              "(benchmarks/time_to_fos.py). The converged value of a configuration is the estimate of this "
+              "campaign's own triple of it (section Convergence of the factor of safety: the Richardson "
+              "extrapolation, or the finest FOS of an oscillatory triple); the vertical cut's error is its "
+              "distance from the exact interval. A row without an error has no such triple. Wall times on a "
+              "shared machine are noisy: the load average before and after each command is recorded.")
     try:
         j = load(ctx)
     except NotAvailable as e:
@@ -81,14 +83,16 @@ def build(ctx, sec):
     rows = []
     for r in j["cases"]:
         err = r.get("error")
+        conv = r.get("converged_fos")
         rows.append([NAMES.get(r.get("scene"), r.get("scene") or r["case"]), r["solver"].upper(), resolution(r),
                      "-" if r.get("fos") is None else f"{r['fos']:.4f}",
+                     "-" if conv is None else f"{conv:.4f}",
                      f"{err:+.4f}" if isinstance(err, float) else "-",
                      "yes" if r.get("within_tolerance") else "no",
                      r.get("srf_runs", "-"), f"{r['wall_time_s']:.1f}",
                      "-" if r.get("cpu_time_s") is None else f"{r['cpu_time_s']:.1f}",
                      "-" if r.get("load_before") is None else f"{r['load_before'][0]:.1f}"])
-    sec.table(["slope", "solver", "resolution", "FOS", "error", f"within {j.get('tolerance', 0.01):g}",
+    sec.table(["slope", "solver", "resolution", "FOS", "converged FOS", "error", f"within {j.get('tolerance', 0.01):g}",
                "SRF runs", "wall (s)", "CPU (s)", "load"], rows)
     for s, q in sorted(j["ratio_sph_over_fem"].items()):
         ctx.quote(f"time_to_fos_ratio_{s}", q)

@@ -56,8 +56,11 @@ TEST(Scene, RodColumnIsAGranularCollapse) {
 }
 
 // The FEM element a scene gets when it names none: Q9/P1 in plane strain with degree 2 and full
-// integration, Q8 with the Gauss-point dilatation otherwise; a named key overrides only itself.
+// integration, Q8 with the Gauss-point dilatation otherwise, and Q8 with reduced integration in
+// plane strain when a material dilates (psi > 0); a named key overrides only itself, and a
+// dilatant scene that names any of the three keys keeps the others' non-dilatant defaults.
 TEST(Scene, FemDefaultElement) {
+  using slope::FemIntegration;
   using slope::FemQuadratic;
   using slope::FemVolumetricStrain;
   struct Case {
@@ -65,22 +68,33 @@ TEST(Scene, FemDefaultElement) {
     std::vector<std::string> overrides;
     FemQuadratic quadratic;
     FemVolumetricStrain volumetric;
+    FemIntegration integration;
   };
+  const auto full = FemIntegration::full, reduced = FemIntegration::reduced;
   const std::vector<Case> cases = {
-      {"gravity_column.toml", {}, FemQuadratic::lagrange, FemVolumetricStrain::cell_linear},
-      {"gravity_column_plane_stress.toml", {}, FemQuadratic::serendipity, FemVolumetricStrain::gauss_point},
+      {"gravity_column.toml", {}, FemQuadratic::lagrange, FemVolumetricStrain::cell_linear, full},
+      {"gravity_column_plane_stress.toml", {}, FemQuadratic::serendipity, FemVolumetricStrain::gauss_point, full},
       {"gravity_column.toml", {"fem.integration = \"reduced\""}, FemQuadratic::serendipity,
-       FemVolumetricStrain::gauss_point},
-      {"gravity_column.toml", {"fem.degree = 1"}, FemQuadratic::serendipity, FemVolumetricStrain::gauss_point},
+       FemVolumetricStrain::gauss_point, reduced},
+      {"gravity_column.toml", {"fem.degree = 1"}, FemQuadratic::serendipity, FemVolumetricStrain::gauss_point, full},
       {"gravity_column.toml", {"fem.quadratic = \"serendipity\""}, FemQuadratic::serendipity,
-       FemVolumetricStrain::cell_linear},
+       FemVolumetricStrain::cell_linear, full},
       {"gravity_column.toml", {"fem.volumetric_strain = \"gauss_point\""}, FemQuadratic::lagrange,
-       FemVolumetricStrain::gauss_point}};
+       FemVolumetricStrain::gauss_point, full},
+      {"associated_vertical_cut_phi30.toml", {}, FemQuadratic::serendipity, FemVolumetricStrain::gauss_point,
+       reduced},
+      {"associated_vertical_cut_phi30.toml", {"fem.integration = \"full\""}, FemQuadratic::lagrange,
+       FemVolumetricStrain::cell_linear, full},
+      {"associated_vertical_cut_phi30.toml", {"fem.quadratic = \"lagrange\""}, FemQuadratic::lagrange,
+       FemVolumetricStrain::cell_linear, full},
+      {"associated_vertical_cut_phi30.toml", {"material.dilatancy_angle = 0.0"}, FemQuadratic::lagrange,
+       FemVolumetricStrain::cell_linear, full}};
   for (const Case& c : cases) {
     const slope::FemSettings f = slope::read_scene(scenes(c.file), c.overrides).fem;
     const std::string what = std::string(c.file) + (c.overrides.empty() ? "" : " " + c.overrides.front());
     EXPECT_EQ(f.quadratic, c.quadratic) << what;
     EXPECT_EQ(f.volumetric_strain, c.volumetric) << what;
+    EXPECT_EQ(f.integration, c.integration) << what;
   }
 }
 

@@ -1,7 +1,6 @@
 // The look-ahead search (srf_lookahead.h): on model slopes "failed above a known FOS", whose
 // failed runs take longer than the stable ones (as the FEM's do) and stop when cancelled, the
-// search on 2 and 3 workers, judging runs by their duration or by the solve's struggle signal,
-// uses the same runs in the same order as the serial search, and so
+// search on 2 and 3 workers uses the same runs in the same order as the serial search, and so
 // gives its bracket and FOS exactly; its counts add up; an error in a run reaches the caller.
 #include "srf_lookahead.h"
 
@@ -41,16 +40,13 @@ slope::srm::SerialSearch serial(const slope::StrengthReduction& plan) {
 // A model run: failed above `fos`; a stable run takes `stable_ms`, a failed one `failed_ms`
 // (in steps of 1 ms, checking the cancel flag between them).
 slope::srm::CancellableSolve model(double fos, int stable_ms, int failed_ms) {
-  return [=](double srf, slope::srm::RunSignals& signals) {
+  return [=](double srf, const std::atomic<bool>& cancel) {
     SrfRun r;
     r.srf = srf;
     r.failed = srf > fos;
     r.displacement = srf;  // a figure of the run's own, to see it carried into the result
-    const int steps = r.failed ? failed_ms : stable_ms;
-    for (int k = 0; k < steps && !signals.cancel.load(); ++k) {
-      if (r.failed && 2 * k >= steps) signals.struggling.store(true);  // past half its ceiling
+    for (int k = 0; k < (r.failed ? failed_ms : stable_ms) && !cancel.load(); ++k)
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
     return r;
   };
 }
@@ -65,12 +61,11 @@ TEST(SrfLookahead, GivesTheSerialSearchRunForRun) {
     const auto reference = slope::srm::search_with_lookahead(serial(plan), model(fos, 1, 6), 1,
                                                              [&](const SrfRun& r) { serial_order.push_back(r.srf); });
     ASSERT_TRUE(reference.bracketed) << fos;
-    for (auto [workers, signals] : {std::pair{2, false}, {3, false}, {2, true}, {3, true}}) {
+    for (int workers : {2, 3}) {
       std::vector<double> order;
       slope::srm::LookaheadStats stats;
       const auto r = slope::srm::search_with_lookahead(serial(plan), model(fos, 1, 6), workers,
-                                                       [&](const SrfRun& x) { order.push_back(x.srf); }, &stats,
-                                                       signals);
+                                                       [&](const SrfRun& x) { order.push_back(x.srf); }, &stats);
       EXPECT_EQ(r.bracketed, reference.bracketed);
       EXPECT_EQ(r.stable, reference.stable) << "FOS " << fos << ", " << workers << " workers";
       EXPECT_EQ(r.failed, reference.failed);
@@ -86,9 +81,8 @@ TEST(SrfLookahead, GivesTheSerialSearchRunForRun) {
       EXPECT_EQ(stats.runs_used, static_cast<int>(r.runs.size()));
       EXPECT_EQ(stats.runs_started, stats.runs_used + stats.runs_cancelled + stats.runs_discarded);
       cancelled += stats.runs_cancelled + stats.runs_discarded;
-      std::printf("FOS %.4f, %d workers%s: %zu runs used, %d started, %d cancelled, %d discarded\n", fos, workers,
-                  signals ? " (struggle signal)" : "", r.runs.size(), stats.runs_started, stats.runs_cancelled,
-                  stats.runs_discarded);
+      std::printf("FOS %.4f, %d workers: %zu runs used, %d started, %d cancelled, %d discarded\n", fos, workers,
+                  r.runs.size(), stats.runs_started, stats.runs_cancelled, stats.runs_discarded);
     }
   }
   EXPECT_GT(cancelled, 0);  // the look-ahead guessed wrong somewhere, and it did not matter
@@ -105,7 +99,7 @@ TEST(SrfLookahead, ReportsAPlanThatCannotBracketAsTheSerialSearch) {
 
 TEST(SrfLookahead, AnErrorInARunReachesTheCaller) {
   const auto plan = bisect_plan(0.5, 3.0);
-  auto solve = [](double srf, slope::srm::RunSignals&) -> SrfRun {
+  auto solve = [](double srf, const std::atomic<bool>&) -> SrfRun {
     if (srf > 1.25) throw std::runtime_error("solver failed");
     SrfRun r;
     r.srf = srf;

@@ -22,8 +22,8 @@ reported, never judged. For each solver configuration the level gives spacings:
 - standard, full: three spacings, refinement ratio 2; the grid convergence index
   (verification/convergence/gci.py) gives the observed order, the estimate and its band. A
   study passes when the band contains the exact interval and the finest FOS lies within
-  `finest` (1 % for the FEM reference, 2 % for SPH) of it. Only the defaults are judged (JUDGED);
-  the Q8 ladders are reported. The ladders search to LADDER_TOLERANCE, not the scene's. The standard level's triples are
+  `finest` (1 % for the FEM reference, 2 % for SPH) of it. Only the defaults are judged (judged():
+  SPH, and the FEM's default element of the case); the other elements' ladders are reported. The ladders search to LADDER_TOLERANCE, not the scene's. The standard level's triples are
   coarse (./run.sh) and are reported, not judged: their verdict is "not judged (coarse)".
 Each search runs `slope-sph fos` / `slope-fem fos` through gci_study.run_fos (a finished run
 with the same arguments is reused: OUT_DIR/work/<case>_<config>/). The LEM (`slope-lem`,
@@ -63,9 +63,13 @@ CONFIGS = {
     "fem_q9p1": ("fem", "fem.element_size", ['fem.quadratic = "lagrange"', 'fem.volumetric_strain = "cell_linear"']),
 }
 FINEST = {"sph": 0.02, "fem": 0.01}  # the finest FOS within this fraction of the exact interval
-# The configurations a ladder judges: the solvers' defaults (SPH; the FEM's default element in
-# plane strain, Q9/P1). The Q8 ladders measure which elements lock and are reported, not judged.
-JUDGED = ("sph", "fem_q9p1")
+# The configurations a ladder judges: the solvers' defaults, SPH and the FEM's default element
+# in plane strain, which is Q9/P1 unless the case names another (key "fem_default": the element
+# a dilatant scene gets, Q8 with reduced integration; docs/fem_reference.md). The other ladders
+# measure which elements lock and are reported, not judged.
+def judged(case, config):
+    """Whether `config` is one of the case's defaults."""
+    return config == "sph" or config == case.get("fem_default", "fem_q9p1")
 # The search tolerance of the ladders (standard, full) instead of the scene's 0.01: the GCI
 # reads the differences between the three FOS, and with the scene's tolerance each FOS is a
 # bracket midpoint known to +-0.003, the size of the differences themselves between the finer
@@ -96,12 +100,17 @@ CASES = {
     # the FOS is not proportional to c, so the scene's c is the bound's (gamma H / c equal to it)
     # and hi = 1. Judged one-sided: the finest FOS at most `finest` above hi, and the GCI band
     # reaching down to hi. The LEM is checked against hi itself (no "lem_check" key).
+    # psi = phi: the FEM's default element is Q8 with reduced integration (the scene's); Q9/P1,
+    # the default of the non-dilatant cases, is reported beside it (it locks: +3.7 % at h 0.25).
     "associated_vertical_cut_phi30": {
         "scene": "associated_vertical_cut_phi30.toml", "height": 10.0, "kind": "upper_bound",
         "upper": "associated_vertical_cut_phi30_log_spiral", "upper_is": "gamma_h_over_c",
-        "quick": {},
-        "standard": {"sph": [2.0, 1.0, 0.5], "fem_q9p1": [4.0, 2.0, 1.0]},
-        "full": {"sph": [1.0, 0.5, 0.25], "fem_q9p1": [1.0, 0.5, 0.25]},
+        "fem_default": "fem_q8_reduced",
+        # quick bound: the default element at h 2 lies 14.1 % above hi (2026-12-25); Q9/P1, the
+        # element this case had before, 22.4 %: the bound 18 % catches a fall back to it.
+        "quick": {"fem_q8_reduced": ([2.0], 0.18)},
+        "standard": {"sph": [2.0, 1.0, 0.5], "fem_q8_reduced": [4.0, 2.0, 1.0], "fem_q9p1": [4.0, 2.0, 1.0]},
+        "full": {"sph": [1.0, 0.5, 0.25], "fem_q8_reduced": [1.0, 0.5, 0.25], "fem_q9p1": [1.0, 0.5, 0.25]},
     },
     "taylor_undrained_slope_60": {
         "scene": "taylor_undrained_slope_60.toml", "height": 10.0, "kind": "upper_bound",
@@ -268,7 +277,7 @@ def run_study(a, name, case, config, spacings, lo, hi, regression_bound):
     if a.level == "standard":
         st["verdict"] = "not judged (coarse)"
         return st
-    if config not in JUDGED:
+    if not judged(case, config):
         st["verdict"] = "reported (not a default)"
         return st
     if lo is None:
