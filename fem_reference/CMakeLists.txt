@@ -40,7 +40,7 @@ gtest_discover_tests(test_fem_dilatation_projection PROPERTIES LABELS quick DISC
 set(SLOPE_FEM_SCENES ${PROJECT_SOURCE_DIR}/verification/scenes)
 
 # The structured mesher on the verification scenes: the cells cover the polygon (no deal.II).
-add_executable(test_fem_mesh tests/test_mesh.cc)
+add_executable(test_fem_mesh tests/test_mesh.cc tests/test_refinement_cycles.cc)
 target_link_libraries(test_fem_mesh PRIVATE slope_fem_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_fem_mesh PRIVATE SLOPE_SCENES="${SLOPE_FEM_SCENES}")
 target_compile_options(test_fem_mesh PRIVATE ${SLOPE_WARNINGS})

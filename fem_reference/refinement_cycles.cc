@@ -52,9 +52,13 @@ srm::SearchResult search_cycle(const StrengthReduction& base, StrengthReduction 
   auto report = [&](const std::vector<srm::SrfRun>&) {
     if (on_batch) on_batch(made);
   };
-  for (;;) {
+  // Each widening at least triples the range towards the side that did not bracket, so the
+  // base range is reached within a few; the cap only guards against a plan that alternates.
+  for (int widenings = 0;; ++widenings) {
     srm::SearchResult result = srm::search_factor_of_safety(plan, 1, run_batch, report);
-    if (result.bracketed || !widen_plan(base, result, plan)) {
+    if (result.bracketed || widenings >= 32 || !widen_plan(base, result, plan)) {
+      if (!result.bracketed && widenings >= 32)
+        result.message = "no bracket after 32 widenings of the cycle's SRF range: " + result.message;
       result.runs = made;
       return result;
     }

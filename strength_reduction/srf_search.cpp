@@ -37,18 +37,23 @@ SearchResult search_factor_of_safety(const StrengthReduction& plan, int batch, c
 
   // Stepping: upwards from the start while stable, downwards while failed.
   double next_up = start, next_down = start - plan.step;
+  bool reached_max = false, reached_min = start <= plan.min + eps;  // the start is tried first
   bool first = true;
   while (!have_bracket()) {
     const bool go_up = first || !std::isfinite(r.failed);
     std::vector<double> srfs;
+    // A step past an end of the range lands on the end itself, once: "stable up to max" and
+    // "failed down to min" are said only of a search that tried that end.
     for (int k = 0; k < batch; ++k) {
       if (go_up) {
-        if (next_up > plan.max + eps) break;
+        if (reached_max) break;
         srfs.push_back(std::min(next_up, plan.max));
+        reached_max = srfs.back() >= plan.max - eps;
         next_up = srfs.back() + plan.step;
       } else {
-        if (next_down < plan.min - eps) break;
+        if (reached_min) break;
         srfs.push_back(std::max(next_down, plan.min));
+        reached_min = srfs.back() <= plan.min + eps;
         next_down = srfs.back() - plan.step;
       }
     }

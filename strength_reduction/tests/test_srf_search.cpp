@@ -116,6 +116,30 @@ TEST(SrfSearch, ReportsAPlanThatCannotBracket) {
   EXPECT_NEAR(down.failed, 0.5, 1e-9);
 }
 
+// A step that passes an end of the range lands on the end once: from 1 with step 0.1 in
+// [0.5, 1.05] the search tries 1.05 (before, it stopped at 1 and said "stable up to max"
+// without trying it); a start at min that fails is not tried twice.
+TEST(SrfSearch, StepPastTheEndTriesTheEnd) {
+  std::vector<double> order;
+  const auto r = slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 0.5, 1.05), 1,
+                                                     threshold(1.03, &order));
+  ASSERT_TRUE(r.bracketed) << r.message;
+  ASSERT_GE(order.size(), 2u);
+  EXPECT_NEAR(order[1], 1.05, 1e-12);
+  EXPECT_LE(r.stable, 1.03);
+  EXPECT_GT(r.failed, 1.03);
+  order.clear();
+  const auto up = slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 0.5, 1.05), 1,
+                                                      threshold(5.0, &order));
+  EXPECT_FALSE(up.bracketed);
+  EXPECT_NEAR(up.stable, 1.05, 1e-12);  // the end it says the FOS lies above
+  order.clear();
+  const auto down = slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 1.0, 2.0), 1,
+                                                        threshold(0.5, &order));
+  EXPECT_FALSE(down.bracketed);
+  EXPECT_EQ(order, std::vector<double>{1.0});
+}
+
 TEST(SrfSearch, ReportsEveryBatchAsItEnds) {
   std::vector<size_t> seen;
   slope::srm::search_factor_of_safety(plan(slope::SrfPlan::bisect, 0.5, 3.0), 2, threshold(1.373),
