@@ -45,9 +45,7 @@ import time
 
 SRC = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(SRC, "reports"))
-sys.path.insert(0, os.path.join(SRC, "verification", "convergence"))
 import results as R  # noqa: E402
-from gci import gci  # noqa: E402
 
 SCENES = os.path.join(SRC, "verification", "scenes")
 
@@ -141,11 +139,10 @@ def converged_from(directory):
                 if r.bracketed:
                     by_config.setdefault(configuration(r.json), []).append(r)
             for config, rs in by_config.items():
-                done = sorted(rs, key=lambda r: r.size)[:3]
-                if len(done) < 3:
+                study = R.finest_triple_gci(rs)
+                if study is None:
                     continue
-                g = gci([r.size for r in done], [r.fos for r in done],
-                        u=[0.5 * (r.bracket[1] - r.bracket[0]) for r in done])
+                done, g = study
                 if g.get("estimate") is None:
                     continue
                 what = "Richardson extrapolation" if g.get("extrapolated") is not None else "finest FOS (oscillatory)"

@@ -227,6 +227,18 @@ def fos_results(results, prefix):
     return sorted(out, key=lambda r: -r.size)
 
 
+def finest_triple_gci(runs):
+    """(the three finest bracketed FosResults, their GCI study by verification/convergence/gci.py
+    with each FOS's half bracket as its search uncertainty), or None with fewer than three."""
+    done = sorted((r for r in runs if r.bracketed), key=lambda r: r.size)[:3]
+    if len(done) < 3:
+        return None
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "verification", "convergence"))
+    from gci import gci
+    return done, gci([r.size for r in done], [r.fos for r in done],
+                     u=[0.5 * (r.bracket[1] - r.bracket[0]) for r in done])
+
+
 def study_fos_results(study_dir, slope, solver):
     """[FosResult] of a grid-convergence study folder of verification/convergence/run_studies.sh
     (ctest gci_studies: STUDY_DIR/work/<slope>_<solver>/<solver>_<spacing>/fos.json), coarsest

@@ -8,17 +8,12 @@ or, where finer, from an earlier long run (make_report.py --reuse: `./run.sh ful
 other."""
 import datetime
 import os
-import sys
 
 import matplotlib.pyplot as plt
 
 import results as R
 from .common import fos_inputs
 from .core import NotAvailable, esc
-
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "verification",
-                                "convergence"))
-from gci import gci  # noqa: E402
 
 SLOPES = (("gl", "Griffiths & Lane Example 1"), ("one_crack", "one-crack slope"))
 
@@ -54,13 +49,12 @@ def studies(ctx):
         for solver in ("SPH", "FEM"):
             best = None
             for label, runs_of in sources(ctx):
-                done = sorted((r for r in runs_of(key, solver) if r.bracketed), key=lambda r: r.size)[:3]
-                if len(done) == 3 and (best is None or done[0].size < best[0][0].size):
-                    best = (done, label)
+                found = R.finest_triple_gci(runs_of(key, solver))
+                if found and (best is None or found[0][0].size < best[0][0][0].size):
+                    best = (found, label)
             if best:
-                done, label = best
-                out[(key, solver)] = (done, gci([r.size for r in done], [r.fos for r in done],
-                                                u=[0.5 * (r.bracket[1] - r.bracket[0]) for r in done]), label)
+                (done, g), label = best
+                out[(key, solver)] = (done, g, label)
     return out
 
 
