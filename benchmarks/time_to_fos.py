@@ -87,13 +87,14 @@ REPORT = [
 # Both solvers run as `fos` does by default on the machine: slope-sph one SRF run per core,
 # slope-fem the look-ahead with one solve per core.
 Q9P1 = ['fem.quadratic = "lagrange"', 'fem.volumetric_strain = "cell_linear"']
+UNIFORM = ['fem.refinement = "uniform"']  # the scene ships adaptive refinement (three cycles)
 EXACT = [
     ("tresca_vertical_cut.toml", "sph", "sph.dx", 0.5, []),
-    ("tresca_vertical_cut.toml", "fem", "fem.element_size", 0.5, Q9P1),
+    ("tresca_vertical_cut.toml", "fem", "fem.element_size", 0.5, Q9P1 + UNIFORM),
     ("tresca_vertical_cut.toml", "sph", "sph.dx", 0.25, []),
     ("tresca_vertical_cut.toml", "fem", "fem.element_size", 1.0,
      Q9P1 + ['fem.refinement = "adaptive"', "fem.refinement_cycles = 2"]),
-    ("tresca_vertical_cut.toml", "fem", "fem.element_size", 0.25, Q9P1),
+    ("tresca_vertical_cut.toml", "fem", "fem.element_size", 0.25, Q9P1 + UNIFORM),
 ]
 QUICK = [
     ("griffiths_lane_ex1.toml", "sph", "sph.dx", 1.0, []),

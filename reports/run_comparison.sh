@@ -308,7 +308,7 @@ step validation validation -- /usr/bin/python3 "$src/verification/validation/gra
 #    coarse spacing, standard the coarse triples, full the ladders): one step per solver
 #    configuration, so that they run side by side; the report merges their exact_fos.json.
 #    The quick level (the report fixture) runs them at spacing 2 m, not judged.
-case $level in full) exact_configs=(sph fem_q8 fem_q8_reduced fem_q9p1) ;; standard) exact_configs=(sph fem_q8 fem_q8_reduced fem_q9p1) ;; *) exact_configs=(sph fem_q9p1) ;; esac
+case $level in full) exact_configs=(sph fem_adaptive fem_q8 fem_q8_reduced fem_q9p1) ;; standard) exact_configs=(sph fem_adaptive fem_q8 fem_q8_reduced fem_q9p1) ;; *) exact_configs=(sph fem_q9p1) ;; esac
 exact_opt=(); [ "$level" = quick ] && exact_opt=(--spacing 2.0)
 for c in "${exact_configs[@]}"; do
   step "exact_fos_$c" exact_fos -- /usr/bin/python3 "$src/verification/exact_fos/exact_fos.py" --build "$build" \

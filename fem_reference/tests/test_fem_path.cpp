@@ -103,8 +103,10 @@ TEST(FemPath, ElasticPathReachesFullGravity) {
 }
 
 TEST(FemPath, TrescaLimitPoint) {
-  const json d = fos("tresca_vertical_cut.toml", {}, "tresca_load_steps");
-  const json a = fos("tresca_vertical_cut.toml", {kArc}, "tresca_arc_length");
+  // the structured mesh of h 1 (the scene ships adaptive refinement)
+  const std::string uniform = "fem.refinement = \"uniform\"";
+  const json d = fos("tresca_vertical_cut.toml", {uniform}, "tresca_load_steps");
+  const json a = fos("tresca_vertical_cut.toml", {uniform, kArc}, "tresca_arc_length");
   ASSERT_FALSE(d.is_null());
   ASSERT_FALSE(a.is_null());
   ASSERT_TRUE(d.at("bracketed").get<bool>());

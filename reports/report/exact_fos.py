@@ -20,9 +20,9 @@ NAMES = {"tresca_vertical_cut": "Tresca vertical cut",
          "taylor_undrained_slope_60": "Undrained 60 deg slope on a firm base",
          "griffiths_lane_ex4_undrained": "Griffiths & Lane Ex. 4 (cu2/cu1 = 1)"}
 CONFIG_NAMES = {"sph": "SPH", "fem_q8": "FEM Q8 (full integration)", "fem_q8_reduced": "FEM Q8 (reduced)",
-                "fem_q9p1": "FEM Q9/P1"}
+                "fem_q9p1": "FEM Q9/P1", "fem_adaptive": "FEM adaptive (scene default)"}
 STYLE = {"sph": ("o-", "tab:blue"), "fem_q8": ("^-", "tab:green"), "fem_q8_reduced": ("v--", "tab:olive"),
-         "fem_q9p1": ("s-", "tab:red")}
+         "fem_q9p1": ("s-", "tab:red"), "fem_adaptive": ("D-", "tab:brown")}
 
 
 def load(ctx):
@@ -84,7 +84,7 @@ def fig_errors(cases):
                            label="LEM (Bishop)"))
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("spacing (m): SPH dx, FEM h")
+        ax.set_xlabel("spacing (m): SPH dx, FEM h (adaptive: (area / cells)^(1/2))")
         ax.set_ylabel("|FOS - known| / known")
         ax.set_title(f"{NAMES.get(key, key)}\n" + ("FOS " if c.get("kind") == "upper_bound" else
                                                   "" if c.get("kind") == "published" else "exact FOS ")
@@ -126,7 +126,7 @@ def build(ctx, sec):
             contains = st.get("band_contains_exact")
             verdict = st.get("verdict", "-")
             rows.append([name, known(c), CONFIG_NAMES.get(st["config"], st["config"]),
-                         ", ".join(f"{r['spacing']:g}" for r in st["runs"]),
+                         ", ".join(f"{r['spacing']:.3g}" for r in st["runs"]),
                          ", ".join(f"{r['fos']:.4f}" for r in st["runs"]),
                          ", ".join(pct(r["error"]) for r in st["runs"]),
                          "-" if g.get("observed_order") is None else f"{g['observed_order']:.2f}",

@@ -1,7 +1,7 @@
 // slope-sph: command-line front end of the SPH solver.
 //   slope-sph run SCENE --out DIR [--set key=value ...] [--threads N] [--quiet] [--resume]
 //   slope-sph fos SCENE --out DIR [--set key=value ...] [--parallel N] [--quiet] [--resume] [--warm-start | --cold-start]
-//                 [--criterion onset|arrest|creep|threshold] [--onset-window P] [--onset-peak-fraction F] [--onset-decay-ratio R] [--creep-exponent N] [--damping F] [--local-damping A] [--viscosity A] [--artificial-stress E] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
+//                 [--criterion onset|arrest|creep|threshold] [--onset-window P] [--onset-peak-fraction F] [--onset-decay-ratio R] [--rest-change C] [--rest-from-periods P] [--creep-exponent N] [--damping F] [--local-damping A] [--viscosity A] [--artificial-stress E] [--equal-spacing] [--delta-fail X] [--settle-periods Y]
 //                 [--kinematics small_strain|large_strain] [--geostatic-srf S] [--fields]
 // Exit codes: 0 done, 2 bad input (one line FILE: KEY: message; also a command-line usage error
 // or an output directory that cannot be created; nothing written), 3 the strength-reduction
@@ -114,6 +114,15 @@ int run_main(int argc, char** argv) {
                   "onset criterion: stable once the mean speed is at most this times that at half the run's time "
                   "(from 10 periods on; default 0.5: a speed that falls faster than 1/t; 0: off)")
       ->check(CLI::Range(0.0, 1.0));
+  double rest_change = sph::FosOptions{}.converged_change;
+  fos->add_option("--rest-change", rest_change,
+                  "creep, arrest, onset: at rest (stable) once |u(t) - u(t/2)| is below this, u normalised by "
+                  "gamma H^2 / E (default 0.001)")
+      ->check(CLI::Range(1e-8, 1.0));
+  double rest_from = sph::FosOptions{}.arrest_from_periods;
+  fos->add_option("--rest-from-periods", rest_from,
+                  "arrest, onset: the rest and acceleration tests from this many fundamental periods on (default 2)")
+      ->check(CLI::Range(0.0, 1000.0));
   double creep_exponent = sph::FosOptions{}.creep_exponent_fail;
   fos->add_option("--creep-exponent", creep_exponent, "creep criterion: failed when log2(u(t)/u(t/2)) >= this (default 0.5)")
       ->check(CLI::Range(0.01, 1.0));
@@ -211,6 +220,8 @@ int run_main(int argc, char** argv) {
     fo.onset_window_periods = onset_window;
     fo.onset_peak_fraction = onset_peak_fraction;
     fo.onset_decay_ratio = onset_decay_ratio;
+    fo.converged_change = rest_change;
+    fo.arrest_from_periods = rest_from;
     fo.quiet = quiet;
     fo.resume = resume;
     const nlohmann::json j = sph::run_factor_of_safety(scene, fo);

@@ -22,8 +22,10 @@ reported, never judged. For each solver configuration the level gives spacings:
 - standard, full: three spacings, refinement ratio 2; the grid convergence index
   (verification/convergence/gci.py) gives the observed order, the estimate and its band. A
   study passes when the band contains the exact interval and the finest FOS lies within
-  `finest` (1 % for the FEM reference, 2 % for SPH) of it. Only the defaults are judged (judged():
-  SPH, and the FEM's default element of the case); the other elements' ladders are reported. The ladders search to LADDER_TOLERANCE, not the scene's. The standard level's triples are
+  `finest` (1 % for the FEM reference, 2 % for SPH) of it. Only the defaults as the scenes ship
+  them are judged (judged(): SPH, and the case's FEM default, the adaptive search of the exact
+  scenes, whose last three cycles are its study: adaptive_runs); the uniform ladders are
+  reported. The ladders search to LADDER_TOLERANCE, not the scene's. The standard level's triples are
   coarse (./run.sh) and are reported, not judged: their verdict is "not judged (coarse)".
 Each search runs `slope-sph fos` / `slope-fem fos` through gci_study.run_fos (a finished run
 with the same arguments is reused: OUT_DIR/work/<case>_<config>/). The LEM (`slope-lem`,
@@ -54,19 +56,30 @@ except ImportError:  # pragma: no cover
     tomllib = None
 
 # The solver configurations: name, program, resolution key, extra scene keys.
+# The uniform ladders name their mesh: the exact scenes ship adaptive refinement.
+UNIFORM = ['fem.refinement = "uniform"']
 CONFIGS = {
     "sph": ("sph", "sph.dx", []),
     # the 8-node displacement element, full integration (the default until 2026-12-24)
-    "fem_q8": ("fem", "fem.element_size", ['fem.quadratic = "serendipity"', 'fem.volumetric_strain = "gauss_point"']),
-    "fem_q8_reduced": ("fem", "fem.element_size", ['fem.integration = "reduced"']),
+    "fem_q8": ("fem", "fem.element_size",
+               UNIFORM + ['fem.quadratic = "serendipity"', 'fem.volumetric_strain = "gauss_point"']),
+    "fem_q8_reduced": ("fem", "fem.element_size", UNIFORM + ['fem.integration = "reduced"']),
     # the default element in plane strain, named so that the configuration does not follow a default
-    "fem_q9p1": ("fem", "fem.element_size", ['fem.quadratic = "lagrange"', 'fem.volumetric_strain = "cell_linear"']),
+    "fem_q9p1": ("fem", "fem.element_size",
+                 UNIFORM + ['fem.quadratic = "lagrange"', 'fem.volumetric_strain = "cell_linear"']),
+    # what the exact scenes ship: the scene's element (its reader's default) on the structured mesh
+    # of the one spacing given, refined adaptively ADAPTIVE_CYCLES times; one search, whose last
+    # three cycles are the study (adaptive_runs)
+    "fem_adaptive": ("fem", "fem.element_size", ['fem.refinement = "adaptive"']),
 }
+ADAPTIVE_CYCLES = 3
 FINEST = {"sph": 0.02, "fem": 0.01}  # the finest FOS within this fraction of the exact interval
-# The configurations a ladder judges: the solvers' defaults, SPH and the FEM's default element
-# in plane strain, which is Q9/P1 unless the case names another (key "fem_default": the element
-# a dilatant scene gets, Q8 with reduced integration; docs/fem_reference.md). The other ladders
-# measure which elements lock and are reported, not judged.
+# The configurations a ladder judges: the solvers' defaults as the scene ships them, SPH and the
+# FEM's default, which is Q9/P1 on uniform meshes unless the case names another (key
+# "fem_default": "fem_adaptive" for the scenes that ship adaptive refinement, whose element is the
+# scene reader's: Q8 with reduced integration for a dilatant scene, else Q9/P1;
+# docs/fem_reference.md). The other ladders measure which elements lock and how a uniform mesh
+# converges, and are reported with what the same criteria say of them, not judged.
 def judged(case, config):
     """Whether `config` is one of the case's defaults."""
     return config == "sph" or config == case.get("fem_default", "fem_q9p1")
@@ -90,34 +103,44 @@ CASES = {
         # element (Q9/P1) at h 1.0 2.4 % (Q8 7.3 %; 2026-12-24, on the mesh that follows the toe's
         # step); the bounds leave 2 and 5 points (6 and 16 bisection half-widths of the scene's
         # tolerance 0.01) for changes that do not regress.
+        "fem_default": "fem_adaptive",
         "quick": {"sph": ([1.0], 0.035), "fem_q9p1": ([1.0], 0.075)},
-        "standard": {"sph": [2.0, 1.0, 0.5], "fem_q9p1": [4.0, 2.0, 1.0], "fem_q8": [4.0, 2.0, 1.0]},
-        "full": {"sph": [1.0, 0.5, 0.25], "fem_q8": [1.0, 0.5, 0.25], "fem_q8_reduced": [1.0, 0.5, 0.25],
-                 "fem_q9p1": [1.0, 0.5, 0.25]},
+        "standard": {"sph": [2.0, 1.0, 0.5], "fem_q9p1": [4.0, 2.0, 1.0], "fem_q8": [4.0, 2.0, 1.0],
+                     "fem_adaptive": [2.0]},
+        "full": {"sph": [1.0, 0.5, 0.25], "fem_adaptive": [1.0], "fem_q8": [1.0, 0.5, 0.25],
+                 "fem_q8_reduced": [1.0, 0.5, 0.25], "fem_q9p1": [1.0, 0.5, 0.25]},
     },
     # Kinematic (upper) bounds only (kind "upper_bound"): the exact FOS lies at or below `hi`, no
     # lower bound read. phi = 0: hi = (gamma H / c of the bound) / (the scene's gamma H / c); phi > 0:
     # the FOS is not proportional to c, so the scene's c is the bound's (gamma H / c equal to it)
     # and hi = 1. Judged one-sided: the finest FOS at most `finest` above hi, and the GCI band
     # reaching down to hi. The LEM is checked against hi itself (no "lem_check" key).
-    # psi = phi: the FEM's default element is Q8 with reduced integration (the scene's); Q9/P1,
-    # the default of the non-dilatant cases, is reported beside it (it locks: +3.7 % at h 0.25).
+    # psi = phi: the FEM's default element is Q8 with reduced integration (the scene reader's for a
+    # dilatant scene; adaptive from h 1 as the scene ships it); its uniform ladder and Q9/P1's, the
+    # element of the non-dilatant cases, are reported beside it (Q9/P1 locks: +3.7 % at h 0.25).
     "associated_vertical_cut_phi30": {
         "scene": "associated_vertical_cut_phi30.toml", "height": 10.0, "kind": "upper_bound",
         "upper": "associated_vertical_cut_phi30_log_spiral", "upper_is": "gamma_h_over_c",
-        "fem_default": "fem_q8_reduced",
+        "fem_default": "fem_adaptive",
         # quick bound: the default element at h 2 lies 14.1 % above hi (2026-12-25); Q9/P1, the
         # element this case had before, 22.4 %: the bound 18 % catches a fall back to it.
         "quick": {"fem_q8_reduced": ([2.0], 0.18)},
-        "standard": {"sph": [2.0, 1.0, 0.5], "fem_q8_reduced": [4.0, 2.0, 1.0], "fem_q9p1": [4.0, 2.0, 1.0]},
-        "full": {"sph": [1.0, 0.5, 0.25], "fem_q8_reduced": [1.0, 0.5, 0.25], "fem_q9p1": [1.0, 0.5, 0.25]},
+        "standard": {"sph": [2.0, 1.0, 0.5], "fem_q8_reduced": [4.0, 2.0, 1.0], "fem_q9p1": [4.0, 2.0, 1.0],
+                     "fem_adaptive": [2.0]},
+        "full": {"sph": [1.0, 0.5, 0.25], "fem_adaptive": [1.0], "fem_q8_reduced": [1.0, 0.5, 0.25],
+                 "fem_q9p1": [1.0, 0.5, 0.25]},
     },
     "taylor_undrained_slope_60": {
         "scene": "taylor_undrained_slope_60.toml", "height": 10.0, "kind": "upper_bound",
         "upper": "taylor_undrained_slope_60_stability_number", "upper_is": "c_over_gamma_h",
-        "quick": {},
-        "standard": {"sph": [2.0, 1.0, 0.5], "fem_q9p1": [4.0, 2.0, 1.0]},
-        "full": {"sph": [1.0, 0.5, 0.25], "fem_q9p1": [1.0, 0.5, 0.25]},
+        "fem_default": "fem_adaptive",
+        # quick: the scene's adaptive FEM from h 2, one cycle (the path the scenes ship, in 8 s):
+        # 1.2719, 1.75 % above the bound (2026-12-25); the structured mesh it refines gives
+        # 1.3031 (+4.25 %), so the bound 3 % catches a refinement that does nothing and leaves
+        # four bisection half-widths for changes that do not regress.
+        "quick": {"fem_adaptive": ([2.0], 0.03)},
+        "standard": {"sph": [2.0, 1.0, 0.5], "fem_q9p1": [4.0, 2.0, 1.0], "fem_adaptive": [2.0]},
+        "full": {"sph": [1.0, 0.5, 0.25], "fem_adaptive": [1.0], "fem_q9p1": [1.0, 0.5, 0.25]},
     },
     # Griffiths & Lane (1999) Example 4 with cu2/cu1 = 1: a published FE value (1.448), not exact;
     # Bishop's circle search is for phi = 0 a kinematic bound (rigid rotation on a circle), so the
@@ -215,16 +238,47 @@ def write_record(dirname, case, metric, value, kind, lower, upper, reference, re
     return passed(value, kind, lower, upper)
 
 
+def adaptive_runs(j, h0, lo, hi, n):
+    """The last n cycles of an adaptive search (fos.json details.refinement.cycles) as the runs of a
+    study: each cycle's FOS and bracket at the effective spacing h0 sqrt(N0 / N) of its N cells (N0 those of
+    the structured mesh of h0; Celik et al.'s representative cell size (A / N)^(1/2)), and its own wall
+    time (the search's first cycles are charged to none)."""
+    cycles = j["details"]["refinement"]["cycles"]
+    n0 = cycles[0]["cells"]
+    return [{"spacing": h0 * math.sqrt(n0 / c["cells"]), "cycle": c["cycle"], "cells": c["cells"], "fos": c["fos"],
+             "bracket": c["bracket"], "srf_runs": c["srf_runs"], "wall_time_s": c["wall_time_s"],
+             "error": error_from(c["fos"], lo, hi)} for c in cycles[-n:]]
+
+
 def run_study(a, name, case, config, spacings, lo, hi, regression_bound):
     program, key, extra = CONFIGS[config]
     scene = os.path.join(SRC, "verification", "scenes", case["scene"])
     work = os.path.join(a.out, "work", f"{name}_{config}")
     os.makedirs(work, exist_ok=True)
     runs = []
-    ladder = len(spacings) > 1 and not a.spacing
+    adaptive = config == "fem_adaptive"
+    # an adaptive search is a ladder of its own (its last three cycles) but in the quick level,
+    # where it runs one cycle as a regression check
+    ladder = (len(spacings) > 1 or (adaptive and a.level != "quick")) and not a.spacing
     if ladder:
         extra = extra + [f"strength_reduction.tolerance = {LADDER_TOLERANCE}"]
-    for v in spacings:
+    if adaptive:
+        extra = extra + [f"fem.refinement_cycles = {ADAPTIVE_CYCLES if ladder else 1}"]
+        t0 = time.monotonic()
+        j = run_fos(a.build, program, scene, key, spacings[0], extra, work)
+        if j is None or not j.get("bracketed"):
+            return {"config": config, "solver": program, "spacings": spacings, "runs": runs,
+                    "verdict": "FAIL", "why": f"the adaptive search from {key} = {spacings[0]} did not bracket"}
+        h0 = spacings[0]
+        runs = adaptive_runs(j, h0, lo, hi, 3 if ladder else 1)
+        spacings = [r["spacing"] for r in runs]
+        for r in runs:
+            print(f"exact_fos: {name} {config} cycle {r['cycle']} ({r['cells']} cells, effective h {r['spacing']:.3f}): "
+                  f"FOS {r['fos']:.4f} ({100 * r['error']:+.2f} % from {known_text(lo, hi)}), {r['wall_time_s']:.1f} s",
+                  flush=True)
+        print(f"exact_fos: {name} {config}: {j['wall_time_s']:.1f} s in all ({time.monotonic() - t0:.1f} s here)",
+              flush=True)
+    for v in ([] if adaptive else spacings):
         t0 = time.monotonic()
         j = run_fos(a.build, program, scene, key, v, extra, work)
         if j is None or not j.get("bracketed"):
@@ -235,9 +289,12 @@ def run_study(a, name, case, config, spacings, lo, hi, regression_bound):
         print(f"exact_fos: {name} {config} {key} = {v}: FOS {j['fos']:.4f} ({100 * runs[-1]['error']:+.2f} % "
               f"from {known_text(lo, hi)}), {j['wall_time_s']:.1f} s ({time.monotonic() - t0:.1f} s here)", flush=True)
     st = {"config": config, "solver": program, "parameter": key, "spacings": spacings, "runs": runs,
-          "wall_time_s": sum(r["wall_time_s"] for r in runs)}
+          "wall_time_s": j["wall_time_s"] if adaptive else sum(r["wall_time_s"] for r in runs)}
     finest = min(runs, key=lambda r: r["spacing"])
     res = f"{key.split('.')[-1]} = {finest['spacing']:g} m"
+    if adaptive:
+        st["adaptive_from"] = h0
+        res = f"adaptive, cycle {finest['cycle']}: {finest['cells']} cells (effective h {finest['spacing']:.3g} m)"
     ref = (f"kinematic bound: FOS at most {hi:.5f} (no lower bound read)" if lo is None else
            f"exact: FOS in [{lo:.5f}, {hi:.5f}] (limit-analysis bounds)")
     if len(runs) == 1 and regression_bound is None:
@@ -278,7 +335,10 @@ def run_study(a, name, case, config, spacings, lo, hi, regression_bound):
         st["verdict"] = "not judged (coarse)"
         return st
     if not judged(case, config):
-        st["verdict"] = "reported (not a default)"
+        # by the same criteria, so that a uniform ladder's shortfall stays visible
+        st["verdict"] = (f"reported (not a default; band {'holds' if st['band_contains_exact'] else 'misses'} the known "
+                         f"value, finest {'within' if st['finest_within'] else 'outside'} "
+                         f"{100 * FINEST[program]:g} %)")
         return st
     if lo is None:
         ok1 = write_record(a.records, f"exact_fos_{name}_{config}", "band_reaches_bound",
@@ -365,7 +425,8 @@ def main():
                 extra = (f"; order {g.get('observed_order') if g.get('observed_order') is None else round(g['observed_order'], 2)}"
                          f", band {'-' if not band else f'[{band[0]:.4f}, {band[1]:.4f}]'}"
                          f", contains exact: {st['band_contains_exact']}")
-            print(f"  {st['config']:15s} {st.get('parameter', '')} {st['spacings']}: FOS {fos} (error % {err}){extra}"
+            sp = ", ".join(f"{v:.3g}" for v in st['spacings'])
+            print(f"  {st['config']:15s} {st.get('parameter', '')} [{sp}]: FOS {fos} (error % {err}){extra}"
                   f" -> {st['verdict']}")
     print(f"exact_fos: {os.path.join(a.out, 'exact_fos.json')} ({doc['wall_time_s']:.0f} s)")
     return 1 if failed else 0
