@@ -77,7 +77,8 @@ def fig_accuracy_cost(ctx):
                 if not pts:
                     continue
                 mk, col = X.STYLE.get(st["config"], ("x-", "k"))
-                w = [r["wall_time_s"] for r in pts]
+                # an adaptive study's cycle: the search up to it (its wall_time_s is the cycle's alone)
+                w = [r.get("search_wall_time_s", r["wall_time_s"]) for r in pts]
                 e = [max(abs(r["fos"] - mid) / mid, 1e-5) for r in pts]
                 ax.plot(w, e, mk, color=col, label=f"{X.CONFIG_NAMES.get(st['config'], st['config'])}, "
                                                    f"{X.NAMES.get(key, key)}")
@@ -85,12 +86,13 @@ def fig_accuracy_cost(ctx):
                 # similar cost and error do not write over each other.
                 sph = st["solver"] == "sph"
                 for r, wi, ei in zip(pts, w, e):
-                    ax.annotate(f"{'dx' if sph else 'h'} {r['spacing']:g}", (wi, ei), textcoords="offset points",
+                    ax.annotate(f"{r['cells']} cells" if "cells" in r else f"{'dx' if sph else 'h'} {r['spacing']:g}",
+                                (wi, ei), textcoords="offset points",
                                 xytext=(-6, 6) if sph else (6, -10), ha="right" if sph else "left", fontsize=7,
                                 color=col)
                 cap.append(f"{esc(X.NAMES.get(key, key))}, {esc(X.CONFIG_NAMES.get(st['config'], st['config']))}: "
-                           f"error {100 * e[0]:.1f} % ({'dx' if sph else 'h'} = {pts[0]['spacing']:g} m) to "
-                           f"{100 * e[-1]:.1f} % ({'dx' if sph else 'h'} = {pts[-1]['spacing']:g} m).")
+                           f"error {100 * e[0]:.1f} % ({'dx' if sph else 'h'} = {pts[0]['spacing']:.3g} m) to "
+                           f"{100 * e[-1]:.1f} % ({'dx' if sph else 'h'} = {pts[-1]['spacing']:.3g} m).")
             ref(ax.axhline((hi - lo) / (2 * mid), color="k", ls=":", lw=1,
                            label="half-width of the exact interval" if k == 0 else None))
         ax.set_xscale("log")

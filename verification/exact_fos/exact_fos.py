@@ -242,12 +242,15 @@ def adaptive_runs(j, h0, lo, hi, n):
     """The last n cycles of an adaptive search (fos.json details.refinement.cycles) as the runs of a
     study: each cycle's FOS and bracket at the effective spacing h0 sqrt(N0 / N) of its N cells (N0 those of
     the structured mesh of h0; Celik et al.'s representative cell size (A / N)^(1/2)), and its own wall
-    time (the search's first cycles are charged to none)."""
+    time and that of the search up to it, cycle 0 included (search_wall_time_s: what a search that
+    stopped there costs)."""
     cycles = j["details"]["refinement"]["cycles"]
     n0 = cycles[0]["cells"]
+    upto = [sum(c["wall_time_s"] for c in cycles[:k + 1]) for k in range(len(cycles))]
     return [{"spacing": h0 * math.sqrt(n0 / c["cells"]), "cycle": c["cycle"], "cells": c["cells"], "fos": c["fos"],
              "bracket": c["bracket"], "srf_runs": c["srf_runs"], "wall_time_s": c["wall_time_s"],
-             "error": error_from(c["fos"], lo, hi)} for c in cycles[-n:]]
+             "search_wall_time_s": t, "error": error_from(c["fos"], lo, hi)}
+            for c, t in list(zip(cycles, upto))[-n:]]
 
 
 def run_study(a, name, case, config, spacings, lo, hi, regression_bound):
