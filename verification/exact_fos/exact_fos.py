@@ -150,7 +150,9 @@ CASES = {
         "scene": "griffiths_lane_ex4_undrained.toml", "kind": "published",
         "published": "griffiths_lane_ex4_fe_fos", "lem_check": "griffiths_lane_ex4_taylor_fos",
         "quick": {},
-        "standard": {"sph": [2.0, 1.0, 0.5], "fem_q9p1": [4.0, 2.0, 1.0]},
+        # SPH at dx 2 (five rows over H) fails at every SRF of the plan, the FOS below its minimum
+        # 1 (2026-12-25): the standard triple starts at dx 1.25, which divides the 75 m x 20 m box
+        "standard": {"sph": [1.25, 1.0, 0.5], "fem_q9p1": [4.0, 2.0, 1.0]},
         "full": {"sph": [1.0, 0.5, 0.25], "fem_q9p1": [2.0, 1.0, 0.5]},
     },
 }
