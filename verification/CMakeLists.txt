@@ -210,12 +210,14 @@ set_tests_properties(validation_full PROPERTIES LABELS "full;validation" TIMEOUT
 # Solution verification against known factors of safety (verification/exact_fos/exact_fos.py,
 # docs/verification.md, Exact factors of safety): the Tresca vertical cut, whose FOS the
 # limit-analysis bounds confine to [1.51008, 1.51104], and two cases with a kinematic bound only
-# (an associated phi = 30 vertical cut, an undrained 60 deg slope). quick: SPH at dx 1 and the FEM
-# (Q9/P1, the default element) at h 1 on the Tresca cut, each against a stated regression bound on
-# its error (about 50 s on 2 cores); full: the three-spacing ladders (tolerance 0.0025) of SPH and
-# of the FEM's Q9/P1, each passing when its GCI band contains the exact interval (reaches down to
-# the bound) and its finest FOS lies within 2 % (SPH) or 1 % (FEM) of it (at most that above the
-# bound); the Q8 ladders reported. About 70 minutes of one core (measured 2026-12-24).
+# (an associated phi = 30 vertical cut, an undrained 60 deg slope). quick: SPH at dx 1 and the FEM's
+# Q9/P1 at h 1 on the Tresca cut, the phi = 30 cut's Q8 reduced at h 2, the 60 deg slope's adaptive
+# FEM one cycle from h 2, each against a stated regression bound on its error; full: the
+# three-spacing SPH ladders and the FEM's adaptive searches as the scenes ship them (three cycles
+# from h 1; tolerance 0.0025), each passing when its GCI band contains the exact interval (reaches
+# down to the bound) and its finest FOS lies within 2 % (SPH) or 1 % (FEM) of it (at most that
+# above the bound); the uniform FEM ladders reported. About 90 minutes of one core (the ladders
+# of 2026-12-24 and the adaptive searches of 2026-12-25).
 if(SLOPE_BUILD_FEM)
   add_test(NAME exact_fos_quick
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/exact_fos/exact_fos.py --build ${CMAKE_BINARY_DIR}

@@ -19,7 +19,8 @@ reported, never judged. For each solver configuration the level gives spacings:
   by a few per cent fails).
 - --spacing V: that one spacing for every configuration, reported and not judged (the report
   fixture, run_comparison.sh --level quick).
-- standard, full: three spacings, refinement ratio 2; the grid convergence index
+- standard, full: three spacings, refinement ratio 2 (an adaptive search: its last three cycles,
+  at the effective spacings of their cell counts); the grid convergence index
   (verification/convergence/gci.py) gives the observed order, the estimate and its band. A
   study passes when the band contains the exact interval and the finest FOS lies within
   `finest` (1 % for the FEM reference, 2 % for SPH) of it. Only the defaults as the scenes ship
@@ -275,6 +276,15 @@ def run_study(a, name, case, config, spacings, lo, hi, regression_bound):
             return {"config": config, "solver": program, "spacings": spacings, "runs": runs,
                     "verdict": "FAIL", "why": f"the adaptive search from {key} = {spacings[0]} did not bracket"}
         h0 = spacings[0]
+        cycles = j["details"]["refinement"]["cycles"]
+        want = 1 + (ADAPTIVE_CYCLES if ladder else 1)
+        cells = [c["cells"] for c in cycles]
+        if len(cycles) != want or any(b <= a for a, b in zip(cells, cells[1:])):
+            # a search that stopped refining (fem.max_cells, no cell flagged) or a cycle that did not
+            # grow the mesh has no study of three distinct meshes
+            return {"config": config, "solver": program, "spacings": spacings, "runs": runs, "verdict": "FAIL",
+                    "why": f"the adaptive search from {key} = {h0} ran {len(cycles)} cycles on {cells} cells, "
+                           f"not {want} on growing meshes"}
         runs = adaptive_runs(j, h0, lo, hi, 3 if ladder else 1)
         spacings = [r["spacing"] for r in runs]
         for r in runs:
@@ -295,7 +305,7 @@ def run_study(a, name, case, config, spacings, lo, hi, regression_bound):
               f"from {known_text(lo, hi)}), {j['wall_time_s']:.1f} s ({time.monotonic() - t0:.1f} s here)", flush=True)
     st = {"config": config, "solver": program, "parameter": key, "spacings": spacings, "runs": runs,
           "wall_time_s": j["wall_time_s"] if adaptive else sum(r["wall_time_s"] for r in runs)}
-    finest = min(runs, key=lambda r: r["spacing"])
+    finest = runs[-1] if adaptive else min(runs, key=lambda r: r["spacing"])  # adaptive: the last cycle
     res = f"{key.split('.')[-1]} = {finest['spacing']:g} m"
     if adaptive:
         st["adaptive_from"] = h0
@@ -368,7 +378,7 @@ def main():
     ap.add_argument("--level", choices=["quick", "standard", "full"], required=True)
     ap.add_argument("--records")
     ap.add_argument("--case", action="append")
-    ap.add_argument("--solver", action="append", help="configurations to run (default: the level's)")
+    ap.add_argument("--solver", action="append", help="configurations to run, of " + ", ".join(CONFIGS) + " (default: the level's)")
     ap.add_argument("--spacing", type=float,
                     help="one spacing for every configuration instead of the level's, reported and not judged "
                          "(the report fixture)")
