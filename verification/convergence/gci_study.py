@@ -35,7 +35,7 @@ from gci import gci  # noqa: E402
 
 
 def program_digest(exe):
-    """SHA-256 of a program's file: a rebuilt program (a changed default) is a different one."""
+    """SHA-256 of a file: a rebuilt program (a changed default) or an edited scene is a different one."""
     h = hashlib.sha256()
     with open(exe, "rb") as f:
         for block in iter(lambda: f.read(1 << 20), b""):
@@ -45,8 +45,8 @@ def program_digest(exe):
 
 def run_fos(build, solver, scene, key, value, extra, work, options=(), tag="", unbracketed_ok=False):
     # A finished run is reused only when it was made with the same arguments by the same program
-    # (both recorded beside its fos.json): a study whose settings changed (a tolerance, an
-    # option) or whose program was rebuilt runs afresh.
+    # on the same scene file (all three recorded beside its fos.json): a study whose settings
+    # changed (a tolerance, an option, a key of the scene) or whose program was rebuilt runs afresh.
     # unbracketed_ok: a search that ends without a bracket (exit 3, fos.json written) is a result.
     out = os.path.join(work, f"{solver}_{value}{tag}")
     path = os.path.join(out, "fos.json")
@@ -54,7 +54,7 @@ def run_fos(build, solver, scene, key, value, extra, work, options=(), tag="", u
     args = ["fos", scene, "--out", out, "--set", f"{key} = {value}"] + \
            [a for e in extra for a in ("--set", e)] + list(options) + (["--quiet"] if solver == "sph" else ["--threads", "1"])
     exe = os.path.join(build, "bin", f"slope-{solver}")
-    made_by = {"args": args, "program": program_digest(exe)}
+    made_by = {"args": args, "program": program_digest(exe), "scene": program_digest(scene)}
     record = os.path.join(work, f"{solver}_{value}{tag}.args.json")
     reusable = False
     if os.path.isfile(path) and os.path.isfile(record):
