@@ -233,7 +233,9 @@ def finest_triple_gci(runs):
     done = sorted((r for r in runs if r.bracketed), key=lambda r: r.size)[:3]
     if len(done) < 3:
         return None
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "verification", "convergence"))
+    convergence = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "verification", "convergence")
+    if convergence not in sys.path:
+        sys.path.insert(0, convergence)
     from gci import gci
     return done, gci([r.size for r in done], [r.fos for r in done],
                      u=[0.5 * (r.bracket[1] - r.bracket[0]) for r in done])
