@@ -113,7 +113,8 @@ void SphSolver::setup() {
     ymax = std::max(ymax, p_.y[i]);
   }
   const double support = 2.0 * h_;
-  const double margin = scene_.sph.ghost_range * h_ + kDummyLayers * dx_ + 2.0 * support;
+  const int layers = dummy_layers(scene_.sph.h_over_dx);
+  const double margin = scene_.sph.ghost_range * h_ + layers * dx_ + 2.0 * support;
   // The sort's cells are the Verlet list's bins (side (support + skin) / 2), so that the
   // candidates of a row lie in a few contiguous runs of memory.
   const double skin = kSkinOverSupport * support;
@@ -123,8 +124,8 @@ void SphSolver::setup() {
   params_.wall_repulsion = !dummies_->treated();
   params_.repulsion_D = dummies_->repulsion_strength();
   params_.repulsion_r0 = dummies_->repulsion_range();
-  ghosts_.emplace(scene_, scene_.sph.ghost_range * h_, kDummyLayers * dx_ + support);
-  contact_.emplace(scene_, dx_, kDummyLayers);
+  ghosts_.emplace(scene_, scene_.sph.ghost_range * h_, layers * dx_ + support);
+  contact_.emplace(scene_, dx_, layers);
   verlet_.emplace(xmin - margin, xmax + margin, ymin - margin,
                   ymax + margin + 0.5 * scene_.height(), support, skin);
   if (scene_.sph.crack_faces == slope::CrackFaceModel::cut)

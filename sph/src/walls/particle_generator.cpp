@@ -44,7 +44,12 @@ size_t generate_real_particles(const slope::Scene& scene, double dx, Particles& 
   return n;
 }
 
+int dummy_layers(double h_over_dx) {
+  return std::max(kDummyLayers, static_cast<int>(std::ceil(2.0 * h_over_dx - 1e-9)));
+}
+
 size_t generate_dummy_particles(const slope::Scene& scene, double dx, Particles& p) {
+  const int layers = dummy_layers(scene.sph.h_over_dx);
   std::vector<std::array<double, 2>> placed;
   size_t n = 0;
   for (size_t w = 0; w < scene.walls.size(); ++w) {
@@ -59,7 +64,7 @@ size_t generate_dummy_particles(const slope::Scene& scene, double dx, Particles&
       for (size_t o = 0; o < scene.walls.size(); ++o) {
         if (o == w || scene.walls[o].type != slope::WallType::fixed) continue;
         for (const auto& q : {scene.walls[o].a, scene.walls[o].b})
-          if (std::hypot(q[0] - end[0], q[1] - end[1]) < 1e-9 * len) return kDummyLayers * dx;
+          if (std::hypot(q[0] - end[0], q[1] - end[1]) < 1e-9 * len) return layers * dx;
       }
       return 0.0;
     };
@@ -68,7 +73,7 @@ size_t generate_dummy_particles(const slope::Scene& scene, double dx, Particles&
     const int k0 = static_cast<int>(std::floor(s0 / dx + 1e-9));
     const int k1 = static_cast<int>(std::ceil(s1 / dx - 1e-9));
     for (int k = k0; k < k1; ++k)
-      for (int l = 0; l < kDummyLayers; ++l) {
+      for (int l = 0; l < layers; ++l) {
         const double s = (k + 0.5) * dx, d = (l + 0.5) * dx;
         const double px = wall.a[0] + s * tx + d * nx, py = wall.a[1] + s * ty + d * ny;
         bool duplicate = false;

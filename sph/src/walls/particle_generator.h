@@ -13,6 +13,11 @@ namespace sph {
 
 constexpr int kDummyLayers = 3;  // section 3.1: three layers of dummy particles on fixed walls
 
+// The layers of dummy particles behind a fixed wall: the paper's three, or as many as the
+// kernel's support 2h spans where it reaches further (h / dx > 1.5), so that a particle on the
+// wall sees a full support of wall particles.
+int dummy_layers(double h_over_dx);
+
 // The lattice's cover of the domain's bounding box L_x x L_y: n_x dx x n_y dx with
 // n = round(L / dx). Where dx does not divide L the material the particles carry differs from
 // the scene's (the 2 m slope at dx 0.0566 m is 1.981 m high, at 0.0283 m 2.009 m), which
@@ -28,7 +33,7 @@ LatticeCover lattice_cover(const slope::Scene& scene, double dx);
 
 // Adds the real particles; returns how many.
 size_t generate_real_particles(const slope::Scene& scene, double dx, Particles& p);
-// Adds kDummyLayers layers of dummy particles behind every fixed wall (and its run-out
+// Adds dummy_layers(h / dx) layers of dummy particles behind every fixed wall (and its run-out
 // extensions), each carrying its wall's outward normal; returns how many.
 size_t generate_dummy_particles(const slope::Scene& scene, double dx, Particles& p);
 

@@ -14,7 +14,7 @@
 //   v_i -= min(v_i . n, 0) n            and its velocity into the wall removed
 // (a perfectly inelastic normal contact; the tangential velocity is the material's, whose
 // friction at a no-slip wall comes from the dummies' stress). d_c = kContactDistance dx.
-// depth = (kDummyLayers + 1) dx: a particle deeper than the dummy layers has already left the
+// depth = (dummy_layers + 1) dx: a particle deeper than the dummy layers has already left the
 // material and is not pulled back (it is reported as having left the domain).
 // The contact distance lies well inside the first lattice row (dx / 2) so that it never acts
 // on material at rest (the gravity column, a settled slope: no contact, bit for bit the step

@@ -160,6 +160,28 @@ TEST(ParticleGenerator, DummyLayersBehindAFixedWall) {
   EXPECT_EQ(cells.size(), 300u);
 }
 
+// The layer count follows the kernel's support 2h where it reaches past the paper's three
+// layers: ceil(2 h / dx), at least 3. At h / dx = 1.2 (the default) and 1.5 (support 3 dx
+// exactly) three layers; 1.7 four (support 3.4 dx); 2.4 five (4.8 dx). The gravity column's
+// base at h / dx = 2 has 100 columns x 4 layers, its deepest row at -(3 + 1/2) dx.
+TEST(ParticleGenerator, DummyLayersCoverTheKernelSupport) {
+  EXPECT_EQ(sph::dummy_layers(1.2), 3);
+  EXPECT_EQ(sph::dummy_layers(1.5), 3);
+  EXPECT_EQ(sph::dummy_layers(1.7), 4);
+  EXPECT_EQ(sph::dummy_layers(2.0), 4);
+  EXPECT_EQ(sph::dummy_layers(2.4), 5);
+  slope::Scene scene = slope::read_scene(scenes("gravity_column.toml"));
+  scene.sph.h_over_dx = 2.0;
+  const double dx = scene.sph.dx;
+  sph::Particles p;
+  const size_t n = sph::generate_dummy_particles(scene, dx, p);
+  std::printf("gravity column base at h/dx 2: %zu dummies (expected 100 x 4 = 400)\n", n);
+  EXPECT_EQ(n, 400u);
+  double deepest = 0.0;
+  for (size_t i = 0; i < p.size(); ++i) deepest = std::min(deepest, p.y[i]);
+  EXPECT_NEAR(deepest, -3.5 * dx, 1e-12);
+}
+
 // Two fixed walls meeting at the corner (0,0) of the unit square, dx = 0.1: each is extended by
 // 3 dx beyond the shared corner. Base (0,0)->(1,0): columns k = -3..9, 13 x 3 = 39 dummies;
 // left (0,1)->(0,0) (counter-clockwise): 13 x 3 = 39, of which its 3 x 3 beyond the corner
