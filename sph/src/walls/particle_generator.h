@@ -13,9 +13,9 @@ namespace sph {
 
 constexpr int kDummyLayers = 3;  // section 3.1: three layers of dummy particles on fixed walls
 
-// The layers of dummy particles behind a fixed wall: the paper's three, or as many as the
-// kernel's support 2h spans where it reaches further (h / dx > 1.5), so that a particle on the
-// wall sees a full support of wall particles.
+// The layers of dummy particles behind a fixed wall: the paper's three, or ceil(2 h / dx) where
+// the kernel's support 2h is deeper than three layers (h / dx > 1.5), so that the band of
+// dummies is at least as deep as the support.
 int dummy_layers(double h_over_dx);
 
 // The lattice's cover of the domain's bounding box L_x x L_y: n_x dx x n_y dx with

@@ -1,6 +1,7 @@
 // Initial particle layout (particle_generator.h): real particles on the lattice of cell centres
 // inside the material, pre-cracks cut out as open slots, every particle of mass rho dx^2, and
-// kDummyLayers layers of dummy particles behind each fixed wall, corners filled once, run-out
+// dummy_layers(h / dx) layers of dummy particles behind each fixed wall (three at the default
+// h / dx), corners filled once, run-out
 // extensions included. Expected counts and positions are worked out by hand in the comments.
 #include "particle_generator.h"
 #include "scene.h"
@@ -214,6 +215,28 @@ TEST(ParticleGenerator, DummyCornerOfTwoFixedWallsIsFilledOnce) {
   std::printf("corner of two fixed walls at dx = 0.1: %zu dummies (expected 69: base %zu of 39, "
               "left %zu of 30), distinct positions %zu\n", n, base, left, got.size());
   EXPECT_EQ(n, 69u);
+  EXPECT_EQ(got, expected);
+}
+
+// The same corner at h / dx = 2: four layers, each wall extended by 4 dx beyond the corner.
+// Base: columns k = -4..9, 14 x 4 = 56; left: 14 x 4 = 56, of which the 4 x 4 beyond the
+// corner coincide with the base's: 40; 96 in all, the corner square 4 x 4.
+TEST(ParticleGenerator, DummyCornerFollowsTheLayerCount) {
+  slope::Scene scene = hand_scene({{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}}, 2000.0);
+  scene.walls = {fixed_wall({0.0, 0.0}, {1.0, 0.0}), fixed_wall({0.0, 1.0}, {0.0, 0.0})};
+  scene.sph.h_over_dx = 2.0;
+  const double dx = 0.1;
+  sph::Particles p;
+  const size_t n = sph::generate_dummy_particles(scene, dx, p);
+  std::set<std::pair<long, long>> expected, got;
+  for (long k = -4; k < 10; ++k)
+    for (long l = 0; l < 4; ++l) expected.insert({k, -1 - l});
+  for (long k = 0; k < 10; ++k)
+    for (long l = 0; l < 4; ++l) expected.insert({-1 - l, k});
+  for (size_t i = 0; i < p.size(); ++i) got.insert({lattice_index(p.x[i], dx), lattice_index(p.y[i], dx)});
+  std::printf("corner of two fixed walls at h/dx 2: %zu dummies (expected 96), distinct positions %zu\n", n,
+              got.size());
+  EXPECT_EQ(n, 96u);
   EXPECT_EQ(got, expected);
 }
 
