@@ -51,7 +51,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SRC = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(SRC, "verification", "convergence"))
 from gci import gci  # noqa: E402
-from gci_study import program_digest, run_fos  # noqa: E402
+from gci_study import file_digest, run_fos  # noqa: E402
 sys.path.insert(0, os.path.join(SRC, "reports"))
 from write_records import write  # noqa: E402
 sys.path.insert(0, os.path.join(SRC, "verification", "exact_fos"))
@@ -245,7 +245,7 @@ def main():
     pub = published(a.build)
     t_all = time.monotonic()
     doc = {"schema": SCHEMA, "level": a.level, "commit": commit(),
-           "programs": {s: program_digest(os.path.join(a.build, "bin", f"slope-{s}"))[:12] for s in SOLVERS},
+           "programs": {s: file_digest(os.path.join(a.build, "bin", f"slope-{s}"))[:12] for s in SOLVERS},
            "date": datetime.date.today().isoformat(), "spacings": LEVELS[a.level], "cases": []}
     hard = []  # what makes the exit status 1
     solvers = a.solver or list(SOLVERS)

@@ -34,7 +34,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from gci import gci  # noqa: E402
 
 
-def program_digest(exe):
+def file_digest(exe):
     """SHA-256 of a file: a rebuilt program (a changed default) or an edited scene is a different one."""
     h = hashlib.sha256()
     with open(exe, "rb") as f:
@@ -54,7 +54,7 @@ def run_fos(build, solver, scene, key, value, extra, work, options=(), tag="", u
     args = ["fos", scene, "--out", out, "--set", f"{key} = {value}"] + \
            [a for e in extra for a in ("--set", e)] + list(options) + (["--quiet"] if solver == "sph" else ["--threads", "1"])
     exe = os.path.join(build, "bin", f"slope-{solver}")
-    made_by = {"args": args, "program": program_digest(exe), "scene": program_digest(scene)}
+    made_by = {"args": args, "program": file_digest(exe), "scene": file_digest(scene)}
     record = os.path.join(work, f"{solver}_{value}{tag}.args.json")
     reusable = False
     if os.path.isfile(path) and os.path.isfile(record):

@@ -262,6 +262,10 @@ def run_study(a, name, case, config, spacings, lo, hi, regression_bound):
     work = os.path.join(a.out, "work", f"{name}_{config}")
     os.makedirs(work, exist_ok=True)
     runs = []
+
+    def failed(why):
+        return {"config": config, "solver": program, "spacings": spacings, "runs": runs, "verdict": "FAIL",
+                "why": why}
     adaptive = config == "fem_adaptive"
     # an adaptive search is a ladder of its own (its last three cycles) but in the quick level,
     # where it runs one cycle as a regression check
@@ -273,8 +277,7 @@ def run_study(a, name, case, config, spacings, lo, hi, regression_bound):
         t0 = time.monotonic()
         j = run_fos(a.build, program, scene, key, spacings[0], extra, work)
         if j is None or not j.get("bracketed"):
-            return {"config": config, "solver": program, "spacings": spacings, "runs": runs,
-                    "verdict": "FAIL", "why": f"the adaptive search from {key} = {spacings[0]} did not bracket"}
+            return failed(f"the adaptive search from {key} = {spacings[0]} did not bracket")
         h0 = spacings[0]
         cycles = j["details"]["refinement"]["cycles"]
         want = 1 + (ADAPTIVE_CYCLES if ladder else 1)
@@ -282,9 +285,8 @@ def run_study(a, name, case, config, spacings, lo, hi, regression_bound):
         if len(cycles) != want or any(b <= a for a, b in zip(cells, cells[1:])):
             # a search that stopped refining (fem.max_cells, no cell flagged) or a cycle that did not
             # grow the mesh has no study of three distinct meshes
-            return {"config": config, "solver": program, "spacings": spacings, "runs": runs, "verdict": "FAIL",
-                    "why": f"the adaptive search from {key} = {h0} ran {len(cycles)} cycles on {cells} cells, "
-                           f"not {want} on growing meshes"}
+            return failed(f"the adaptive search from {key} = {h0} ran {len(cycles)} cycles on {cells} cells, "
+                          f"not {want} on growing meshes")
         runs = adaptive_runs(j, h0, lo, hi, 3 if ladder else 1)
         spacings = [r["spacing"] for r in runs]
         for r in runs:
@@ -297,8 +299,7 @@ def run_study(a, name, case, config, spacings, lo, hi, regression_bound):
         t0 = time.monotonic()
         j = run_fos(a.build, program, scene, key, v, extra, work)
         if j is None or not j.get("bracketed"):
-            return {"config": config, "solver": program, "spacings": spacings, "runs": runs,
-                    "verdict": "FAIL", "why": f"the search at {key} = {v} did not bracket"}
+            return failed(f"the search at {key} = {v} did not bracket")
         runs.append({"spacing": float(v), "fos": j["fos"], "bracket": j["bracket"], "srf_runs": j["srf_runs"],
                      "wall_time_s": j["wall_time_s"], "error": error_from(j["fos"], lo, hi)})
         print(f"exact_fos: {name} {config} {key} = {v}: FOS {j['fos']:.4f} ({100 * runs[-1]['error']:+.2f} % "
