@@ -84,8 +84,9 @@ REPORT = [
 # (measured 2026-12-24 with the scene's tolerance 0.01): about 1.1 % above the exact interval,
 # SPH dx 0.5 (+1.13 %) and the FEM's Q9/P1 uniform h 0.5 (+1.13 %); about 0.7 %, SPH dx 0.25
 # (+0.72 %), the FEM adaptive from h 1 after two cycles (+0.67 %) and uniform h 0.25 (+0.72 %).
-# Both solvers run as `fos` does by default on the machine: slope-sph one SRF run per core,
-# slope-fem the look-ahead with one solve per core.
+# Both solvers run as `fos` does by default on the machine: slope-sph one SRF run per core (the
+# warm-started vertical cut one at a time on all of them), slope-fem the look-ahead with one
+# solve per core.
 Q9P1 = ['fem.quadratic = "lagrange"', 'fem.volumetric_strain = "cell_linear"']
 UNIFORM = ['fem.refinement = "uniform"']  # the scene ships adaptive refinement (three cycles)
 EXACT = [

@@ -128,6 +128,14 @@ add_test(NAME fos_resume_warm_start
                  ${SLOPE_SCENES}/griffiths_lane_ex1.toml ${CMAKE_CURRENT_BINARY_DIR}/fos_resume_warm_start
                  --set "sph.dx = 1.0" --warm-start)
 set_tests_properties(fos_resume_warm_start PROPERTIES LABELS "quick;cli" TIMEOUT 300)
+# A warm-started search (the Tresca vertical cut at dx = 1 m, tolerance 0.01) gives the same
+# fos.json with the default --parallel and with --parallel 1: its runs go one at a time
+# (docs/fos.md, Where the runs start). About 30 s.
+add_test(NAME fos_warm_cores
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/fos_warm_cores.py $<TARGET_FILE:slope-sph>
+                 ${SLOPE_SCENES}/tresca_vertical_cut.toml ${CMAKE_CURRENT_BINARY_DIR}/fos_warm_cores
+                 --set "sph.dx = 1.0")
+set_tests_properties(fos_warm_cores PROPERTIES LABELS "quick;cli" TIMEOUT 300)
 # `slope-sph fos --fields` writes each SRF run's final state (checked against the run's record)
 # and reports/plot_srf_run.py draws its mechanism (Griffiths & Lane at dx = 1 m, about 10 s).
 add_test(NAME fos_fields

@@ -173,7 +173,7 @@ struct SearchRound {
 // early stopping (simulated time not run up to t_max, the longest a run goes; wall estimated at
 // each run's own rate) and of the geostatic state reused by every run after the first.
 nlohmann::json search_details(const slope::srm::SearchResult& s, const SphSolver& geo, double geo_wall, double t_max,
-                              const RunLayout& layout) {
+                              const RunLayout& layout, int batch) {
   double sim_saved = 0.0, wall_saved = 0.0, run_wall = 0.0;
   for (const auto& r : s.runs) {
     const double ts = r.details["simulated_time"].get<double>(), w = r.wall_time_s;
@@ -185,7 +185,7 @@ nlohmann::json search_details(const slope::srm::SearchResult& s, const SphSolver
   }
   return {{"particles", geo.real_count()},
           {"geostatic", {{"simulated_time", geo.time()}, {"wall_time_s", geo_wall}}},
-          {"parallel_runs", layout.workers},
+          {"parallel_runs", batch},
           {"mpi_ranks", layout.ranks},
           {"savings",
            {{"early_stop_simulated_time_s", sim_saved},
@@ -216,7 +216,12 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   const std::unique_ptr<const FosVerdict> verdict =
       make_verdict(criterion_settings(opt, 4.0 * scene.height() / geo.sound_speed()));
   const bool warm_start = warm_starts(opt.start, scene.materials);
-  slope::srm::SolverInfo info = solver_info(scene, opt, geo, settings, *verdict, layout.workers, warm_start);
+  // SRF runs at a time. A warm run starts from the state of the largest stable run before it,
+  // and its verdict depends on that state (docs/fos.md, Where the runs start), so runs side by
+  // side would make the FOS depend on the number of cores: by default a warm search runs one
+  // at a time, on all of them (--parallel sets it).
+  const int batch = warm_start && opt.parallel_runs <= 0 ? 1 : layout.workers;
+  slope::srm::SolverInfo info = solver_info(scene, opt, geo, settings, *verdict, batch, warm_start);
   const nlohmann::json kept_settings = run_settings(scene, info);
   const std::vector<slope::srm::SrfRun> finished =
       opt.resume ? finished_runs(records, kept_settings, layout, quiet) : std::vector<slope::srm::SrfRun>();
@@ -236,9 +241,9 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
     }
   };
   const slope::srm::SearchResult s = slope::srm::search_factor_of_safety(
-      scene.strength_reduction, layout.workers, round, write_partial, opt.interpolate_search);
+      scene.strength_reduction, batch, round, write_partial, opt.interpolate_search);
 
-  info.details = search_details(s, geo, geo_wall, verdict->settings().t_max, layout);
+  info.details = search_details(s, geo, geo_wall, verdict->settings().t_max, layout, batch);
   const nlohmann::json j = slope::srm::fos_json(scene, info, s, seconds_since(t0));
   if (root && !opt.out_dir.empty()) slope::srm::write_json_atomically(opt.out_dir + "/fos.json", j);
   return j;
