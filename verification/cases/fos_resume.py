@@ -18,14 +18,11 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from fos_compare import differences, strip  # noqa: E402
+from fos_compare import case_arguments, differences, strip  # noqa: E402
 
 
 def main():
-    exe, scene, work = sys.argv[1:4]
-    extra = sys.argv[4:]
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    exe, scene, work, extra = case_arguments(sys.argv)
     ref, cut = os.path.join(work, "reference"), os.path.join(work, "resumed")
     base = [exe, "fos", scene, "--parallel", "2"] + extra
 

@@ -12,20 +12,16 @@ Usage: fos_warm_cores.py SLOPE_SPH SCENE WORK_DIR [--set KEY=VALUE ...]
 """
 import json
 import os
-import shutil
 import subprocess
 import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from fos_compare import differences, strip  # noqa: E402
+from fos_compare import case_arguments, differences, strip  # noqa: E402
 
 
 def main():
-    exe, scene, work = sys.argv[1:4]
-    extra = sys.argv[4:]
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    exe, scene, work, extra = case_arguments(sys.argv)
 
     def search(name, *flags):
         out = os.path.join(work, name)
