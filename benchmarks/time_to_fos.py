@@ -298,7 +298,7 @@ def main():
            "cases_set": "quick" if a.quick else "report" if a.report else "converged", "tolerance": a.tolerance,
            "cores": os.cpu_count(), "variants": a.variant,
            "note": "wall times of one invocation, solvers run back to back; slope-sph runs its SRF runs one "
-                   "per core, slope-fem as it runs by default",
+                   "per core (a warm-started scene one at a time), slope-fem as it runs by default",
            "cases": records, "ratio_sph_over_fem": ratios}
     tmp = os.path.join(a.out, "time_to_fos.json.tmp")
     with open(tmp, "w") as f:

@@ -88,7 +88,7 @@ int run_main(int argc, char** argv) {
   fos->add_option("scene", scene_path, "scene file (TOML)")->required();
   fos->add_option("--out", out_dir, "output directory (created)")->required();
   fos->add_option("--set", overrides, "override a scene key, e.g. --set sph.dx=0.08");
-  fos->add_option("--parallel", parallel, "SRF runs at a time (default: the number of cores; a warm-started search one at a time on all of them)");
+  fos->add_option("--parallel", parallel, "SRF runs at a time (default: the number of cores; a warm-started search one at a time)");
   // The stability criterion and its parameters (docs/fos.md), for sensitivity studies. A value
   // not given is the chosen criterion's own default (fos_analysis.h).
   double delta_fail = sph::FosOptions{}.delta_fail, settle_periods = 0.0;

@@ -26,6 +26,9 @@ range of the solutions), with Roache's Fs = 3 for a study outside the monotonic 
 and the fine solution f1 is the study's estimate ("estimate"; "extrapolated" stays None).
 e21 = 0 or e32 = 0 means two solutions agree to the digit, and no order can be observed (then
 q = P_MAX, Fs = 3).
+Equal differences (|e21| = |e32| to a relative 1e-9, s > 0: equal steps of a bisection grid,
+whose values differ in the last bits by round-off) are that boundary case, order 0, held at
+P_MIN with Fs = 3 as above, whichever way the round-off falls.
 s > 0 with differences that grow under refinement (|e21| > |e32| at a constant ratio: no
 f0 + C h^p with p > 0 fits) is divergence, "divergent": the outer absolute value of Celik's
 formula would turn ln|e32/e21| < 0 into a positive order and extrapolate a sequence that has
@@ -106,15 +109,20 @@ def gci(h, f, u=None, p_max=P_MAX):
     r21, r32 = h2 / h1, h3 / h2
     p, s = observed_order(f1, f2, f3, r21, r32)
     exact_pair = f1 == f2 or f2 == f3
+    # Equal steps (see the module's text): round-off must not make them divergent.
+    equal_steps = not exact_pair and s > 0 and math.isclose(abs(f2 - f1), abs(f3 - f2), rel_tol=1e-9)
+    if equal_steps:
+        p = max(p, 0.0)
     out = {"h": [h1, h2, h3], "f": [f1, f2, f3], "r21": r21, "r32": r32, "observed_order": p,
-           "convergence": "none" if exact_pair else ("oscillatory" if s < 0 else ("monotonic" if p > 0 else "divergent")),
+           "convergence": "none" if exact_pair else ("oscillatory" if s < 0 else
+                                                    ("monotonic" if p > 0 or equal_steps else "divergent")),
            "search_uncertainty": u1}
     if not exact_pair and s < 0:
         unc = FS_OSCILLATORY * 0.5 * (max(f1, f2, f3) - min(f1, f2, f3)) + u1
         out.update(order_used=None, fs=FS_OSCILLATORY, extrapolated=None, gci_fine=None, estimate=f1,
                    uncertainty_basis="oscillation range", uncertainty=unc, band=[f1 - unc, f1 + unc])
         return out
-    if (not exact_pair and p <= 0) or (exact_pair and f1 != f2 and f2 == f3):
+    if (not exact_pair and p <= 0 and not equal_steps) or (exact_pair and f1 != f2 and f2 == f3):
         out.update(order_used=None, fs=None, extrapolated=None, gci_fine=None, estimate=None, uncertainty=None,
                    band=None)
         return out

@@ -79,6 +79,17 @@ eq = gci((0.25, 0.5, 1.0), [1.521875, 1.528125, 1.534375], u=(0.003125,) * 3)
 print(f"equal differences: order {eq['observed_order']:.3g}, order used {eq['order_used']}, band {eq['band']}")
 check("equal differences: order held at 0.5", eq["order_used"], 0.5, 0)
 check("equal differences: uncertainty by hand", eq["uncertainty"], 0.048392, 1e-6)
+# The same with the Tresca cut's SPH ladder of 2026-12-25 (dx 0.25, 0.5, 1: 1.51953125,
+# 1.52578125, 1.53203125, four bisection steps of 0.0015625 apart): in floating point the two
+# differences differ in their last bits, which made the sequence divergent, without a band.
+# Held at P_MIN with Fs 3: GCI = 3 (0.00625 / 1.51953125) / 0.414214 = 0.0297899, uncertainty
+# 0.0297899 * 1.51953125 + 0.00078125 = 0.0460478.
+eq2 = gci((0.25, 0.5, 1.0), [1.51953125, 1.52578125, 1.53203125], u=(0.00078125,) * 3)
+print(f"equal differences in floating point: {eq2['convergence']}, order used {eq2['order_used']}, "
+      f"band {eq2['band']}")
+failures += eq2["convergence"] != "monotonic"
+check("equal differences in floating point: order held at 0.5", eq2["order_used"], 0.5, 0)
+check("equal differences in floating point: uncertainty by hand", eq2["uncertainty"], 0.0460478, 1e-6)
 # The mirror image (differences shrinking) stays monotonic with a positive order.
 conv = gci((0.125, 0.25, 0.5), [1.3475, 1.3348, 1.3127])
 print(f"shrinking differences: {conv['convergence']}, order {conv['observed_order']:.3f}")

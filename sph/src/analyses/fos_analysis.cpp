@@ -219,7 +219,7 @@ nlohmann::json run_factor_of_safety(const slope::Scene& scene, const FosOptions&
   // SRF runs at a time. A warm run starts from the state of the largest stable run before it,
   // and its verdict depends on that state (docs/fos.md, Where the runs start), so runs side by
   // side would make the FOS depend on the number of cores: by default a warm search runs one
-  // at a time, on all of them (--parallel sets it).
+  // at a time, with all the threads (of rank 0 under MPI); --parallel sets it.
   const int batch = warm_start && opt.parallel_runs <= 0 ? 1 : layout.workers;
   slope::srm::SolverInfo info = solver_info(scene, opt, geo, settings, *verdict, batch, warm_start);
   const nlohmann::json kept_settings = run_settings(scene, info);

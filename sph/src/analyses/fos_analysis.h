@@ -70,7 +70,7 @@ inline bool warm_starts(SrfStartRule rule, const std::vector<slope::Material>& m
 
 struct FosOptions {
   std::string out_dir;     // must exist; fos.json goes there
-  int parallel_runs = 0;   // SRF runs at a time; 0: the number of cores (of all MPI ranks), a warm search 1 on all of them
+  int parallel_runs = 0;   // SRF runs at a time; 0: the number of cores (of all MPI ranks), a warm search 1
   bool quiet = false;
   bool resume = false;     // reuse the finished SRF runs of out_dir/fos_runs.json and the
                            // geostatic state of out_dir/fos_geostatic.bin

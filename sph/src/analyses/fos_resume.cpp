@@ -61,7 +61,9 @@ nlohmann::json scene_settings(const slope::Scene& s) {
 nlohmann::json run_settings(const slope::Scene& scene, const slope::srm::SolverInfo& info) {
   nlohmann::json criterion = info.criterion;
   criterion.erase("interpolated_search");
-  return {{"scene", scene_settings(scene)}, {"criterion", criterion}, {"resolution", info.resolution}};
+  nlohmann::json s = {{"scene", scene_settings(scene)}, {"criterion", criterion}, {"resolution", info.resolution}};
+  if (criterion.value("warm_start", false)) s["warm_batch"] = info.batch;
+  return s;
 }
 
 std::string first_difference(const nlohmann::json& kept, const nlohmann::json& now) {

@@ -32,7 +32,9 @@ inline constexpr const char* kRunsSchema = "slope-sph-fos-runs/2";
 // enter a step or the geostatic stage (not the outputs, progress or checkpoints of `run`).
 nlohmann::json scene_settings(const slope::Scene& scene);
 // The settings of a search's runs: the scene's, the criterion's (less the search's own
-// interpolated_search, which picks SRFs but changes no run) and the resolution.
+// interpolated_search, which picks SRFs but changes no run) and the resolution; for a warm
+// search also the SRF runs at a time (`warm_batch`), which set the states its runs start from
+// (fos_warm_start.h), so that a resume under another batch does not mix two paths.
 nlohmann::json run_settings(const slope::Scene& scene, const slope::srm::SolverInfo& info);
 // The first key of `kept` that differs from `now`, as a JSON pointer ("/criterion/delta_fail").
 std::string first_difference(const nlohmann::json& kept, const nlohmann::json& now);
