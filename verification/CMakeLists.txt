@@ -288,6 +288,8 @@ set_tests_properties(fuzz_scene_reader PROPERTIES LABELS "quick;fuzz" TIMEOUT 60
 # dx 0.0125, docs/fos.md) and the same SPH studies of the
 # two former variants, reported beside them and not judged (label study: some two hours more on
 # 2 cores, kept out of the full label so that it stays within an afternoon).
+add_test(NAME exact_fos_ladders COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/exact_fos/test_ladders.py)
+set_tests_properties(exact_fos_ladders PROPERTIES LABELS "quick;verification")
 add_test(NAME gci_arithmetic COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/convergence/test_gci.py)
 set_tests_properties(gci_arithmetic PROPERTIES LABELS "quick;verification")
 add_test(NAME gci_band_check

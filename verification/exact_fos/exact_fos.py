@@ -90,6 +90,26 @@ def judged(case, config):
 # spacings (0.006 on the vertical cut). 0.0025 leaves a final bracket of at most 0.0025, a
 # quarter of that.
 LADDER_TOLERANCE = 0.0025
+# The full level's SPH ladder of a verified case: the scene's own dx (the resolution it ships),
+# its double and its half, so that the study says how far the shipped result lies from the
+# converged one and its three levels sit around it. On the associated phi = 30 cut, which ships
+# dx 0.25, dx 1 (ten rows over H, +5.9 %) lies outside the asymptotic range: the ratio of
+# successive differences is 2.6 from dx 1 to 0.25 and 1.6 from dx 0.5 to 0.125, so a ladder
+# from dx 1 extrapolates from a coarse level that does not fit the fine ones (docs/exact_fos.md).
+SHIPPED_LADDER = "the scene's dx, its double and its half"
+
+
+def sph_dx(scene):
+    with open(os.path.join(SRC, "verification", "scenes", scene), "rb") as f:
+        return float(tomllib.load(f)["sph"]["dx"])
+
+
+def resolve_spacings(case, spec):
+    """The spacings of a level's entry: a list as given, or SHIPPED_LADDER for the scene's dx."""
+    if spec != SHIPPED_LADDER:
+        return spec
+    dx = sph_dx(case["scene"])
+    return [2.0 * dx, dx, 0.5 * dx]
 
 # Cases: scene, height H of the stability number, the published keys of the bounds on
 # gamma H / c, the limit-equilibrium check, and per level the spacings of each configuration
@@ -108,7 +128,7 @@ CASES = {
         "quick": {"sph": ([1.0], 0.035), "fem_q9p1": ([1.0], 0.075)},
         "standard": {"sph": [2.0, 1.0, 0.5], "fem_q9p1": [4.0, 2.0, 1.0], "fem_q8": [4.0, 2.0, 1.0],
                      "fem_adaptive": [2.0]},
-        "full": {"sph": [1.0, 0.5, 0.25], "fem_adaptive": [1.0], "fem_q8": [1.0, 0.5, 0.25],
+        "full": {"sph": SHIPPED_LADDER, "fem_adaptive": [1.0], "fem_q8": [1.0, 0.5, 0.25],
                  "fem_q8_reduced": [1.0, 0.5, 0.25], "fem_q9p1": [1.0, 0.5, 0.25]},
     },
     # Kinematic (upper) bounds only (kind "upper_bound"): the exact FOS lies at or below `hi`, no
@@ -128,7 +148,7 @@ CASES = {
         "quick": {"fem_q8_reduced": ([2.0], 0.18)},
         "standard": {"sph": [2.0, 1.0, 0.5], "fem_q8_reduced": [4.0, 2.0, 1.0], "fem_q9p1": [4.0, 2.0, 1.0],
                      "fem_adaptive": [2.0]},
-        "full": {"sph": [1.0, 0.5, 0.25], "fem_adaptive": [1.0], "fem_q8_reduced": [1.0, 0.5, 0.25],
+        "full": {"sph": SHIPPED_LADDER, "fem_adaptive": [1.0], "fem_q8_reduced": [1.0, 0.5, 0.25],
                  "fem_q9p1": [1.0, 0.5, 0.25]},
     },
     "taylor_undrained_slope_60": {
@@ -141,7 +161,7 @@ CASES = {
         # four bisection half-widths for changes that do not regress.
         "quick": {"fem_adaptive": ([2.0], 0.03)},
         "standard": {"sph": [2.0, 1.0, 0.5], "fem_q9p1": [4.0, 2.0, 1.0], "fem_adaptive": [2.0]},
-        "full": {"sph": [1.0, 0.5, 0.25], "fem_adaptive": [1.0], "fem_q9p1": [1.0, 0.5, 0.25]},
+        "full": {"sph": SHIPPED_LADDER, "fem_adaptive": [1.0], "fem_q9p1": [1.0, 0.5, 0.25]},
     },
     # Griffiths & Lane (1999) Example 4 with cu2/cu1 = 1: a published FE value (1.448), not exact;
     # Bishop's circle search is for phi = 0 a kinematic bound (rigid rotation on a circle), so the
@@ -406,7 +426,7 @@ def main():
         for config, spec in case[a.level].items():
             if a.solver and config not in a.solver:
                 continue
-            spacings, bound = spec if a.level == "quick" else (spec, None)
+            spacings, bound = spec if a.level == "quick" else (resolve_spacings(case, spec), None)
             if a.spacing:
                 spacings, bound = [a.spacing], None
             st = run_study(a, name, case, config, spacings, lo, hi, bound)
