@@ -224,8 +224,9 @@ set_tests_properties(validation_full PROPERTIES LABELS "full;validation" TIMEOUT
 # three-spacing SPH ladders and the FEM's adaptive searches as the scenes ship them (three cycles
 # from h 1; tolerance 0.0025), each passing when its GCI band contains the exact interval (reaches
 # down to the bound) and its finest FOS lies within 2 % (SPH) or 1 % (FEM) of it (at most that
-# above the bound); the uniform FEM ladders reported. About 90 minutes of one core (the ladders
-# of 2026-12-24 and the adaptive searches of 2026-12-25).
+# above the bound); the uniform FEM ladders reported. About 90 minutes in all (2026-12-25, run as
+# two processes side by side: the SPH ladders 917 s, the FEM's adaptive searches 475 s and its
+# uniform ladders 4122 s, each FEM search on one core).
 if(SLOPE_BUILD_FEM)
   add_test(NAME exact_fos_quick
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/exact_fos/exact_fos.py --build ${CMAKE_BINARY_DIR}
@@ -236,6 +237,10 @@ if(SLOPE_BUILD_FEM)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/exact_fos_full --level full --records ${SLOPE_RECORDS})
   set_tests_properties(exact_fos_full PROPERTIES LABELS "full;verification" TIMEOUT 14400)
 endif()
+# The spacings the harness takes for each case and level (the full SPH ladder around each
+# scene's dx), checked without running a search.
+add_test(NAME exact_fos_ladders COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/exact_fos/test_ladders.py)
+set_tests_properties(exact_fos_ladders PROPERTIES LABELS "quick;verification")
 
 # The published benchmark suite (verification/benchmarks/benchmarks.py, docs/benchmarks.md):
 # Pruska's 17 slopes (the FOS of RS2, Z-Soil, PLAXIS, GEO FEM and Slide2) and code_aster's
@@ -288,8 +293,6 @@ set_tests_properties(fuzz_scene_reader PROPERTIES LABELS "quick;fuzz" TIMEOUT 60
 # dx 0.0125, docs/fos.md) and the same SPH studies of the
 # two former variants, reported beside them and not judged (label study: some two hours more on
 # 2 cores, kept out of the full label so that it stays within an afternoon).
-add_test(NAME exact_fos_ladders COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/exact_fos/test_ladders.py)
-set_tests_properties(exact_fos_ladders PROPERTIES LABELS "quick;verification")
 add_test(NAME gci_arithmetic COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/convergence/test_gci.py)
 set_tests_properties(gci_arithmetic PROPERTIES LABELS "quick;verification")
 add_test(NAME gci_band_check

@@ -1,5 +1,5 @@
 /* Sparse direct solvers on the FEM's matrix pattern: which LU package factors fastest, and
- * whether a second thread helps (docs/fem_reference.md, Threads and the linear solve).
+ * whether a second thread helps (docs/fem_reference.md, Command line, `--threads`).
  *
  * The matrix: the pattern of slope-fem's Q9 element (9 nodes, 2 displacement dofs each) on a
  * structured nx x ny mesh; 44 x 20 is Griffiths & Lane Example 1 at h 0.5 (7298 dofs). Each
@@ -25,7 +25,9 @@ static double now(void) {
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-/* The Q9 mesh's matrix: nodes on a (2 nx + 1) x (2 ny + 1) lattice, dofs 2 node + component. */
+/* The Q9 mesh's matrix: nodes on a (2 nx + 1) x (2 ny + 1) lattice, dofs 2 node + component.
+   No dof is constrained. A row couples at most 5 x 5 nodes (a vertex shared by four cells):
+   50 entries, the preallocation. */
 static PetscErrorCode assemble(PetscInt nx, PetscInt ny, Mat *A) {
   const PetscInt NX = 2 * nx + 1, NY = 2 * ny + 1, n = 2 * NX * NY;
   PetscScalar Ke[18 * 18], B[18 * 18];

@@ -1,11 +1,14 @@
 #!/bin/sh
-# Builds bench_sparse_lu.c against Debian's PETSc and times each LU package on one and two
-# OpenMP threads (the threaded ones: MUMPS, SuperLU_DIST), on the Griffiths & Lane h 0.5 pattern
-# (44 x 20 cells) and one four times larger (88 x 40). Run it on an idle machine.
-#   benchmarks/sparse_lu/run.sh [BUILD_DIR]    (default: /tmp; the binary goes there)
+# Builds bench_sparse_lu.c against Debian's PETSc and times each LU package, on the Griffiths &
+# Lane h 0.5 pattern (44 x 20 cells) and one four times larger (88 x 40): UMFPACK and KLU on one
+# thread, MUMPS and SuperLU_DIST with OMP_NUM_THREADS 1 and 2 (Debian builds SuperLU_DIST with
+# OpenMP and MUMPS without, so MUMPS's second run checks that nothing under it threads). Run it on
+# an idle machine.
+#   benchmarks/sparse_lu/run.sh [DIR]    (default: build/benchmarks; the binary goes there)
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
-out=${1:-/tmp}
+out=${1:-$here/../../build/benchmarks}
+mkdir -p "$out"
 mpicc -O2 -o "$out/bench_sparse_lu" "$here/bench_sparse_lu.c" $(pkg-config --cflags --libs petsc)
 for size in "44 20" "88 40"; do
   set -- $size

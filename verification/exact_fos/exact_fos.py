@@ -20,7 +20,8 @@ reported, never judged. For each solver configuration the level gives spacings:
 - --spacing V: that one spacing for every configuration, reported and not judged (the report
   fixture, run_comparison.sh --level quick).
 - standard, full: three spacings, refinement ratio 2 (an adaptive search: its last three cycles,
-  at the effective spacings of their cell counts); the grid convergence index
+  at the effective spacings of their cell counts; the full SPH ladder of a verified case,
+  SHIPPED_LADDER: the scene's dx, its double and its half); the grid convergence index
   (verification/convergence/gci.py) gives the observed order, the estimate and its band. A
   study passes when the band contains the exact interval and the finest FOS lies within
   `finest` (1 % for the FEM reference, 2 % for SPH) of it. Only the defaults as the scenes ship
@@ -96,7 +97,7 @@ LADDER_TOLERANCE = 0.0025
 # dx 0.25, dx 1 (ten rows over H, +5.9 %) lies outside the asymptotic range: the ratio of
 # successive differences is 2.6 from dx 1 to 0.25 and 1.6 from dx 0.5 to 0.125, so a ladder
 # from dx 1 extrapolates from a coarse level that does not fit the fine ones (docs/exact_fos.md).
-SHIPPED_LADDER = "the scene's dx, its double and its half"
+SHIPPED_LADDER = object()  # marker in CASES: the scene's dx, its double and its half
 
 
 def sph_dx(scene):
@@ -106,10 +107,21 @@ def sph_dx(scene):
 
 def resolve_spacings(case, spec):
     """The spacings of a level's entry: a list as given, or SHIPPED_LADDER for the scene's dx."""
-    if spec != SHIPPED_LADDER:
+    if spec is not SHIPPED_LADDER:
         return spec
     dx = sph_dx(case["scene"])
     return [2.0 * dx, dx, 0.5 * dx]
+
+
+def level_spacings(case, level, spec, spacing=None):
+    """(spacings, regression bound) of one configuration's entry `spec` of case[level]: quick
+    entries are (spacings, bound), the ladders' a list or SHIPPED_LADDER (bound None); one
+    --spacing replaces them all (not judged)."""
+    if spacing:
+        return [spacing], None
+    if level == "quick":
+        return spec
+    return resolve_spacings(case, spec), None
 
 # Cases: scene, height H of the stability number, the published keys of the bounds on
 # gamma H / c, the limit-equilibrium check, and per level the spacings of each configuration
@@ -426,9 +438,7 @@ def main():
         for config, spec in case[a.level].items():
             if a.solver and config not in a.solver:
                 continue
-            spacings, bound = spec if a.level == "quick" else (resolve_spacings(case, spec), None)
-            if a.spacing:
-                spacings, bound = [a.spacing], None
+            spacings, bound = level_spacings(case, a.level, spec, a.spacing)
             st = run_study(a, name, case, config, spacings, lo, hi, bound)
             entry["studies"].append(st)
             failed |= st["verdict"] == "FAIL"
