@@ -100,9 +100,14 @@ LADDER_TOLERANCE = 0.0025
 SHIPPED_LADDER = object()  # marker in CASES: the scene's dx, its double and its half
 
 
-def sph_dx(scene):
+def read_scene(scene):
+    """The parsed TOML of verification/scenes/<scene>."""
     with open(os.path.join(SRC, "verification", "scenes", scene), "rb") as f:
-        return float(tomllib.load(f)["sph"]["dx"])
+        return tomllib.load(f)
+
+
+def sph_dx(scene):
+    return float(read_scene(scene)["sph"]["dx"])
 
 
 def resolve_spacings(case, spec):
@@ -197,11 +202,10 @@ def published(build):
     return json.loads(out)["values"]  # {key: {"value", "source"}}
 
 
-def stability_number(scene_path, height):
+def stability_number(scene, height):
     """gamma H / c of the scene (unit weight from density and gravity, the material's cohesion)
     and its friction angle (degrees)."""
-    with open(scene_path, "rb") as f:
-        sc = tomllib.load(f)
+    sc = read_scene(scene)
     g = sc["loading"]["gravity"]
     gamma = sc["material"]["density"] * (g[0] ** 2 + g[1] ** 2) ** 0.5
     return gamma * height / sc["material"]["cohesion"], sc["material"].get("friction_angle", 0.0)
@@ -226,7 +230,7 @@ def known_interval(pub, case):
     if case.get("kind") == "published":
         v = pub[case["published"]]
         return v["value"], v["value"], [v["source"]], 1.0
-    n, phi = stability_number(os.path.join(SRC, "verification", "scenes", case["scene"]), case["height"])
+    n, phi = stability_number(case["scene"], case["height"])
     if case.get("kind") == "upper_bound":  # lo None: no lower bound
         return None, bound_as_fos(pub, case, case["upper"], n, phi), [pub[case["upper"]]["source"]], n
     return (pub[case["lower"]]["value"] / n, pub[case["upper"]]["value"] / n,
